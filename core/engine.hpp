@@ -23,6 +23,17 @@ struct StepSpan {
   std::vector<Pose> poses;     ///< bit pose (B -> W) at each boundary
 };
 
+/// Where an engine's time went since start() and how much geometric work it did: what the
+/// benchmarks report. Times are wall seconds summed over the steps.
+struct EngineWork {
+  double sweep_s = 0;                    ///< removal by the cutting parts, with the chip measures
+  double measures_s = 0;                 ///< contact parts and flags
+  std::size_t cells_changed = 0;         ///< voxels the removal wrote (voxel engine)
+  std::size_t cells_tested = 0;          ///< voxels whose swept-volume distance was computed
+  std::size_t distance_evaluations = 0;  ///< cutting-part distance evaluations, all levels
+  std::size_t contact_samples = 0;       ///< contact-part surface samples measured (not ruled out by blocks)
+};
+
 class Engine {
 public:
   virtual ~Engine() = default;
@@ -40,6 +51,8 @@ public:
   /// the bit (indexed like Bit::parts); the stepping loop fills velocities, sections and forces.
   /// @throw RunError naming the step and part when a geometric operation fails.
   virtual StepInteractions advance(const StepSpan& span) = 0;
+  /// The account of the work done so far; zeros for an engine that keeps none.
+  virtual EngineWork work() const { return {}; }
 };
 
 }  // namespace bitsim::core

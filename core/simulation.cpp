@@ -1,12 +1,17 @@
 #include "core/simulation.hpp"
 
 #include <cassert>
+#include <chrono>
 #include <string>
 
 #include "core/error.hpp"
 
 namespace bitsim::core {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // Radius of the sphere about the B origin that holds every part: substeps keep the sagitta of
 // the farthest point of the bit within the engine's tolerance.
@@ -44,8 +49,13 @@ RunResult run_simulation(const SimulationInputs& inputs, Engine& engine, Progres
   const Bit& bit = *inputs.bit;
   const Motion& motion = *inputs.motion;
   RunResult result;
+  RunTimes& times = result.times;
+  Clock::time_point phase = Clock::now();
   result.schedule = make_schedule(motion, inputs.run);
+  times.kinematics_s += seconds_since(phase);
+  phase = Clock::now();
   engine.start(bit, *inputs.rock, motion, result.schedule.times_s.back());
+  times.start_s = seconds_since(phase);
 
   const double radius = bit_radius(bit);
   const LoadContext context{bit.diameter_mm, motion.rop_mm_s(), motion.spin_rate_rad_s(),
@@ -54,6 +64,7 @@ RunResult run_simulation(const SimulationInputs& inputs, Engine& engine, Progres
   result.steps.reserve(total);
   for (std::size_t k = 0; k < total; ++k) {
     if (progress && progress->cancelled()) throw RunError("cancelled at step " + std::to_string(k));
+    phase = Clock::now();
     const double t0 = result.schedule.times_s[k], t1 = result.schedule.times_s[k + 1];
     const int substeps = substep_count(motion, t0, t1, radius, engine.sagitta_tolerance_mm());
     const StepSpan span = make_span(motion, result.schedule, k, substeps);
@@ -66,7 +77,10 @@ RunResult run_simulation(const SimulationInputs& inputs, Engine& engine, Progres
     step.substeps = substeps;
     step.bit_angle_rad = motion.spin_rate_rad_s() * t1;
     step.pose = span.poses.back();
+    times.kinematics_s += seconds_since(phase);
+    phase = Clock::now();
     step.interactions = engine.advance(span);
+    times.engine_s += seconds_since(phase);
     if (step.interactions.parts.size() != bit.parts.size()) {
       throw RunError(engine.name() + " engine: step " + std::to_string(k) + " returned " +
                      std::to_string(step.interactions.parts.size()) + " part records for " +
@@ -74,6 +88,7 @@ RunResult run_simulation(const SimulationInputs& inputs, Engine& engine, Progres
     }
 
     // Velocities are taken at mid-step, where the removed chip's centroid lies on average.
+    phase = Clock::now();
     const double t_mid = 0.5 * (t0 + t1);
     const Twist twist = motion.twist(t_mid);
     const Pose pose_mid = motion.pose(t_mid);
@@ -97,8 +112,10 @@ RunResult run_simulation(const SimulationInputs& inputs, Engine& engine, Progres
     }
     step.loads = bit_loads(step.forces, pose_mid, context);
     result.steps.push_back(std::move(step));
+    times.forces_s += seconds_since(phase);
     if (progress) progress->on_step(k + 1, total);
   }
+  result.work = engine.work();
   return result;
 }
 

@@ -42,9 +42,19 @@ struct StepResult {
   StepLoads loads;
 };
 
+/// Wall time of the stepping loop's phases, s.
+struct RunTimes {
+  double start_s = 0;       ///< Engine::start: the rock and the engine's per-part data
+  double kinematics_s = 0;  ///< schedule, substeps, poses and twists
+  double engine_s = 0;      ///< Engine::advance (EngineWork splits it)
+  double forces_s = 0;      ///< velocities, sections, forces and loads
+};
+
 struct RunResult {
   Schedule schedule;
   std::vector<StepResult> steps;
+  RunTimes times;
+  EngineWork work;          ///< the engine's account at the end of the run
 };
 
 /// Runs the whole schedule on `engine` (start() included).

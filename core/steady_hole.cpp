@@ -48,7 +48,7 @@ SteadyHole::SteadyHole(const Bit& bit, const SteadyHoleOptions& options) : bin_(
       for (int i = 0; i <= n; ++i)
         for (int j = 0; i + j <= n; ++j) {
           const Vec3 p = a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n);
-          const auto k = std::min(bins - 1, static_cast<std::size_t>(std::hypot(p.x(), p.y()) / bin_));
+          const auto k = std::min(bins - 1, static_cast<std::size_t>(std::sqrt(p.x() * p.x() + p.y() * p.y()) / bin_));
           bottom_[k] = std::min(bottom_[k], p.z());
         }
     }
@@ -148,7 +148,7 @@ double SteadyHole::exact_signed_distance(double r_mm, double z_mm) const {
 }
 
 double SteadyHole::signed_distance(const Vec3& point_b) const {
-  return signed_distance(std::hypot(point_b.x(), point_b.y()), point_b.z());
+  return signed_distance(std::sqrt(point_b.x() * point_b.x() + point_b.y() * point_b.y()), point_b.z());
 }
 
 }  // namespace bitsim::core

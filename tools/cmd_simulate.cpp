@@ -155,7 +155,16 @@ void simulate(const SimulateArguments& arguments) {
                                       config.motion.build_direction_rad};
   const core::RunResult run = core::run_simulation(inputs, engine, progress.get());
   progress.reset();  // the previous SIGINT handler is back
-  phases.emplace_back("simulate", seconds_since(run_start));
+  const double run_s = seconds_since(run_start);
+  const core::RunTimes& times = run.times;
+  phases.emplace_back("start", times.start_s);
+  phases.emplace_back("kinematics", times.kinematics_s);
+  phases.emplace_back("sweep", run.work.sweep_s);
+  phases.emplace_back("measures", run.work.measures_s);
+  phases.emplace_back("forces", times.forces_s);
+  // The progress display and whatever else the phases above do not cover.
+  phases.emplace_back("other", std::max(0.0, run_s - times.start_s - times.kinematics_s - run.work.sweep_s -
+                                                 run.work.measures_s - times.forces_s));
 
   // Exports before the results, so that a failed export leaves no summary.json claiming a
   // complete result.

@@ -9,6 +9,7 @@
 /// search (the distance to a convex solid is convex along a line), and the rock becomes
 /// max(rock, -sweep): rock the sweep covers is gone, rock near it gets its new distance.
 
+#include <cstdint>
 #include <vector>
 
 #include "core/interaction.hpp"
@@ -20,7 +21,9 @@ namespace bitsim::voxel {
 /// One voxel the sweep changes.
 struct VoxelChange {
   Coord ijk;
-  float phi_new = 0;
+  float phi_old = 0;        ///< the rock's value at the start of the step
+  float phi_new = 0;        ///< after this sweep alone
+  std::uint8_t region = 0;  ///< core::CutterRegion of the table surface that removed it
 };
 
 /// What a cutter did over one step: the changes to apply and the measures of the chip.
@@ -28,14 +31,24 @@ struct Carving {
   std::vector<VoxelChange> changes;
   core::CutRecord cut;          ///< volume, region split, depth, normal, centroid (velocity and section: the stepping loop)
   core::Box box;                ///< world box of the changed voxels
+  std::size_t voxels_tested = 0;       ///< voxels whose sweep distance was computed
+  std::size_t table_evaluations = 0;   ///< table distance evaluations, all levels
+};
+
+/// A rigid map as a matrix, cheaper to apply than a quaternion.
+struct RigidMap {
+  core::Mat3 rotation;
+  core::Vec3 translation;
+  explicit RigidMap(const core::Pose& pose) : rotation(pose.matrix()), translation(pose.translation) {}
+  core::Vec3 apply(const core::Vec3& p) const { return rotation * p + translation; }
 };
 
 /// A cutter's table at the substep poses of one step.
 struct TableSweep {
   const CutterSdf* sdf = nullptr;
-  std::vector<core::Pose> world_to_table;  ///< one per substep boundary
-  std::vector<core::Pose> table_to_world;
-  core::Box world_box;                     ///< of the table over the step
+  std::vector<RigidMap> world_to_table;  ///< one per substep boundary
+  std::vector<RigidMap> table_to_world;
+  core::Box world_box;                   ///< of the table over the step
 };
 
 /// Computes (without changing `rock`) the carving of `sweep` in `rock`. Safe to call from
@@ -43,7 +56,9 @@ struct TableSweep {
 Carving carve(const Grid& rock, const TableSweep& sweep, const VoxelFrame& frame);
 
 /// Writes the changes into `rock`, keeping the band tidy: a voxel pushed beyond the band goes
-/// inactive at the background value.
-void apply(Grid& rock, const std::vector<VoxelChange>& changes, const VoxelFrame& frame);
+/// inactive at the background value. Carvings of one step are computed against the same rock and
+/// applied one after the other: where an earlier one already changed a voxel, the rock takes
+/// the larger value and this carving's volumes give back what the earlier one removed first.
+void apply(Grid& rock, Carving& carving, const VoxelFrame& frame);
 
 }  // namespace bitsim::voxel

@@ -35,12 +35,18 @@ public:
     c_ = c.chamfer_size_mm;
     // Section corners, in boundary order; segment i joins corner i and i + 1.
     corners_ = {{{0, 0}, {rf_, 0}, {r_, -c_}, {r_, -t_}, {0, -t_}}};
+    for (int i = 0; i < 4; ++i) {
+      const double er = corners_[i + 1][0] - corners_[i][0], ez = corners_[i + 1][1] - corners_[i][1];
+      const double n = std::hypot(er, ez);
+      // The boundary runs clockwise in (rho, z'), so (-ez, er) points out.
+      normals_[i] = n > 0 ? std::array<double, 2>{-ez / n, er / n} : std::array<double, 2>{0.0, 1.0};
+    }
   }
 
   double radius() const { return r_; }
   double thickness() const { return t_; }
 
-  /// Signed distance only (the hot path).
+  /// Signed distance only.
   double phi(const core::Vec3& p) const {
     const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
     double best2 = 1e300;
@@ -49,6 +55,9 @@ public:
     return inside(rho, p.z()) ? -d : d;
   }
 
+  /// Signed distance, region of the nearest surface and unit gradient (the hot path of the
+  /// sweep: the distance of a convex solid is convex along any line, and the gradient's
+  /// tangent lines bound it from below).
   CutterDistance evaluate(const core::Vec3& p) const {
     const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
     double best2 = 1e300;
@@ -68,22 +77,16 @@ public:
     // itself, the outward normal of the nearest segment.
     const auto [qr, qz] = closest_point(rho, p.z(), best);
     double gr = rho - qr, gz = p.z() - qz;
-    const double len = std::hypot(gr, gz);
-    if (len > 1e-12) {
-      gr /= len;
-      gz /= len;
+    if (d > 1e-12) {
+      gr /= d;
+      gz /= d;
       if (in) { gr = -gr; gz = -gz; }
     } else {
-      const auto& a = corners_[best];
-      const auto& b = corners_[best + 1];
-      gr = b[1] - a[1];
-      gz = -(b[0] - a[0]);
-      const double n = std::hypot(gr, gz);
-      gr /= n;
-      gz /= n;
+      gr = normals_[best][0];
+      gz = normals_[best][1];
     }
-    const core::Vec3 radial = rho > 1e-12 ? core::Vec3(p.x() / rho, p.y() / rho, 0) : core::Vec3::UnitX();
-    out.gradient = gr * radial + gz * core::Vec3::UnitZ();
+    const double inv_rho = rho > 1e-12 ? 1.0 / rho : 0.0;
+    out.gradient = rho > 1e-12 ? core::Vec3(gr * p.x() * inv_rho, gr * p.y() * inv_rho, gz) : core::Vec3(gr, 0, gz);
     return out;
   }
 
@@ -112,6 +115,7 @@ private:
 
   double r_ = 8, t_ = 2.5, rf_ = 8, c_ = 0;
   std::array<std::array<double, 2>, 5> corners_{};
+  std::array<std::array<double, 2>, 4> normals_{};  ///< outward, of each segment (a zero-size chamfer: the face's)
 };
 
 }  // namespace bitsim::voxel

@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <openvdb/tools/MeshToVolume.h>
-#include <openvdb/tools/SignedFloodFill.h>
+#include <openvdb/tools/Prune.h>
 #include <tbb/parallel_for.h>
 
 #include "core/error.hpp"
@@ -17,12 +18,14 @@ namespace {
 
 constexpr double margin_mm = 3.0;  // rock beyond the farthest reach of the bit
 
-// Fills the narrow band of the solid whose signed distance (world, mm; 1-Lipschitz) is `sdf`
-// over the voxel box `box`, a leaf (8^3 voxels) at a time in parallel. A leaf whose centre is
-// farther from the surface than its half-diagonal plus the band cannot hold a band voxel and is
-// skipped; the inside is then found by a signed flood fill, which needs the band closed.
+// The rock inside the voxel box `box`, whose signed distance (world, mm; 1-Lipschitz) is `sdf`:
+// the narrow band is filled a leaf (8^3 voxels) at a time in parallel, and every leaf-sized
+// block without band voxels becomes a tile, of rock (-background) or of air (the background).
+// Only the surfaces `sdf` describes get a band; where the box cuts the rock off, the rock simply
+// stops, without a band: the box lies beyond anything the bit reaches, and a band over those
+// cut faces (the outside of the rock block) would double the voxels to keep for nothing.
 template <class Sdf>
-Grid::Ptr fill_band(const VoxelFrame& frame, const openvdb::CoordBBox& box, const Sdf& sdf) {
+Grid::Ptr fill_rock(const VoxelFrame& frame, const openvdb::CoordBBox& box, const Sdf& sdf) {
   const int dim = static_cast<int>(Leaf::DIM);
   const Coord lo(box.min().x() & ~(dim - 1), box.min().y() & ~(dim - 1), box.min().z() & ~(dim - 1));
   std::vector<Coord> origins;
@@ -33,10 +36,15 @@ Grid::Ptr fill_band(const VoxelFrame& frame, const openvdb::CoordBBox& box, cons
   const double half_diagonal = 0.5 * std::sqrt(3.0) * dim * frame.h;
   const float bg = frame.background;
   std::vector<Leaf*> leaves(origins.size(), nullptr);
+  std::vector<char> rock_tile(origins.size(), 0);
   tbb::parallel_for(std::size_t(0), origins.size(), [&](std::size_t n) {
     const Coord& o = origins[n];
     const core::Vec3 centre = frame.centre(o) + core::Vec3::Constant(0.5 * (dim - 1) * frame.h);
-    if (std::abs(sdf(centre)) > half_diagonal + bg) return;
+    const double phi_centre = sdf(centre);
+    if (std::abs(phi_centre) > half_diagonal + bg) {
+      rock_tile[n] = phi_centre < 0;
+      return;
+    }
     auto leaf = std::make_unique<Leaf>(o, bg, false);
     bool any = false;
     for (auto it = leaf->beginValueAll(); it; ++it) {
@@ -50,15 +58,19 @@ Grid::Ptr fill_band(const VoxelFrame& frame, const openvdb::CoordBBox& box, cons
       }
     }
     if (any) leaves[n] = leaf.release();
+    else rock_tile[n] = phi_centre < 0;
   });
 
   Grid::Ptr grid = Grid::create(bg);
   grid->setTransform(openvdb::math::Transform::createLinearTransform(frame.h));
   grid->setGridClass(openvdb::GRID_LEVEL_SET);
   grid->setName("rock");
-  for (Leaf* leaf : leaves)
-    if (leaf) grid->tree().addLeaf(leaf);
-  openvdb::tools::signedFloodFill(grid->tree());
+  auto& tree = grid->tree();
+  for (std::size_t n = 0; n < origins.size(); ++n) {
+    if (leaves[n]) tree.addLeaf(leaves[n]);
+    else if (rock_tile[n]) tree.addTile(1, origins[n], -bg, false);
+  }
+  openvdb::tools::pruneLevelSet(tree);  // merges the leaf-sized tiles of rock into larger ones
   return grid;
 }
 
@@ -99,34 +111,42 @@ RunReach run_reach(const core::Bit& bit, const core::Motion& motion, double end_
   // samples: the box is then padded by that much.
   RunReach reach;
   const int samples = 720;
+  std::vector<core::Pose> poses;
+  for (int i = 0; i <= samples; ++i) poses.push_back(motion.pose(end_time_s * i / samples));
   double max_step = 0;
-  core::Vec3 previous = motion.pose(0).translation;
-  for (int i = 0; i <= samples; ++i) {
-    const double t = end_time_s * i / samples;
-    const core::Pose pose = motion.pose(t);
-    max_step = std::max(max_step, (pose.translation - previous).norm());
-    previous = pose.translation;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (i > 0) max_step = std::max(max_step, (poses[i].translation - poses[i - 1].translation).norm());
     for (const core::Part& part : bit.parts)
       for (const core::Vec3& v : part.mesh.vertices) {
-        const core::Vec3 w = pose.apply(v);
+        const core::Vec3 w = poses[i].apply(v);
         reach.box.extend(w);
-        reach.max_radius_mm = std::max(reach.max_radius_mm, std::hypot(w.x(), w.y()));
+        reach.max_radius_mm = std::max(reach.max_radius_mm, std::sqrt(w.x() * w.x() + w.y() * w.y()));
       }
   }
   const double pad = margin_mm + max_step + 0.5 * end_time_s / samples * motion.spin_rate_rad_s() *
                                                  reach.max_radius_mm;
+  // The highest point of any part that comes within the pad of the outermost radius: above it
+  // nothing reaches the hole wall.
+  reach.wall_top_z = reach.box.min.z();
+  for (const core::Pose& pose : poses)
+    for (const core::Part& part : bit.parts)
+      for (const core::Vec3& v : part.mesh.vertices) {
+        const core::Vec3 w = pose.apply(v);
+        if (std::sqrt(w.x() * w.x() + w.y() * w.y()) >= reach.max_radius_mm - pad) reach.wall_top_z = std::max(reach.wall_top_z, w.z());
+      }
+  reach.wall_top_z += pad;
   reach.box.min -= core::Vec3::Constant(pad);
   reach.box.max += core::Vec3::Constant(pad);
   reach.max_radius_mm += pad;
   return reach;
 }
 
-Grid::Ptr build_rock(const core::Bit& bit, const core::RockOptions& rock, const core::Motion& motion,
-                     const RunReach& reach, const VoxelFrame& frame) {
+InitialRock build_rock(const core::Bit& bit, const core::RockOptions& rock, const core::Motion& motion,
+                       const RunReach& reach, const VoxelFrame& frame) {
   const core::Box& b = reach.box;
   switch (rock.initial) {
     case core::InitialRock::mesh:
-      return rock_from_mesh(rock.mesh_file, frame);
+      return {rock_from_mesh(rock.mesh_file, frame), {}};
     case core::InitialRock::flat: {
       // The rock block under the bit's reach; for a linear pass it starts at X = 0 and ends at
       // X = length so the cutter enters and leaves it.
@@ -136,31 +156,70 @@ Grid::Ptr build_rock(const core::Bit& bit, const core::RockOptions& rock, const 
         block.min.x() = 0;
         block.max.x() = linear_rock_length(bit, motion);
       }
+      // The top face, and for a linear pass the faces the cutter enters and leaves by; the
+      // block's other faces are beyond the bit's reach.
+      const bool linear = motion.type() == core::MotionType::linear;
       const auto sdf = [&](const core::Vec3& p) {
-        const core::Vec3 below = block.min - p, above = p - block.max;
-        return std::max({below.x(), below.y(), below.z(), above.x(), above.y(), above.z()});
+        const double top = p.z() - block.max.z();
+        return linear ? std::max({top, block.min.x() - p.x(), p.x() - block.max.x()}) : top;
       };
-      return fill_band(frame, voxel_box(frame, block), sdf);
+      const openvdb::CoordBBox extent = voxel_box(frame, block);
+      return {fill_rock(frame, extent, sdf), extent};
     }
     case core::InitialRock::steady: {
       const double half_diagonal = 0.5 * std::sqrt(3.0) * Leaf::DIM * frame.h;
-      const core::SteadyHole hole(bit, {std::min(0.05, frame.h / 5), b.max.z() - margin_mm,
+      const core::SteadyHole hole(bit, {std::min(0.05, frame.h / 5), reach.wall_top_z,
                                         frame.background + half_diagonal + frame.h});
       const core::Pose world_to_bit = motion.pose(0).inverse();
       const double outer = reach.max_radius_mm;
       const double bottom = b.min.z();
       const double top = hole.wall_top_mm();
-      const auto sdf = [&](const core::Vec3& p) {
-        return std::max({hole.signed_distance(world_to_bit.apply(p)), std::hypot(p.x(), p.y()) - outer,
-                         bottom - p.z(), p.z() - top});
-      };
+      const auto sdf = [&](const core::Vec3& p) { return hole.signed_distance(world_to_bit.apply(p)); };
       core::Box block;
       block.min = core::Vec3(-outer, -outer, bottom);
       block.max = core::Vec3(outer, outer, top);
-      return fill_band(frame, voxel_box(frame, block), sdf);
+      const openvdb::CoordBBox extent = voxel_box(frame, block);
+      return {fill_rock(frame, extent, sdf), extent};
     }
   }
   throw core::RunError("unknown initial rock");
+}
+
+Grid::Ptr closed_copy(const Grid& rock, const openvdb::CoordBBox& extent, const VoxelFrame& frame) {
+  Grid::Ptr copy = rock.deepCopy();
+  if (extent.empty()) return copy;
+  // Distance (voxels, negative inside) to the box of voxel centres that the rock fills.
+  const auto box_phi = [&](const Coord& c) {
+    int inside = std::numeric_limits<int>::max();
+    for (int axis = 0; axis < 3; ++axis)
+      inside = std::min({inside, c[axis] - extent.min()[axis], extent.max()[axis] - c[axis]});
+    return -static_cast<double>(inside) * frame.h;
+  };
+  // Only a shell of the box's thickness one band can differ from the rock.
+  const int band = static_cast<int>(std::ceil(frame.background / frame.h)) + 1;
+  const float bg = frame.background;
+  auto acc = copy->getAccessor();
+  // The rock's leaves and tiles are leaf-aligned, so they may stick out of `extent` by up to a
+  // leaf: the loop covers the aligned box, and what sticks out becomes air.
+  const int last = static_cast<int>(Leaf::DIM) - 1;
+  const Coord& e0 = extent.min();
+  const Coord& e1 = extent.max();
+  const Coord lo(e0.x() & ~last, e0.y() & ~last, e0.z() & ~last);
+  const Coord hi(e1.x() | last, e1.y() | last, e1.z() | last);
+  for (int x = lo.x(); x <= hi.x(); ++x)
+    for (int y = lo.y(); y <= hi.y(); ++y) {
+      const bool side = x - e0.x() < band || e1.x() - x < band || y - e0.y() < band || e1.y() - y < band;
+      for (int z = lo.z(); z <= hi.z(); ++z) {
+        if (!side && z - e0.z() == band && e1.z() - band > z) z = e1.z() - band;  // skip the interior
+        const Coord ijk(x, y, z);
+        const float phi = acc.getValue(ijk);
+        if (phi >= bg) continue;  // air stays air
+        const float closed = std::max(phi, static_cast<float>(box_phi(ijk) + frame.h));
+        if (closed < bg) acc.setValueOn(ijk, closed);
+        else acc.setValueOff(ijk, bg);
+      }
+    }
+  return copy;
 }
 
 }  // namespace bitsim::voxel

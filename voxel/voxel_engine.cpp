@@ -1,5 +1,6 @@
 #include "voxel/voxel_engine.hpp"
 
+#include <chrono>
 #include <mutex>
 
 #include <openvdb/tools/Prune.h>
@@ -15,6 +16,10 @@
 namespace bitsim::voxel {
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
 constexpr int prune_every_steps = 32;  // collapses band leaves the cutters pushed into air
 
 struct CutterState {
@@ -26,8 +31,14 @@ struct CutterState {
 
 struct ContactState {
   int part = -1;
-  PartField field;
+  PartSurface surface;
 };
+
+// Contact surfaces are sampled about as finely as the rock is resolved, in blocks of a leaf's
+// size: one rock sample, or a few leaf probes, rule out a block away from the rock, and smaller
+// blocks cost more in those tests than they save in samples (measured on the default case).
+constexpr double sample_spacing_voxels = 1.5;
+constexpr double sample_block_voxels = 8;
 
 // The generator's local cutter frame (origin at the face centre, +z' the axis). The table is a
 // solid of revolution, so any reference not along the axis gives the same solid.
@@ -55,9 +66,11 @@ struct VoxelEngine::Impl {
   VoxelFrame frame;
   const core::Bit* bit = nullptr;
   Grid::Ptr rock;
+  openvdb::CoordBBox rock_extent;  ///< where the initial rock was cut off (rock_builder.hpp)
   std::vector<CutterState> cutters;
   std::vector<ContactState> contacts;
   std::size_t steps_done = 0;
+  core::EngineWork work;
 };
 
 VoxelEngine::VoxelEngine(const core::VoxelOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -90,18 +103,20 @@ void VoxelEngine::start(const core::Bit& bit, const core::RockOptions& rock, con
           for (double z : {-t, 0.0}) s.corners.emplace_back(x, y, z);
       m.cutters.push_back(std::move(s));
     } else {
-      // Wide enough that the usual rubbing (a fraction of a millimetre) stays inside the band.
-      const double half_width = std::max(4.0 * m.frame.h, double(m.frame.background));
-      m.contacts.push_back({static_cast<int>(p), make_part_field(part.mesh, m.frame, half_width)});
+      m.contacts.push_back({static_cast<int>(p), make_part_surface(part.mesh, sample_spacing_voxels * m.frame.h,
+                                                                   sample_block_voxels * m.frame.h)});
     }
   }
-  m.rock = build_rock(bit, rock, motion, run_reach(bit, motion, end_time_s), m.frame);
+  InitialRock initial = build_rock(bit, rock, motion, run_reach(bit, motion, end_time_s), m.frame);
+  m.rock = initial.grid;
+  m.rock_extent = initial.extent;
 }
 
 core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
   Impl& m = *impl_;
   core::StepInteractions out;
   out.parts.resize(m.bit->parts.size());
+  Clock::time_point phase = Clock::now();
 
   // Cutters: carve in parallel against the rock of the step's start, then apply in part order.
   std::vector<Carving> carvings(m.cutters.size());
@@ -111,14 +126,17 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
     sweep.sdf = &c.sdf;
     for (const core::Pose& pose : span.poses) {
       const core::Pose to_world = pose * c.table_in_b;
-      sweep.table_to_world.push_back(to_world);
-      sweep.world_to_table.push_back(to_world.inverse());
+      sweep.table_to_world.emplace_back(to_world);
+      sweep.world_to_table.emplace_back(to_world.inverse());
       for (const core::Vec3& corner : c.corners) sweep.world_box.extend(to_world.apply(corner));
     }
     carvings[i] = carve(*m.rock, sweep, m.frame);
   });
   for (std::size_t i = 0; i < m.cutters.size(); ++i) {
-    apply(*m.rock, carvings[i].changes, m.frame);
+    apply(*m.rock, carvings[i], m.frame);
+    m.work.cells_changed += carvings[i].changes.size();
+    m.work.cells_tested += carvings[i].voxels_tested;
+    m.work.distance_evaluations += carvings[i].table_evaluations;
     const int part = m.cutters[i].part;
     out.parts[part].cut = carvings[i].cut;
     const core::CutRecord& cut = carvings[i].cut;
@@ -126,15 +144,20 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
       add_flag(out, part, "thin_chip", span, carvings[i].box, cut.depth_mm);
   }
 
+  if (++m.steps_done % prune_every_steps == 0) openvdb::tools::pruneLevelSet(m.rock->tree());
+  m.work.sweep_s += seconds_since(phase);
+
   // Contact parts against the rock at the end of the step.
+  phase = Clock::now();
   std::vector<ContactMeasure> measures(m.contacts.size());
   tbb::parallel_for(std::size_t(0), m.contacts.size(), [&](std::size_t i) {
-    measures[i] = measure_contact(*m.rock, m.contacts[i].field, span.poses.back(), m.frame);
+    measures[i] = measure_contact(*m.rock, m.contacts[i].surface, span.poses.back(), m.frame);
   });
   for (std::size_t i = 0; i < m.contacts.size(); ++i) {
     const int part = m.contacts[i].part;
     const ContactMeasure& c = measures[i];
     out.parts[part].contact = c.record;
+    m.work.contact_samples += c.samples_evaluated;
     if (c.record.area_mm2 > 0) {
       if (c.record.max_penetration_mm < 2 * m.frame.h)
         add_flag(out, part, "thin_contact", span, c.box, c.record.max_penetration_mm);
@@ -145,15 +168,18 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
     }
   }
 
-  if (++m.steps_done % prune_every_steps == 0) openvdb::tools::pruneLevelSet(m.rock->tree());
+  m.work.measures_s += seconds_since(phase);
   return out;
 }
+
+core::EngineWork VoxelEngine::work() const { return impl_->work; }
 
 core::TriangleMesh VoxelEngine::rock_surface() const {
   std::vector<openvdb::Vec3s> points;
   std::vector<openvdb::Vec3I> triangles;
   std::vector<openvdb::Vec4I> quads;
-  openvdb::tools::volumeToMesh(*impl_->rock, points, triangles, quads, 0.0);
+  openvdb::tools::volumeToMesh(*closed_copy(*impl_->rock, impl_->rock_extent, impl_->frame), points, triangles,
+                               quads, 0.0);
   core::TriangleMesh mesh;
   mesh.vertices.reserve(points.size());
   for (const auto& p : points) mesh.vertices.emplace_back(p.x(), p.y(), p.z());
@@ -170,7 +196,7 @@ core::TriangleMesh VoxelEngine::rock_surface() const {
 void VoxelEngine::write_vdb(const std::string& path) const {
   try {
     openvdb::io::File file(path);
-    file.write({impl_->rock});
+    file.write({closed_copy(*impl_->rock, impl_->rock_extent, impl_->frame)});
     file.close();
   } catch (const openvdb::Exception& e) {
     throw core::RunError(path + ": cannot write VDB file: " + e.what());

@@ -31,6 +31,7 @@ public:
   void start(const core::Bit& bit, const core::RockOptions& rock, const core::Motion& motion,
              double end_time_s) override;
   core::StepInteractions advance(const core::StepSpan& span) override;
+  core::EngineWork work() const override;
 
   /// The current rock surface (the hole), world frame, as a triangle mesh.
   core::TriangleMesh rock_surface() const;

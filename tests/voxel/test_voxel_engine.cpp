@@ -154,5 +154,39 @@ TEST(VoxelEngine, RemovesNothingBeyondTheCuttersReach) {
   EXPECT_EQ(outside, 0) << "surface vertices below the rock top outside the annulus the cutter reaches";
 }
 
+// Carvings of one step are computed against the same rock: a second cutter in the very place
+// of the first removes nothing more, and gets no credit for what the first removed.
+TEST(VoxelEngine, OverlappingSweepsCountRockOnce) {
+  const std::vector<std::string> overrides = {"bit.template=single-cutter", "rock.initial=flat", "voxel.size=0.5",
+                                              "run.step_deg=6", "run.warmup_revolutions=0"};
+  const core::Config config = core::resolve_config(nlohmann::json::object(), "test", overrides);
+  const core::Bit single = core::load_bit(config.bit);
+  core::Bit twin = single;
+  const int part = twin.cutter_part(0);
+  core::Part copy = twin.parts.at(part);
+  copy.name += "_twin";
+  copy.cutter = static_cast<int>(twin.cutters.size());
+  twin.cutters.push_back(twin.cutters.at(0));
+  twin.cutters.back().id = static_cast<int>(twin.cutters.size());
+  twin.parts.push_back(copy);
+
+  const auto motion = core::make_motion(config.motion, single);
+  const auto run = [&](const core::Bit& bit) {
+    VoxelEngine engine(config.voxel);
+    core::SimulationInputs in{&bit, motion.get(), &config.rock, config.run, 0};
+    return core::run_simulation(in, engine);
+  };
+  const core::RunResult one = run(single), two = run(twin);
+  double volume_one = 0, volume_first = 0, volume_twin = 0;
+  for (const auto& s : one.steps) volume_one += s.interactions.parts[part].cut.removed_volume_mm3;
+  for (const auto& s : two.steps) {
+    volume_first += s.interactions.parts[part].cut.removed_volume_mm3;
+    volume_twin += s.interactions.parts.back().cut.removed_volume_mm3;
+  }
+  ASSERT_GT(volume_one, 1000);
+  EXPECT_NEAR(volume_first, volume_one, 1e-9 * volume_one);
+  EXPECT_NEAR(volume_twin, 0, 1e-9 * volume_one);
+}
+
 }  // namespace
 }  // namespace bitsim::voxel
