@@ -77,107 +77,127 @@ SweepPoint sweep_distance(const TableSweep& sweep, const core::Vec3& world, doub
   return best;
 }
 
-}  // namespace
+// One carve() call: walks the sweep's box a leaf at a time, and each leaf by halving cubes, so
+// that a cube whose centre is far enough from the sweep settles all its voxels at once (the
+// distance is 1-Lipschitz), and records each voxel the sweep changes with its measures.
+class Carver {
+public:
+  Carver(const Grid& rock, const TableSweep& sweep, const VoxelFrame& frame)
+      : sweep_(sweep), frame_(frame), accessor_(rock.getConstAccessor()), bg_(frame.background),
+        eps_(frame.eps()), voxel_volume_(frame.h * frame.h * frame.h), tolerance_(0.002 * frame.h) {}
 
-Carving carve(const Grid& rock, const TableSweep& sweep, const VoxelFrame& frame) {
-  Carving out;
-  const float bg = frame.background;
-  const double eps = frame.eps();
-  const double voxel_volume = frame.h * frame.h * frame.h;
-  const int dim = static_cast<int>(Leaf::DIM);
-  // Farthest voxel centre from the centre of a leaf, and of a sub-block of 4^3 voxels.
-  const double leaf_reach = 0.5 * std::sqrt(3.0) * (dim - 1) * frame.h;
-  constexpr int sub = 4;
-  const double sub_reach = 0.5 * std::sqrt(3.0) * (sub - 1) * frame.h;
-  const double tolerance = 0.002 * frame.h;
-  const core::Vec3 pad = core::Vec3::Constant(bg + frame.h);
-  const Coord lo = frame.floor(sweep.world_box.min - pad), hi = frame.ceil(sweep.world_box.max + pad);
-  auto acc = rock.getConstAccessor();
-  std::vector<ChordEnd> ends;
+  Carving run() {
+    const int dim = static_cast<int>(Leaf::DIM);
+    const core::Vec3 pad = core::Vec3::Constant(bg_ + frame_.h);
+    const Coord lo = frame_.floor(sweep_.world_box.min - pad), hi = frame_.ceil(sweep_.world_box.max + pad);
+    for (int i = lo.x() & ~(dim - 1); i <= hi.x(); i += dim)
+      for (int j = lo.y() & ~(dim - 1); j <= hi.y(); j += dim)
+        for (int k = lo.z() & ~(dim - 1); k <= hi.z(); k += dim) {
+          const Coord origin(i, j, k);
+          const Leaf* leaf = accessor_.probeConstLeaf(origin);
+          if (!leaf && accessor_.getValue(origin) > 0) continue;  // a tile of air
+          visit_cube(leaf, origin, dim);
+        }
+    finish();
+    return std::move(out_);
+  }
 
-  core::Vec3 centroid_sum = core::Vec3::Zero(), normal_sum = core::Vec3::Zero();
-  double depth_band = 0;
-  bool depth_clamped = false;
-  std::vector<std::pair<core::Vec3, double>> removed;  // voxel centre, removed volume
+private:
+  // Cubes of `size` voxels a side: test the centre, then the 8 halves, down to pairs of
+  // voxels, whose voxels are tested one by one against the pair-cube's bound.
+  void visit_cube(const Leaf* leaf, const Coord& origin, int size) {
+    const core::Vec3 centre = frame_.centre(origin) + core::Vec3::Constant(0.5 * (size - 1) * frame_.h);
+    // No voxel of the cube is within the band of the sweep: nothing to change (phi_old > -bg).
+    const double stop = 0.5 * std::sqrt(3.0) * (size - 1) * frame_.h + bg_;
+    const double phi = distance(centre, stop);
+    if (phi >= stop) return;
+    const int half = size / 2;
+    if (size > smallest_cube) {
+      for (int n = 0; n < 8; ++n) visit_cube(leaf, origin.offsetBy((n >> 2) * half, ((n >> 1) & 1) * half, (n & 1) * half), half);
+      return;
+    }
+    for (int n = 0; n < size * size * size; ++n) {
+      const Coord ijk = origin.offsetBy(n / (size * size), (n / size) % size, n % size);
+      visit_voxel(leaf, ijk, phi, centre);
+    }
+  }
 
-  for (int bi = lo.x() & ~(dim - 1); bi <= hi.x(); bi += dim)
-    for (int bj = lo.y() & ~(dim - 1); bj <= hi.y(); bj += dim)
-      for (int bk = lo.z() & ~(dim - 1); bk <= hi.z(); bk += dim) {
-        const Coord origin(bi, bj, bk);
-        const Leaf* leaf = acc.probeConstLeaf(origin);
-        if (!leaf && acc.getValue(origin) > 0) continue;  // a tile of air
-        const core::Vec3 centre = frame.centre(origin) + core::Vec3::Constant(0.5 * (dim - 1) * frame.h);
-        const double leaf_stop = leaf_reach + bg;
-        if (sweep_distance(sweep, centre, leaf_stop, -bg, tolerance, ends, out.table_evaluations).phi >= leaf_stop)
-          continue;
-        // Sub-blocks of 4^3 voxels: the distance at a sub-block centre bounds, by the Lipschitz
-        // property, the distance at each of its voxels, so most voxels are settled without a
-        // search of their own.
-        for (int si = 0; si < dim; si += sub)
-          for (int sj = 0; sj < dim; sj += sub)
-            for (int sk = 0; sk < dim; sk += sub) {
-              const core::Vec3 sub_centre =
-                  frame.centre(origin.offsetBy(si, sj, sk)) + core::Vec3::Constant(0.5 * (sub - 1) * frame.h);
-              const double sub_stop = sub_reach + bg;
-              const double phi_sub =
-                  sweep_distance(sweep, sub_centre, sub_stop, -bg, tolerance, ends, out.table_evaluations).phi;
-              if (phi_sub >= sub_stop) continue;
-        for (int i = si; i < si + sub; ++i)
-          for (int j = sj; j < sj + sub; ++j)
-            for (int k = sk; k < sk + sub; ++k) {
-              const Coord ijk(bi + i, bj + j, bk + k);
-              const float phi_old = leaf ? leaf->getValue(ijk) : -bg;
-              if (phi_old >= bg) continue;  // air beyond the band: nothing to remove
-              const core::Vec3 x = frame.centre(ijk);
-              // The sub-block's distance bounds this voxel's (1-Lipschitz).
-              if (phi_sub - tolerance - (x - sub_centre).norm() >= -phi_old) continue;
-              ++out.voxels_tested;
-              const SweepPoint sp = sweep_distance(sweep, x, -phi_old, -bg, tolerance, ends, out.table_evaluations);
-              if (!(sp.phi < -phi_old)) continue;
-              const float phi_new = static_cast<float>(std::min<double>(bg, -sp.phi));
-              out.box.extend(x);
-              const double dv = (inside_fraction(phi_old, eps) - inside_fraction(phi_new, eps)) * voxel_volume;
-              // Region and normal of the table surface nearest this voxel, at the nearest pose.
-              const core::Vec3& a = ends[sp.interval].local;
-              const core::Vec3& b = ends[std::min<std::size_t>(sp.interval + 1, ends.size() - 1)].local;
-              const CutterDistance cd = sweep.sdf->evaluate(a + sp.s * (b - a));
-              const core::Vec3 outward = -(sweep.table_to_world[sp.interval].rotation * cd.gradient);
-              out.changes.push_back({ijk, phi_old, phi_new, static_cast<std::uint8_t>(cd.region)});
-              if (dv > 0) {
-                out.cut.removed_volume_mm3 += dv;
-                out.cut.region_volume_mm3[static_cast<int>(cd.region)] += dv;
-                centroid_sum += dv * x;
-                removed.emplace_back(x, dv);
-              }
-              // The new rock surface is the sweep's: its normal, out of the rock, is minus the
-              // sweep's gradient.
-              normal_sum += surface_delta(phi_new, eps) * voxel_volume * outward;
-              if (std::abs(phi_new) <= frame.h) {
-                depth_band = std::max(depth_band, double(phi_new) - double(phi_old));
-                if (phi_old <= -bg + 1e-6f) depth_clamped = true;
-              }
-            }
-            }
-      }
+  void visit_voxel(const Leaf* leaf, const Coord& ijk, double phi_cube, const core::Vec3& cube_centre) {
+    const float phi_old = leaf ? leaf->getValue(ijk) : -bg_;
+    if (phi_old >= bg_) return;  // air beyond the band: nothing to remove
+    const core::Vec3 x = frame_.centre(ijk);
+    // The cube's distance bounds this voxel's (1-Lipschitz).
+    if (phi_cube - tolerance_ - (x - cube_centre).norm() >= -phi_old) return;
+    ++out_.voxels_tested;
+    const SweepPoint sp = sweep_distance(sweep_, x, -phi_old, -bg_, tolerance_, ends_, out_.table_evaluations);
+    if (!(sp.phi < -phi_old)) return;
+    const float phi_new = static_cast<float>(std::min<double>(bg_, -sp.phi));
+    out_.box.extend(x);
+    // Region and normal of the table surface nearest this voxel, at the nearest pose.
+    const core::Vec3& a = ends_[sp.interval].local;
+    const core::Vec3& b = ends_[std::min<std::size_t>(sp.interval + 1, ends_.size() - 1)].local;
+    const CutterDistance cd = sweep_.sdf->evaluate(a + sp.s * (b - a));
+    const core::Vec3 outward = -(sweep_.table_to_world[sp.interval].rotation * cd.gradient);
+    out_.changes.push_back({ijk, phi_old, phi_new, static_cast<std::uint8_t>(cd.region)});
+    const double dv = (inside_fraction(phi_old, eps_) - inside_fraction(phi_new, eps_)) * voxel_volume_;
+    if (dv > 0) {
+      out_.cut.removed_volume_mm3 += dv;
+      out_.cut.region_volume_mm3[static_cast<int>(cd.region)] += dv;
+      centroid_sum_ += dv * x;
+      removed_.emplace_back(x, dv);
+    }
+    // The new rock surface is the sweep's: its normal, out of the rock, is minus the sweep's
+    // gradient.
+    normal_sum_ += surface_delta(phi_new, eps_) * voxel_volume_ * outward;
+    if (std::abs(phi_new) <= frame_.h) {
+      depth_band_ = std::max(depth_band_, double(phi_new) - double(phi_old));
+      if (phi_old <= -bg_ + 1e-6f) depth_clamped_ = true;
+    }
+  }
 
-  core::CutRecord& cut = out.cut;
-  if (cut.removed_volume_mm3 <= 0) return out;
-  cut.centroid = centroid_sum / cut.removed_volume_mm3;
-  if (normal_sum.norm() > 0) cut.rock_normal = normal_sum.normalized();
-  // Depth of cut: the old and new surfaces' separation where the band reaches; a chip deeper
-  // than the band is measured by its extent along the rock normal instead.
-  if (!depth_clamped) {
-    cut.depth_mm = depth_band;
-  } else {
+  double distance(const core::Vec3& world, double stop) {
+    return sweep_distance(sweep_, world, stop, -bg_, tolerance_, ends_, out_.table_evaluations).phi;
+  }
+
+  void finish() {
+    core::CutRecord& cut = out_.cut;
+    if (cut.removed_volume_mm3 <= 0) return;
+    cut.centroid = centroid_sum_ / cut.removed_volume_mm3;
+    if (normal_sum_.norm() > 0) cut.rock_normal = normal_sum_.normalized();
+    // Depth of cut: the old and new surfaces' separation where the band reaches; a chip deeper
+    // than the band is measured by its extent along the rock normal instead.
+    if (!depth_clamped_) {
+      cut.depth_mm = depth_band_;
+      return;
+    }
     double lo_n = 1e300, hi_n = -1e300;
-    for (const auto& [x, dv] : removed) {
-      if (dv < 0.5 * voxel_volume) continue;
+    for (const auto& [x, dv] : removed_) {
+      if (dv < 0.5 * voxel_volume_) continue;
       lo_n = std::min(lo_n, x.dot(cut.rock_normal));
       hi_n = std::max(hi_n, x.dot(cut.rock_normal));
     }
-    cut.depth_mm = hi_n >= lo_n ? hi_n - lo_n + frame.h : depth_band;
+    cut.depth_mm = hi_n >= lo_n ? hi_n - lo_n + frame_.h : depth_band_;
   }
-  return out;
+
+  static constexpr int smallest_cube = 4;  // voxels a side; 2 tests fewer voxels but evaluates more (measured)
+
+  const TableSweep& sweep_;
+  const VoxelFrame& frame_;
+  Grid::ConstAccessor accessor_;
+  const float bg_;
+  const double eps_, voxel_volume_, tolerance_;
+  std::vector<ChordEnd> ends_;
+  Carving out_;
+  core::Vec3 centroid_sum_ = core::Vec3::Zero(), normal_sum_ = core::Vec3::Zero();
+  double depth_band_ = 0;
+  bool depth_clamped_ = false;
+  std::vector<std::pair<core::Vec3, double>> removed_;  // voxel centre, removed volume
+};
+
+}  // namespace
+
+Carving carve(const Grid& rock, const TableSweep& sweep, const VoxelFrame& frame) {
+  return Carver(rock, sweep, frame).run();
 }
 
 void apply(Grid& rock, Carving& carving, const VoxelFrame& frame) {

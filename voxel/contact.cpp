@@ -67,15 +67,36 @@ ContactMeasure measure_contact(const Grid& rock, const PartSurface& surface, con
           if (acc.probeConstLeaf(Coord(x, y, z))) return true;
     return acc.getValue(frame.floor(centre)) < 0;  // no band near: all rock (buried) or all air
   };
-  // Depth in the rock of a surface point the band reads as clamped: walk into the part (along
-  // -normal, toward the rock surface it pushed through) until the rock's distance is known.
-  const auto buried_depth = [&](const core::Vec3& point, const core::Vec3& normal) {
+  // Depth in the rock of a surface point the band reads as clamped, and the direction toward
+  // the surface (the rock's outward normal there): walk in a few directions (into the part, and
+  // both ways along each world axis) until the rock's distance is known; each walk bounds the
+  // depth from above by its length plus the distance read at its end, and the least bound is
+  // taken (exact along the surface's normal).
+  const auto buried_depth = [&](const core::Vec3& point, const core::Vec3& normal, core::Vec3& outward) {
     const double stride = bg - h;
-    for (double s = stride; s < deepest_march_mm; s += stride) {
-      const double phi = rock_phi(point - s * normal);
-      if (!clamped_inside(phi)) return s - phi;
-    }
-    return deepest_march_mm;
+    const core::Vec3 directions[] = {-normal,           core::Vec3::UnitX(), -core::Vec3::UnitX(), core::Vec3::UnitY(),
+                                     -core::Vec3::UnitY(), core::Vec3::UnitZ(), -core::Vec3::UnitZ()};
+    double depth = deepest_march_mm;
+    outward = -normal;
+    for (const core::Vec3& u : directions)
+      for (double s = stride; s < depth; s += stride) {
+        const double phi = rock_phi(point + s * u);
+        if (clamped_inside(phi)) continue;
+        if (s - phi < depth) {
+          depth = s - phi;
+          outward = u;
+        }
+        break;
+      }
+    return depth;
+  };
+  // Unit outward normal of the rock at a point inside its band, from central differences; zero
+  // where they vanish.
+  const auto rock_normal = [&](const core::Vec3& x) {
+    const core::Vec3 g(rock_phi(x + core::Vec3(h, 0, 0)) - rock_phi(x - core::Vec3(h, 0, 0)),
+                       rock_phi(x + core::Vec3(0, h, 0)) - rock_phi(x - core::Vec3(0, h, 0)),
+                       rock_phi(x + core::Vec3(0, 0, h)) - rock_phi(x - core::Vec3(0, 0, h)));
+    return g.norm() > 0 ? core::Vec3(g.normalized()) : core::Vec3::Zero();
   };
 
   core::ContactRecord& rec = out.record;
@@ -120,14 +141,21 @@ ContactMeasure measure_contact(const Grid& rock, const PartSurface& surface, con
       // exact engine instead.
       const core::Vec3 n = rotation * sample.normal;
       double interference = -phi;
+      core::Vec3 rock_outward;
       if (clamped_inside(phi)) {
-        interference = buried_depth(x, n);
+        interference = buried_depth(x, n, rock_outward);
         out.deeper_than_band = true;
       }
       rec.max_penetration_mm = std::max(rec.max_penetration_mm, interference);
       if (interference <= floor_mm) continue;
+      if (!clamped_inside(phi)) rock_outward = rock_normal(x);
       const double a = sample.area_mm2;
-      rec.overlap_volume_mm3 += a * interference;  // the part surface inside the rock times its depth there
+      // Overlap volume of part and rock, by the divergence theorem applied to the field -phi m
+      // (m the rock's outward normal, phi linear across the overlap): the integral over the
+      // part's surface inside the rock of the interference times -m . n. Exact where the rock
+      // is locally plane; a face along the rock normal (a pad's side) adds area but no volume.
+      const double facing = rock_outward.norm() > 0 ? -rock_outward.dot(n) : 1.0;
+      rec.overlap_volume_mm3 += a * interference * facing;
       rec.area_mm2 += a;
       normal_sum += a * n;
       centroid_sum += a * x;
@@ -142,6 +170,7 @@ ContactMeasure measure_contact(const Grid& rock, const PartSurface& surface, con
     out.deeper_than_band = false;
     return out;
   }
+  rec.overlap_volume_mm3 = std::max(0.0, rec.overlap_volume_mm3);  // back faces can outweigh on a curved rock
   rec.mean_penetration_mm = rec.overlap_volume_mm3 / rec.area_mm2;
   rec.centroid = centroid_sum / rec.area_mm2;
   if (normal_sum.norm() > 0) rec.normal = normal_sum.normalized();

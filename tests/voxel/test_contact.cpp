@@ -1,0 +1,123 @@
+// Contact measures of the voxel engine against closed forms: a square punch pressed into flat
+// rock (inside the band and deeper than it), two punches in one part, a punch held clear.
+#include "voxel/contact.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <openvdb/tools/Interpolation.h>
+#include <openvdb/tools/MeshToVolume.h>
+
+#include "../core/mesh_shapes.hpp"
+#include "core/mesh.hpp"
+#include "voxel/part_surface.hpp"
+#include "voxel/rock_sampler.hpp"
+
+namespace bitsim::voxel {
+namespace {
+
+constexpr double h = 0.25;
+constexpr double side = 10;  // punch face, mm
+
+VoxelFrame frame() {
+  static const bool initialised = (openvdb::initialize(), true);
+  (void)initialised;
+  VoxelFrame f;
+  f.h = h;
+  f.background = static_cast<float>(3 * h);
+  return f;
+}
+
+// Rock filling z < 0 over a block much wider than the punch.
+Grid::Ptr flat_rock() {
+  const auto transform = openvdb::math::Transform::createLinearTransform(h);
+  return openvdb::tools::createLevelSetBox<Grid>(openvdb::BBoxd({-30, -30, -20}, {30, 30, 0}), *transform, 3.0);
+}
+
+PartSurface punch(double bottom_z, double offset_x = 0) {
+  return make_part_surface(test::box_mesh({offset_x - side / 2, -side / 2, bottom_z}, {offset_x + side / 2, side / 2, bottom_z + 8}),
+                           1.5 * h, 8 * h);
+}
+
+ContactMeasure measure(const PartSurface& part) {
+  static const Grid::Ptr rock = flat_rock();
+  return measure_contact(*rock, part, core::Pose{}, frame());
+}
+
+TEST(VoxelContact, PunchWithinTheBand) {
+  const double depth = 0.5;
+  const ContactMeasure m = measure(punch(-depth));
+  const core::ContactRecord& c = m.record;
+  // Overlap: the punched prism; the sides inside the rock add area but no volume.
+  EXPECT_NEAR(c.overlap_volume_mm3, side * side * depth, 0.01 * side * side * depth);
+  EXPECT_NEAR(c.max_penetration_mm, depth, 0.05 * h);
+  // Area: the face (100 mm^2) and the strips of the sides inside the rock (4 x 10 x 0.5).
+  EXPECT_GT(c.area_mm2, side * side);
+  EXPECT_LT(c.area_mm2, side * side + 4 * side * depth * 1.5);
+  EXPECT_EQ(c.patches, 1);
+  EXPECT_GT(-c.normal.z(), 0.999);  // outward normal of the part over the patch: down, into the rock
+  EXPECT_NEAR(c.centroid.x(), 0, 0.05 * h);  // the samples lie in rows: nearly, not exactly, symmetric
+  EXPECT_FALSE(m.deeper_than_band);
+}
+
+TEST(VoxelContact, PunchDeeperThanTheBand) {
+  const double depth = 2.0;  // band: 0.75 mm
+  const ContactMeasure m = measure(punch(-depth));
+  EXPECT_TRUE(m.deeper_than_band);
+  EXPECT_NEAR(m.record.max_penetration_mm, depth, 0.05 * h);
+  EXPECT_NEAR(m.record.overlap_volume_mm3, side * side * depth, 0.01 * side * side * depth);
+}
+
+TEST(VoxelContact, TwoPunchesInOnePartAreTwoPatches) {
+  PartSurface left = punch(-0.3, -8), right = punch(-0.3, 8);
+  // One part of both: append the right punch's samples and blocks.
+  const auto offset = static_cast<std::uint32_t>(left.samples.size());
+  left.samples.insert(left.samples.end(), right.samples.begin(), right.samples.end());
+  for (SampleBlock block : right.blocks) {
+    block.begin += offset;
+    block.end += offset;
+    left.blocks.push_back(block);
+  }
+  const ContactMeasure m = measure(left);
+  EXPECT_EQ(m.record.patches, 2);
+  EXPECT_NEAR(m.record.overlap_volume_mm3, 2 * side * side * 0.3, 0.02 * side * side * 0.3);
+}
+
+TEST(VoxelContact, PunchHeldClearIsANearMissNotAContact) {
+  const double gap = 0.3;
+  const ContactMeasure m = measure(punch(gap));
+  EXPECT_EQ(m.record.area_mm2, 0);
+  EXPECT_EQ(m.record.overlap_volume_mm3, 0);
+  EXPECT_NEAR(m.gap_mm, gap, 0.05 * h);
+}
+
+TEST(VoxelContact, SurfaceSamplesCarryTheMeshArea) {
+  const core::TriangleMesh box = test::box_mesh({0, 0, 0}, {10, 3, 0.4});  // slivers on its long faces
+  const PartSurface surface = make_part_surface(box, 0.375, 2.0);
+  double area = 0;
+  for (const SurfaceSample& s : surface.samples) area += s.area_mm2;
+  EXPECT_NEAR(area, core::surface_area(box), 1e-9 * area);
+  // About one sample per spacing squared, not thousands of needles.
+  EXPECT_LT(surface.samples.size(), 2.0 * area / (0.375 * 0.375));
+  for (const SampleBlock& b : surface.blocks)
+    for (std::uint32_t i = b.begin; i < b.end; ++i)
+      EXPECT_LE((surface.samples[i].point - b.centre).norm(), b.radius_mm + 1e-12);
+}
+
+TEST(VoxelContact, RockSamplerMatchesTheTreeInterpolation) {
+  const Grid::Ptr rock = flat_rock();
+  RockSampler sampler(*rock, frame());
+  auto acc = rock->getConstAccessor();
+  int n = 0;
+  for (double x = -1.3; x < 1.3; x += 0.0731)
+    for (double z = -1.1; z < 1.1; z += 0.0577, ++n) {
+      const core::Vec3 p(x, 0.37 * x - 0.2, z);
+      const double expected =
+          openvdb::tools::BoxSampler::sample(acc, openvdb::Vec3R(p.x() / h, p.y() / h, p.z() / h));
+      ASSERT_NEAR(sampler(p), expected, 1e-6) << "at " << p.transpose();
+    }
+  EXPECT_GT(n, 1000);
+}
+
+}  // namespace
+}  // namespace bitsim::voxel
