@@ -2,3 +2,5 @@
 # voxel size) and how fast. Run them from the build folder; bench/README.md has the results.
 add_executable(bitsim_voxel_accuracy voxel_accuracy.cpp)
 target_link_libraries(bitsim_voxel_accuracy PRIVATE bitsim_voxel bitsim_core)
+add_executable(bitsim_voxel_speed voxel_speed.cpp)
+target_link_libraries(bitsim_voxel_speed PRIVATE bitsim_voxel bitsim_core)

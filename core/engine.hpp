@@ -27,6 +27,7 @@ struct StepSpan {
 /// benchmarks report. Times are wall seconds summed over the steps.
 struct EngineWork {
   double sweep_s = 0;                    ///< removal by the cutting parts, with the chip measures
+  double write_s = 0;                    ///< of sweep_s: writing the changes into the rock (each changed cell once)
   double measures_s = 0;                 ///< contact parts and flags
   std::size_t cells_changed = 0;         ///< voxels the removal wrote (voxel engine)
   std::size_t cells_tested = 0;          ///< voxels whose swept-volume distance was computed

@@ -33,24 +33,51 @@ SteadyHole::SteadyHole(const Bit& bit, const SteadyHoleOptions& options) : bin_(
   if (!any) throw InputError("rock.initial = steady: the bit has no cutting part to shape the hole");
   wall_top_ = options.wall_top_mm != 0 ? options.wall_top_mm : top + 10.0;
 
-  // The lowest z per radial bin, from points sampled over every cutting triangle no farther
-  // apart than one bin, so each bin sees the lowest part of every triangle crossing it to
-  // within the bin width times the surface slope.
+  // The lowest z per radial bin over every cutting triangle. z is linear over a triangle, so
+  // over the triangle's part in an annulus it is least on that part's boundary: along the
+  // triangle's edges (sampled one bin apart, vertices included) or on a circle, where the
+  // least point of the whole circle is the one down the triangle's horizontal gradient (taken
+  // at each bin's centre radius, when it falls inside the triangle). Each bin thus sees the
+  // lowest part of every triangle crossing it to within the bin width times the slope.
   const auto bins = static_cast<std::size_t>(std::ceil(reach_ / bin_)) + 1;
   bottom_.assign(bins, unreached);
+  const auto lower = [&](double x, double y, double z) {
+    const auto k = std::min(bins - 1, static_cast<std::size_t>(std::sqrt(x * x + y * y) / bin_));
+    bottom_[k] = std::min(bottom_[k], z);
+  };
   for (const Part& part : bit.parts) {
     if (!removes_rock(part.role)) continue;
     const TriangleMesh& m = part.mesh;
-    for (const auto& t : m.triangles) {
-      const Vec3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
-      const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-      const int n = std::max(1, static_cast<int>(std::ceil(longest / bin_)));
-      for (int i = 0; i <= n; ++i)
-        for (int j = 0; i + j <= n; ++j) {
-          const Vec3 p = a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n);
-          const auto k = std::min(bins - 1, static_cast<std::size_t>(std::sqrt(p.x() * p.x() + p.y() * p.y()) / bin_));
-          bottom_[k] = std::min(bottom_[k], p.z());
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      const auto& tri = m.triangles[t];
+      const Vec3* corner[3] = {&m.vertices[tri[0]], &m.vertices[tri[1]], &m.vertices[tri[2]]};
+      double r_min = 1e300, r_max = 0;
+      for (int e = 0; e < 3; ++e) {
+        const Vec3 &a = *corner[e], &b = *corner[(e + 1) % 3];
+        const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / bin_)));
+        for (int i = 0; i <= n; ++i) {
+          const Vec3 p = a + (b - a) * (double(i) / n);
+          lower(p.x(), p.y(), p.z());
+          const double r = std::sqrt(p.x() * p.x() + p.y() * p.y());
+          r_min = std::min(r_min, r);
+          r_max = std::max(r_max, r);
         }
+      }
+      const Vec3 normal = triangle_normal(m, t);
+      const Vec2 gradient(-normal.x() / normal.z(), -normal.y() / normal.z());  // of z over (x, y)
+      if (!(std::abs(normal.z()) > 1e-9 * normal.norm()) || gradient.norm() <= 0) continue;  // upright or level: edges suffice
+      const Vec2 down = -gradient.normalized();
+      const Vec3 &a = *corner[0], &b = *corner[1], &c = *corner[2];
+      const double area2 = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+      for (auto k = static_cast<std::size_t>(r_min / bin_); k < bins && (k + 0.5) * bin_ <= r_max; ++k) {
+        const double r = (k + 0.5) * bin_;
+        const Vec2 p = r * down;
+        // Barycentric coordinates of p in the triangle's projection.
+        const double u = ((b.x() - p.x()) * (c.y() - p.y()) - (c.x() - p.x()) * (b.y() - p.y())) / area2;
+        const double v = ((c.x() - p.x()) * (a.y() - p.y()) - (a.x() - p.x()) * (c.y() - p.y())) / area2;
+        if (u < 0 || v < 0 || u + v > 1) continue;
+        lower(p.x(), p.y(), u * a.z() + v * b.z() + (1 - u - v) * c.z());
+      }
     }
   }
 
@@ -93,9 +120,16 @@ void SteadyHole::build_table(double cap_mm) {
         cell = std::min(cell, static_cast<float>(d));
       }
   }
-  for (int ir = 0; ir < table_nr_; ++ir)
-    for (int iz = 0; iz < table_nz_; ++iz)
-      if (!in_hole(ir * bin_, table_z0_ + iz * bin_)) table_[static_cast<std::size_t>(ir) * table_nz_ + iz] *= -1;
+  // Signs column by column, as in_hole decides them: below the column's bottom is rock.
+  for (int ir = 0; ir < table_nr_; ++ir) {
+    const double r = ir * bin_;
+    const double bottom = r < reach_ ? polyline_bottom(r) : unreached;
+    for (int iz = 0; iz < table_nz_; ++iz) {
+      const double z = table_z0_ + iz * bin_;
+      const bool hole = r < reach_ && (z >= wall_top_ || z > bottom);
+      if (!hole) table_[static_cast<std::size_t>(ir) * table_nz_ + iz] *= -1;
+    }
+  }
 }
 
 double SteadyHole::bottom_z(double r_mm) const {
@@ -104,8 +138,7 @@ double SteadyHole::bottom_z(double r_mm) const {
   return bottom_[k];
 }
 
-bool SteadyHole::in_hole(double r, double z) const {
-  if (r >= reach_ || z >= wall_top_) return z >= wall_top_ && r < reach_;
+double SteadyHole::polyline_bottom(double r) const {
   // Between bin centres the bottom follows the polyline, so interpolate as it does.
   const double u = r / bin_ - 0.5;
   const auto k0 = static_cast<std::size_t>(std::clamp(std::floor(u), 0.0, double(bottom_.size() - 1)));
@@ -113,7 +146,12 @@ bool SteadyHole::in_hole(double r, double z) const {
   const double z0 = std::isfinite(bottom_[k0]) ? bottom_[k0] : wall_top_;
   const double z1 = std::isfinite(bottom_[k1]) ? bottom_[k1] : wall_top_;
   const double w = std::clamp(u - static_cast<double>(k0), 0.0, 1.0);
-  return z > z0 + (z1 - z0) * w;
+  return z0 + (z1 - z0) * w;
+}
+
+bool SteadyHole::in_hole(double r, double z) const {
+  if (r >= reach_ || z >= wall_top_) return z >= wall_top_ && r < reach_;
+  return z > polyline_bottom(r);
 }
 
 double SteadyHole::signed_distance(double r_mm, double z_mm) const {

@@ -47,6 +47,7 @@ public:
 
 private:
   bool in_hole(double r, double z) const;
+  double polyline_bottom(double r) const;  ///< the polyline's z at r < reach (wall top where unreached)
   void build_table(double cap_mm);
 
   double bin_ = 0.05;

@@ -38,6 +38,8 @@ public:
     for (int i = 0; i < 4; ++i) {
       const double er = corners_[i + 1][0] - corners_[i][0], ez = corners_[i + 1][1] - corners_[i][1];
       const double n = std::hypot(er, ez);
+      edges_[i] = {er, ez};
+      inverse_length2_[i] = n > 0 ? 1.0 / (n * n) : 0.0;
       // The boundary runs clockwise in (rho, z'), so (-ez, er) points out.
       normals_[i] = n > 0 ? std::array<double, 2>{-ez / n, er / n} : std::array<double, 2>{0.0, 1.0};
     }
@@ -62,9 +64,11 @@ public:
     const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
     double best2 = 1e300;
     int best = 0;
+    std::array<double, 2> q{};
     for (int i = 0; i < 4; ++i) {
-      const double d2 = segment_distance2(rho, p.z(), i);
-      if (d2 < best2) { best2 = d2; best = i; }
+      const std::array<double, 2> qi = closest_point(rho, p.z(), i);
+      const double d2 = (rho - qi[0]) * (rho - qi[0]) + (p.z() - qi[1]) * (p.z() - qi[1]);
+      if (d2 < best2) { best2 = d2; best = i; q = qi; }
     }
     CutterDistance out;
     const double d = std::sqrt(best2);
@@ -75,8 +79,7 @@ public:
                              : core::CutterRegion::side;
     // Gradient: from the nearest boundary point toward p, flipped inside; on the boundary
     // itself, the outward normal of the nearest segment.
-    const auto [qr, qz] = closest_point(rho, p.z(), best);
-    double gr = rho - qr, gz = p.z() - qz;
+    double gr = rho - q[0], gz = p.z() - q[1];
     if (d > 1e-12) {
       gr /= d;
       gz /= d;
@@ -100,12 +103,9 @@ private:
 
   std::array<double, 2> closest_point(double rho, double z, int i) const {
     const auto& a = corners_[i];
-    const auto& b = corners_[i + 1];
-    const double ex = b[0] - a[0], ez = b[1] - a[1];
-    const double len2 = ex * ex + ez * ez;
-    double u = len2 > 0 ? ((rho - a[0]) * ex + (z - a[1]) * ez) / len2 : 0;
-    u = std::clamp(u, 0.0, 1.0);
-    return {a[0] + u * ex, a[1] + u * ez};
+    const auto& e = edges_[i];
+    const double u = std::clamp(((rho - a[0]) * e[0] + (z - a[1]) * e[1]) * inverse_length2_[i], 0.0, 1.0);
+    return {a[0] + u * e[0], a[1] + u * e[1]};
   }
 
   double segment_distance2(double rho, double z, int i) const {
@@ -115,6 +115,8 @@ private:
 
   double r_ = 8, t_ = 2.5, rf_ = 8, c_ = 0;
   std::array<std::array<double, 2>, 5> corners_{};
+  std::array<std::array<double, 2>, 4> edges_{};    ///< corner i + 1 - corner i
+  std::array<double, 4> inverse_length2_{};         ///< of each edge; 0 for a zero-size chamfer
   std::array<std::array<double, 2>, 4> normals_{};  ///< outward, of each segment (a zero-size chamfer: the face's)
 };
 

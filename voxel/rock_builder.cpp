@@ -168,7 +168,7 @@ InitialRock build_rock(const core::Bit& bit, const core::RockOptions& rock, cons
     }
     case core::InitialRock::steady: {
       const double half_diagonal = 0.5 * std::sqrt(3.0) * Leaf::DIM * frame.h;
-      const core::SteadyHole hole(bit, {std::min(0.05, frame.h / 5), reach.wall_top_z,
+      const core::SteadyHole hole(bit, {frame.h / 5, reach.wall_top_z,
                                         frame.background + half_diagonal + frame.h});
       const core::Pose world_to_bit = motion.pose(0).inverse();
       const double outer = reach.max_radius_mm;

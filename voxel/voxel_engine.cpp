@@ -133,7 +133,9 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
     carvings[i] = carve(*m.rock, sweep, m.frame);
   });
   for (std::size_t i = 0; i < m.cutters.size(); ++i) {
+    const Clock::time_point write_start = Clock::now();
     apply(*m.rock, carvings[i], m.frame);
+    m.work.write_s += seconds_since(write_start);
     m.work.cells_changed += carvings[i].changes.size();
     m.work.cells_tested += carvings[i].voxels_tested;
     m.work.distance_evaluations += carvings[i].table_evaluations;
