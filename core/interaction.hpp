@@ -15,10 +15,10 @@ namespace bitsim::core {
 /// A place where an engine is not sure of its answer.
 struct Flag {
   int part = -1;               ///< index into Bit::parts
-  std::string reason;          ///< "thin_chip", "thin_contact", "near_miss" or "deep_contact" (voxel engine)
+  std::string reason;          ///< "thin_chip", "thin_contact", "near_miss", "deep_contact" or "rock_sliver" (voxel engine)
   double t0_s = 0, t1_s = 0;   ///< time window
   Box box;                     ///< world-frame region concerned, mm
-  double value = 0;            ///< what raised it, mm: chip depth, penetration, or clearance (near_miss)
+  double value = 0;            ///< what raised it, mm: chip depth, penetration, clearance (near_miss) or sliver thickness
 };
 
 /// Rock removed by a cutting part over one step.

@@ -104,34 +104,51 @@ ContactMeasure measure_contact(const Grid& rock, const PartSurface& surface, con
   std::vector<Coord> contact_cells;
   const double cell = surface.spacing_mm;
 
-  for (const SampleBlock& block : surface.blocks) {
-    const core::Vec3 centre = rotation * block.centre + pose.translation;
-    const double phi_centre = rock_phi(centre);
-    if (phi_centre < bg - 1e-6) {
-      // Within the band the distance is known and 1-Lipschitz: a block whose nearest possible
-      // point is still clear of the rock holds no contact.
-      const double clearance = phi_centre - block.radius_mm;
-      if (clearance > floor_mm) {
-        if (clearance < bg) {
-          out.gap_mm = std::min(out.gap_mm, clearance);
-          out.near_box.extend(centre);
-        }
-        continue;
+  // False when no point of `group` can be in contact: within the band the distance is known
+  // and 1-Lipschitz, so a group whose nearest possible point is still clear holds no contact.
+  // Beyond the band (the distance reads +background, all eight voxels around at least that far
+  // from the rock) a group small enough is clear too; a larger one is cleared by the rock's
+  // topology, which costs a few leaf probes. A group cleared while within the band is a near
+  // miss, kept with its bound for the clearance, which is settled at the end only if needed.
+  struct NearGroup {
+    double lower_bound;
+    std::uint32_t first_sub, last_sub;
+  };
+  std::vector<NearGroup> near_groups;
+  const double clamped_reach = bg - 0.5 * std::sqrt(3.0) * h - floor_mm;
+  const auto may_touch = [&](const SampleBlock& group, bool small, std::uint32_t first_sub, std::uint32_t last_sub) {
+    const core::Vec3 centre = rotation * group.centre + pose.translation;
+    const double phi = rock_phi(centre);
+    if (phi < bg - 1e-6) {
+      const double clearance = phi - group.radius_mm;
+      if (clearance <= floor_mm) return true;
+      if (clearance < bg) {
+        near_groups.push_back({clearance, first_sub, last_sub});
+        out.near_box.extend(centre);
       }
-    } else if (!rock_surface_near(centre, block.radius_mm + h)) {
-      continue;
+      return false;
     }
+    if (small && group.radius_mm < clamped_reach) return false;
+    return rock_surface_near(centre, group.radius_mm + h);
+  };
+  const auto note_clearance = [&](const core::Vec3& x, double phi) {
+    if (phi <= 0 || phi >= bg) return;
+    out.gap_mm = std::min(out.gap_mm, phi);
+    out.near_box.extend(x);
+  };
 
-    out.samples_evaluated += block.end - block.begin;
-    for (std::uint32_t i = block.begin; i < block.end; ++i) {
+  for (const SampleBlock& block : surface.blocks) {
+    if (!may_touch(block, false, block.begin, block.end)) continue;
+    for (std::uint32_t b = block.begin; b < block.end; ++b) {
+    const SampleBlock& sub = surface.sub_blocks[b];
+    if (!may_touch(sub, true, b, b + 1)) continue;
+    out.samples_evaluated += sub.end - sub.begin;
+    for (std::uint32_t i = sub.begin; i < sub.end; ++i) {
       const SurfaceSample& sample = surface.samples[i];
       const core::Vec3 x = rotation * sample.point + pose.translation;
       const double phi = rock_phi(x);
       if (phi > 0) {
-        if (phi < bg) {
-          out.gap_mm = std::min(out.gap_mm, phi);
-          out.near_box.extend(x);
-        }
+        note_clearance(x, phi);
         continue;
       }
       // Interference = how deep the surface point is in the rock: zero for surfaces that merely
@@ -164,8 +181,21 @@ ContactMeasure measure_contact(const Grid& rock, const PartSurface& surface, con
                                  static_cast<int>(std::floor(sample.point.y() / cell)),
                                  static_cast<int>(std::floor(sample.point.z() / cell)));
     }
+    }
   }
   if (rec.area_mm2 <= 0) {
+    // Not in contact: the clearance matters (a near miss). The groups cleared within the band
+    // are read in the order of their bounds until no bound is below the least clearance seen.
+    std::sort(near_groups.begin(), near_groups.end(),
+              [](const NearGroup& a, const NearGroup& b) { return a.lower_bound < b.lower_bound; });
+    for (const NearGroup& group : near_groups) {
+      if (group.lower_bound >= out.gap_mm) break;
+      for (std::uint32_t b = group.first_sub; b < group.last_sub; ++b)
+        for (std::uint32_t i = surface.sub_blocks[b].begin; i < surface.sub_blocks[b].end; ++i) {
+          const core::Vec3 x = rotation * surface.samples[i].point + pose.translation;
+          note_clearance(x, rock_phi(x));
+        }
+    }
     rec = core::ContactRecord{};
     out.deeper_than_band = false;
     return out;

@@ -41,7 +41,8 @@ void sample_triangle(const core::Vec3& a, const core::Vec3& b, const core::Vec3&
 
 }  // namespace
 
-PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_mm, double block_mm) {
+PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_mm, double sub_block_mm,
+                              int per_side) {
   std::vector<SurfaceSample> samples;
   for (std::size_t t = 0; t < mesh_b.triangles.size(); ++t) {
     const core::Vec3 n = core::triangle_normal(mesh_b, t);
@@ -51,36 +52,52 @@ PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_m
                     n.normalized(), samples);
   }
 
-  // Order the samples by block cell, then give each block its bounding sphere about the
-  // samples' mean.
-  const auto cell_of = [&](const core::Vec3& p) {
-    return std::array<int, 3>{static_cast<int>(std::floor(p.x() / block_mm)),
-                              static_cast<int>(std::floor(p.y() / block_mm)),
-                              static_cast<int>(std::floor(p.z() / block_mm))};
+  // Order the samples by block cell and sub-block cell, then give each sub-block and block its
+  // bounding sphere about the mean of the samples it holds.
+  using Key = std::array<int, 6>;  // block cell, sub-block cell
+  const auto key_of = [&](const core::Vec3& p) {
+    Key key{};
+    for (int axis = 0; axis < 3; ++axis) {
+      const int sub = static_cast<int>(std::floor(p[axis] / sub_block_mm));
+      key[axis] = sub >= 0 ? sub / per_side : -((-sub - 1) / per_side) - 1;  // floor division
+      key[axis + 3] = sub;
+    }
+    return key;
   };
-  std::vector<std::pair<std::array<int, 3>, std::uint32_t>> order(samples.size());
-  for (std::uint32_t i = 0; i < samples.size(); ++i) order[i] = {cell_of(samples[i].point), i};
+  std::vector<std::pair<Key, std::uint32_t>> order(samples.size());
+  for (std::uint32_t i = 0; i < samples.size(); ++i) order[i] = {key_of(samples[i].point), i};
   std::sort(order.begin(), order.end());
+
   PartSurface surface;
   surface.spacing_mm = spacing_mm;
   surface.samples.reserve(samples.size());
   for (std::size_t first = 0; first < order.size();) {
     std::size_t last = first;
     while (last < order.size() && order[last].first == order[first].first) ++last;
-    SampleBlock block;
-    block.begin = static_cast<std::uint32_t>(surface.samples.size());
-    core::Vec3 sum = core::Vec3::Zero();
-    for (std::size_t k = first; k < last; ++k) {
-      surface.samples.push_back(samples[order[k].second]);
-      sum += samples[order[k].second].point;
+    const bool new_block = first == 0 || !std::equal(order[first].first.begin(), order[first].first.begin() + 3,
+                                                     order[first - 1].first.begin());
+    if (new_block) {
+      const auto at = static_cast<std::uint32_t>(surface.sub_blocks.size());
+      surface.blocks.push_back({core::Vec3::Zero(), 0, at, at});
     }
-    block.end = static_cast<std::uint32_t>(surface.samples.size());
-    block.centre = sum / static_cast<double>(last - first);
-    for (std::uint32_t i = block.begin; i < block.end; ++i)
-      block.radius_mm = std::max(block.radius_mm, (surface.samples[i].point - block.centre).norm());
-    surface.blocks.push_back(block);
+    SampleBlock sub;
+    sub.begin = static_cast<std::uint32_t>(surface.samples.size());
+    for (std::size_t k = first; k < last; ++k) surface.samples.push_back(samples[order[k].second]);
+    sub.end = static_cast<std::uint32_t>(surface.samples.size());
+    surface.sub_blocks.push_back(sub);
+    ++surface.blocks.back().end;
     first = last;
   }
+  const auto bound = [&](SampleBlock& group, std::uint32_t begin, std::uint32_t end) {
+    core::Vec3 sum = core::Vec3::Zero();
+    for (std::uint32_t i = begin; i < end; ++i) sum += surface.samples[i].point;
+    group.centre = sum / static_cast<double>(end - begin);
+    for (std::uint32_t i = begin; i < end; ++i)
+      group.radius_mm = std::max(group.radius_mm, (surface.samples[i].point - group.centre).norm());
+  };
+  for (SampleBlock& sub : surface.sub_blocks) bound(sub, sub.begin, sub.end);
+  for (SampleBlock& block : surface.blocks)
+    bound(block, surface.sub_blocks[block.begin].begin, surface.sub_blocks[block.end - 1].end);
   return surface;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 /// @file part_surface.hpp
 /// @brief Internal to bitsim::voxel: a contact part's surface as quadrature points in frame B,
-/// built once, grouped in blocks so that a part away from the rock is ruled out of contact with
-/// one test per block.
+/// built once, grouped in blocks and the blocks in sub-blocks, so that a part away from the rock
+/// is ruled out of contact with one test per block, and most of a block near it with one test
+/// per sub-block.
 ///
 /// The points lie on each triangle about `spacing` apart, each weighted by the area it stands
 /// for, so the weights sum to the mesh's area exactly.
@@ -20,20 +21,24 @@ struct SurfaceSample {
   double area_mm2 = 0;
 };
 
-/// Samples [begin, end) of PartSurface::samples, all within `radius_mm` of `centre`.
+/// A sub-block: samples [begin, end) of PartSurface::samples; a block: sub-blocks [begin, end)
+/// of PartSurface::sub_blocks. Everything it holds lies within `radius_mm` of `centre`.
 struct SampleBlock {
-  core::Vec3 centre;
+  core::Vec3 centre = core::Vec3::Zero();
   double radius_mm = 0;
   std::uint32_t begin = 0, end = 0;
 };
 
 struct PartSurface {
-  std::vector<SurfaceSample> samples;  ///< ordered block by block
+  std::vector<SurfaceSample> samples;  ///< ordered sub-block by sub-block
+  std::vector<SampleBlock> sub_blocks; ///< ordered block by block
   std::vector<SampleBlock> blocks;
   double spacing_mm = 0;               ///< neighbouring samples are about this close
 };
 
-/// Samples `mesh_b` about `spacing_mm` apart, in cubic blocks of side `block_mm`.
-PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_mm, double block_mm);
+/// Samples `mesh_b` about `spacing_mm` apart, in cubic sub-blocks of side `sub_block_mm`, and
+/// those in cubic blocks of `per_side`^3 sub-blocks.
+PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_mm, double sub_block_mm,
+                              int per_side);
 
 }  // namespace bitsim::voxel

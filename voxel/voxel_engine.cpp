@@ -12,6 +12,7 @@
 #include "voxel/carve.hpp"
 #include "voxel/contact.hpp"
 #include "voxel/rock_builder.hpp"
+#include "voxel/sliver.hpp"
 
 namespace bitsim::voxel {
 namespace {
@@ -35,10 +36,12 @@ struct ContactState {
 };
 
 // Contact surfaces are sampled about as finely as the rock is resolved, in blocks of a leaf's
-// size: one rock sample, or a few leaf probes, rule out a block away from the rock, and smaller
-// blocks cost more in those tests than they save in samples (measured on the default case).
+// size (8 voxels), which one rock sample or a few leaf probes clear when away from the rock, and
+// those in 3^3 sub-blocks, small enough that a distance read beyond the band clears them.
+// Measured on the default case: smaller blocks cost more in tests than they save in samples.
 constexpr double sample_spacing_voxels = 1.5;
-constexpr double sample_block_voxels = 8;
+constexpr double sample_sub_block_voxels = 8.0 / 3;
+constexpr int sub_blocks_per_side = 3;
 
 // The generator's local cutter frame (origin at the face centre, +z' the axis). The table is a
 // solid of revolution, so any reference not along the axis gives the same solid.
@@ -104,7 +107,8 @@ void VoxelEngine::start(const core::Bit& bit, const core::RockOptions& rock, con
       m.cutters.push_back(std::move(s));
     } else {
       m.contacts.push_back({static_cast<int>(p), make_part_surface(part.mesh, sample_spacing_voxels * m.frame.h,
-                                                                   sample_block_voxels * m.frame.h)});
+                                                                   sample_sub_block_voxels * m.frame.h,
+                                                                   sub_blocks_per_side)});
     }
   }
   InitialRock initial = build_rock(bit, rock, motion, run_reach(bit, motion, end_time_s), m.frame);
@@ -144,6 +148,11 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
     const core::CutRecord& cut = carvings[i].cut;
     if (cut.removed_volume_mm3 > 0 && cut.depth_mm < 2 * m.frame.h)
       add_flag(out, part, "thin_chip", span, carvings[i].box, cut.depth_mm);
+  }
+  // Slivers, once every carving of the step is in the rock.
+  for (std::size_t i = 0; i < m.cutters.size(); ++i) {
+    const SliverReport sliver = find_slivers(*m.rock, carvings[i], m.frame, 2 * m.frame.h);
+    if (sliver.found) add_flag(out, m.cutters[i].part, "rock_sliver", span, sliver.box, sliver.thickness_mm);
   }
 
   if (++m.steps_done % prune_every_steps == 0) openvdb::tools::pruneLevelSet(m.rock->tree());

@@ -36,7 +36,7 @@ Grid::Ptr flat_rock() {
 
 PartSurface punch(double bottom_z, double offset_x = 0) {
   return make_part_surface(test::box_mesh({offset_x - side / 2, -side / 2, bottom_z}, {offset_x + side / 2, side / 2, bottom_z + 8}),
-                           1.5 * h, 8 * h);
+                           1.5 * h, 8 * h / 3, 3);
 }
 
 ContactMeasure measure(const PartSurface& part) {
@@ -70,12 +70,18 @@ TEST(VoxelContact, PunchDeeperThanTheBand) {
 
 TEST(VoxelContact, TwoPunchesInOnePartAreTwoPatches) {
   PartSurface left = punch(-0.3, -8), right = punch(-0.3, 8);
-  // One part of both: append the right punch's samples and blocks.
-  const auto offset = static_cast<std::uint32_t>(left.samples.size());
+  // One part of both: append the right punch's samples, sub-blocks and blocks.
+  const auto samples = static_cast<std::uint32_t>(left.samples.size());
+  const auto subs = static_cast<std::uint32_t>(left.sub_blocks.size());
   left.samples.insert(left.samples.end(), right.samples.begin(), right.samples.end());
+  for (SampleBlock sub : right.sub_blocks) {
+    sub.begin += samples;
+    sub.end += samples;
+    left.sub_blocks.push_back(sub);
+  }
   for (SampleBlock block : right.blocks) {
-    block.begin += offset;
-    block.end += offset;
+    block.begin += subs;
+    block.end += subs;
     left.blocks.push_back(block);
   }
   const ContactMeasure m = measure(left);
@@ -93,15 +99,29 @@ TEST(VoxelContact, PunchHeldClearIsANearMissNotAContact) {
 
 TEST(VoxelContact, SurfaceSamplesCarryTheMeshArea) {
   const core::TriangleMesh box = test::box_mesh({0, 0, 0}, {10, 3, 0.4});  // slivers on its long faces
-  const PartSurface surface = make_part_surface(box, 0.375, 2.0);
+  const PartSurface surface = make_part_surface(box, 0.375, 1.0, 2);
   double area = 0;
   for (const SurfaceSample& s : surface.samples) area += s.area_mm2;
   EXPECT_NEAR(area, core::surface_area(box), 1e-9 * area);
   // About one sample per spacing squared, not thousands of needles.
   EXPECT_LT(surface.samples.size(), 2.0 * area / (0.375 * 0.375));
-  for (const SampleBlock& b : surface.blocks)
-    for (std::uint32_t i = b.begin; i < b.end; ++i)
-      EXPECT_LE((surface.samples[i].point - b.centre).norm(), b.radius_mm + 1e-12);
+  // Every sample in exactly one sub-block, every sub-block in one block, each inside its bounds.
+  std::uint32_t next_sample = 0, next_sub = 0;
+  for (const SampleBlock& block : surface.blocks) {
+    ASSERT_EQ(block.begin, next_sub);
+    for (std::uint32_t b = block.begin; b < block.end; ++b) {
+      const SampleBlock& sub = surface.sub_blocks[b];
+      ASSERT_EQ(sub.begin, next_sample);
+      for (std::uint32_t i = sub.begin; i < sub.end; ++i) {
+        EXPECT_LE((surface.samples[i].point - sub.centre).norm(), sub.radius_mm + 1e-12);
+        EXPECT_LE((surface.samples[i].point - block.centre).norm(), block.radius_mm + 1e-12);
+      }
+      next_sample = sub.end;
+    }
+    next_sub = block.end;
+  }
+  EXPECT_EQ(next_sample, surface.samples.size());
+  EXPECT_EQ(next_sub, surface.sub_blocks.size());
 }
 
 TEST(VoxelContact, RockSamplerMatchesTheTreeInterpolation) {

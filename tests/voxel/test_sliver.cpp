@@ -1,0 +1,47 @@
+// Rock slivers: a slab thinner than two voxels is one, a thick slab and a plain face are not.
+#include "voxel/sliver.hpp"
+
+#include <gtest/gtest.h>
+#include <openvdb/tools/MeshToVolume.h>
+
+namespace bitsim::voxel {
+namespace {
+
+constexpr double h = 0.25;
+
+VoxelFrame frame() {
+  static const bool initialised = (openvdb::initialize(), true);
+  (void)initialised;
+  VoxelFrame f;
+  f.h = h;
+  f.background = static_cast<float>(3 * h);
+  return f;
+}
+
+// The rock slab |x| <= half_thickness (wide in y and z), and a carving that changed every voxel
+// of the block |x|, |y|, |z| <= 2 mm, as if a cutter had just cut the slab's two faces.
+SliverReport slab_slivers(double half_thickness) {
+  const auto transform = openvdb::math::Transform::createLinearTransform(h);
+  const Grid::Ptr rock = openvdb::tools::createLevelSetBox<Grid>(
+      openvdb::BBoxd({-half_thickness, -10, -10}, {half_thickness, 10, 10}), *transform, 3.0);
+  Carving carving;
+  for (int i = -8; i <= 8; ++i)
+    for (int j = -8; j <= 8; ++j)
+      for (int k = -8; k <= 8; ++k) carving.changes.push_back({Coord(i, j, k), 0.f, 0.f, 0});
+  return find_slivers(*rock, carving, frame(), 2 * h);
+}
+
+TEST(VoxelSliver, ASlabThinnerThanTwoVoxelsIsASliver) {
+  const double thickness = 0.3;  // 1.2 voxels
+  const SliverReport r = slab_slivers(thickness / 2);
+  ASSERT_TRUE(r.found);
+  EXPECT_NEAR(r.thickness_mm, thickness, 0.5 * h);
+  EXPECT_LE(r.box.max.x() - r.box.min.x(), thickness + 2 * h);  // at the slab, not beside it
+}
+
+TEST(VoxelSliver, AThickSlabIsNot) {
+  EXPECT_FALSE(slab_slivers(2.0).found);  // 4 mm: two faces, each a plain surface
+}
+
+}  // namespace
+}  // namespace bitsim::voxel
