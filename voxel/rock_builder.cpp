@@ -70,7 +70,10 @@ Grid::Ptr fill_rock(const VoxelFrame& frame, const openvdb::CoordBBox& box, cons
     if (leaves[n]) tree.addLeaf(leaves[n]);
     else if (rock_tile[n]) tree.addTile(1, origins[n], -bg, false);
   }
-  openvdb::tools::pruneLevelSet(tree);  // merges the leaf-sized tiles of rock into larger ones
+  // Merges uniform nodes (the leaf-sized tiles of rock, in the main) into larger tiles. Not
+  // pruneLevelSet: it gives a node without active voxels the sign of its first value, which
+  // is wrong for a node the cut-off faces cross (rock and air there meet without a band).
+  openvdb::tools::prune(tree);
   return grid;
 }
 

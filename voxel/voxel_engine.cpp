@@ -155,7 +155,8 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
     if (sliver.found) add_flag(out, m.cutters[i].part, "rock_sliver", span, sliver.box, sliver.thickness_mm);
   }
 
-  if (++m.steps_done % prune_every_steps == 0) openvdb::tools::pruneLevelSet(m.rock->tree());
+  // Exact pruning (uniform nodes only), not pruneLevelSet: see fill_rock in rock_builder.cpp.
+  if (++m.steps_done % prune_every_steps == 0) openvdb::tools::prune(m.rock->tree());
   m.work.sweep_s += seconds_since(phase);
 
   // Contact parts against the rock at the end of the step.

@@ -12,6 +12,7 @@
 #include "core/mesh.hpp"
 #include "voxel/part_surface.hpp"
 #include "voxel/rock_sampler.hpp"
+#include "voxel_test_support.hpp"
 
 namespace bitsim::voxel {
 namespace {
@@ -19,14 +20,7 @@ namespace {
 constexpr double h = 0.25;
 constexpr double side = 10;  // punch face, mm
 
-VoxelFrame frame() {
-  static const bool initialised = (openvdb::initialize(), true);
-  (void)initialised;
-  VoxelFrame f;
-  f.h = h;
-  f.background = static_cast<float>(3 * h);
-  return f;
-}
+VoxelFrame frame() { return test_frame(h); }
 
 // Rock filling z < 0 over a block much wider than the punch.
 Grid::Ptr flat_rock() {

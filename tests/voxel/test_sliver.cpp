@@ -1,22 +1,17 @@
-// Rock slivers: a slab thinner than two voxels is one, a thick slab and a plain face are not.
+// Rock slivers: a slab thinner than two voxels is one; a thick slab, two plain faces, is not.
 #include "voxel/sliver.hpp"
 
 #include <gtest/gtest.h>
 #include <openvdb/tools/MeshToVolume.h>
+
+#include "voxel_test_support.hpp"
 
 namespace bitsim::voxel {
 namespace {
 
 constexpr double h = 0.25;
 
-VoxelFrame frame() {
-  static const bool initialised = (openvdb::initialize(), true);
-  (void)initialised;
-  VoxelFrame f;
-  f.h = h;
-  f.background = static_cast<float>(3 * h);
-  return f;
-}
+VoxelFrame frame() { return test_frame(h); }
 
 // The rock slab |x| <= half_thickness (wide in y and z), and a carving that changed every voxel
 // of the block |x|, |y|, |z| <= 2 mm, as if a cutter had just cut the slab's two faces.
