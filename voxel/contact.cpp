@@ -42,45 +42,130 @@ int count_patches(const std::vector<Coord>& cells) {
   return patches;
 }
 
-}  // namespace
+// One measure_contact() call: the part's blocks, then sub-blocks, are tested against the rock
+// and the samples of those that may touch are measured one by one.
+class ContactMeter {
+public:
+  ContactMeter(const Grid& rock, const PartSurface& surface, const core::Pose& pose, const VoxelFrame& frame)
+      : surface_(surface), frame_(frame), rock_phi_(rock, frame), rotation_(pose.matrix()),
+        translation_(pose.translation), h_(frame.h), bg_(frame.background), floor_mm_(resolution_floor * frame.h),
+        clamped_reach_(bg_ - 0.5 * std::sqrt(3.0) * h_ - floor_mm_) {}
 
-ContactMeasure measure_contact(const Grid& rock, const PartSurface& surface, const core::Pose& pose,
-                               const VoxelFrame& frame) {
-  ContactMeasure out;
-  const double h = frame.h;
-  const double bg = frame.background;
-  const double floor_mm = resolution_floor * h;
-  RockSampler rock_phi(rock, frame);
-  const core::Mat3 rotation = pose.matrix();
-  const Grid::ConstAccessor& acc = rock_phi.accessor();
-  const auto clamped_inside = [&](double phi) { return phi <= -bg + 1e-6; };
+  ContactMeasure run() {
+    for (const SampleBlock& block : surface_.blocks) {
+      if (!may_touch(block, false, block.begin, block.end)) continue;
+      for (std::uint32_t b = block.begin; b < block.end; ++b) {
+        const SampleBlock& sub = surface_.sub_blocks[b];
+        if (!may_touch(sub, true, b, b + 1)) continue;
+        out_.samples_evaluated += sub.end - sub.begin;
+        for (std::uint32_t i = sub.begin; i < sub.end; ++i) measure(surface_.samples[i]);
+      }
+    }
+    finish();
+    return std::move(out_);
+  }
+
+private:
+  core::Vec3 world(const core::Vec3& point_b) const { return rotation_ * point_b + translation_; }
+  bool clamped_inside(double phi) const { return phi <= -bg_ + 1e-6; }
+
+  // False when no point of `group` can be in contact: within the band the distance is known
+  // and 1-Lipschitz, so a group whose nearest possible point is still clear holds no contact.
+  // Beyond the band (the distance reads +background, all eight voxels around at least that far
+  // from the rock) a `small` group is clear too; a larger one is cleared by the rock's topology,
+  // which costs a few leaf probes. A group cleared within the band is a near miss, kept with its
+  // bound (sub-blocks [first_sub, last_sub)) for the clearance, settled at the end if needed.
+  bool may_touch(const SampleBlock& group, bool small, std::uint32_t first_sub, std::uint32_t last_sub) {
+    const core::Vec3 centre = world(group.centre);
+    const double phi = rock_phi_(centre);
+    if (phi < bg_ - 1e-6) {
+      const double clearance = phi - group.radius_mm;
+      if (clearance <= floor_mm_) return true;
+      if (clearance < bg_) {
+        near_groups_.push_back({clearance, first_sub, last_sub});
+        out_.near_box.extend(centre);
+      }
+      return false;
+    }
+    if (small && group.radius_mm < clamped_reach_) return false;
+    return rock_surface_near(centre, group.radius_mm + h_);
+  }
+
   // Beyond its band the rock reads +-background, which bounds nothing; air there is ruled out by
   // the rock's topology instead: no leaf of the band (where the band lives) within `radius` and
   // air at the point mean no rock surface near it.
-  constexpr int dim = static_cast<int>(Leaf::DIM);
-  const auto rock_surface_near = [&](const core::Vec3& centre, double radius) {
-    const Coord lo = frame.floor(centre - core::Vec3::Constant(radius));
-    const Coord hi = frame.ceil(centre + core::Vec3::Constant(radius));
+  bool rock_surface_near(const core::Vec3& centre, double radius) {
+    constexpr int dim = static_cast<int>(Leaf::DIM);
+    const Grid::ConstAccessor& acc = rock_phi_.accessor();
+    const Coord lo = frame_.floor(centre - core::Vec3::Constant(radius));
+    const Coord hi = frame_.ceil(centre + core::Vec3::Constant(radius));
     for (int x = lo.x() & ~(dim - 1); x <= hi.x(); x += dim)
       for (int y = lo.y() & ~(dim - 1); y <= hi.y(); y += dim)
         for (int z = lo.z() & ~(dim - 1); z <= hi.z(); z += dim)
           if (acc.probeConstLeaf(Coord(x, y, z))) return true;
-    return acc.getValue(frame.floor(centre)) < 0;  // no band near: all rock (buried) or all air
-  };
+    return acc.getValue(frame_.floor(centre)) < 0;  // no band near: all rock (buried) or all air
+  }
+
+  void measure(const SurfaceSample& sample) {
+    const core::Vec3 x = world(sample.point);
+    const double phi = rock_phi_(x);
+    if (phi > 0) {
+      note_clearance(x, phi);
+      return;
+    }
+    // Interference = how deep the surface point is in the rock: zero for surfaces that merely
+    // touch, as it must be. A part flush with the rock (a gauge pad on the wall it rides) reads
+    // a few hundredths of a voxel either way from interpolation alone; below that floor the
+    // voxels cannot tell contact from clearance, and the near-miss flag sends it to the exact
+    // engine instead.
+    const core::Vec3 n = rotation_ * sample.normal;
+    double interference = -phi;
+    core::Vec3 rock_outward = core::Vec3::Zero();
+    if (clamped_inside(phi)) {
+      interference = buried_depth(x, n, rock_outward);
+      out_.deeper_than_band = true;
+    }
+    core::ContactRecord& rec = out_.record;
+    rec.max_penetration_mm = std::max(rec.max_penetration_mm, interference);
+    if (interference <= floor_mm_) return;
+    if (!clamped_inside(phi)) rock_outward = rock_normal(x);
+    const double a = sample.area_mm2;
+    // Overlap volume of part and rock, by the divergence theorem applied to the field -phi m (m
+    // the rock's outward normal, phi linear across the overlap): the integral over the part's
+    // surface inside the rock of the interference times -m . n. Exact where the rock is locally
+    // plane; a face along the rock normal (a pad's side) adds area but no volume.
+    const double facing = rock_outward.norm() > 0 ? -rock_outward.dot(n) : 1.0;
+    rec.overlap_volume_mm3 += a * interference * facing;
+    rec.area_mm2 += a;
+    normal_sum_ += a * n;
+    centroid_sum_ += a * x;
+    out_.box.extend(x);
+    const double cell = surface_.spacing_mm;
+    contact_cells_.emplace_back(static_cast<int>(std::floor(sample.point.x() / cell)),
+                                static_cast<int>(std::floor(sample.point.y() / cell)),
+                                static_cast<int>(std::floor(sample.point.z() / cell)));
+  }
+
+  void note_clearance(const core::Vec3& x, double phi) {
+    if (phi <= 0 || phi >= bg_) return;
+    out_.gap_mm = std::min(out_.gap_mm, phi);
+    out_.near_box.extend(x);
+  }
+
   // Depth in the rock of a surface point the band reads as clamped, and the direction toward
   // the surface (the rock's outward normal there): walk in a few directions (into the part, and
   // both ways along each world axis) until the rock's distance is known; each walk bounds the
   // depth from above by its length plus the distance read at its end, and the least bound is
   // taken (exact along the surface's normal).
-  const auto buried_depth = [&](const core::Vec3& point, const core::Vec3& normal, core::Vec3& outward) {
-    const double stride = bg - h;
+  double buried_depth(const core::Vec3& point, const core::Vec3& normal, core::Vec3& outward) {
+    const double stride = bg_ - h_;
     const core::Vec3 directions[] = {-normal,           core::Vec3::UnitX(), -core::Vec3::UnitX(), core::Vec3::UnitY(),
                                      -core::Vec3::UnitY(), core::Vec3::UnitZ(), -core::Vec3::UnitZ()};
     double depth = deepest_march_mm;
     outward = -normal;
     for (const core::Vec3& u : directions)
       for (double s = stride; s < depth; s += stride) {
-        const double phi = rock_phi(point + s * u);
+        const double phi = rock_phi_(point + s * u);
         if (clamped_inside(phi)) continue;
         if (s - phi < depth) {
           depth = s - phi;
@@ -89,123 +174,66 @@ ContactMeasure measure_contact(const Grid& rock, const PartSurface& surface, con
         break;
       }
     return depth;
-  };
+  }
+
   // Unit outward normal of the rock at a point inside its band, from central differences; zero
   // where they vanish.
-  const auto rock_normal = [&](const core::Vec3& x) {
-    const core::Vec3 g(rock_phi(x + core::Vec3(h, 0, 0)) - rock_phi(x - core::Vec3(h, 0, 0)),
-                       rock_phi(x + core::Vec3(0, h, 0)) - rock_phi(x - core::Vec3(0, h, 0)),
-                       rock_phi(x + core::Vec3(0, 0, h)) - rock_phi(x - core::Vec3(0, 0, h)));
+  core::Vec3 rock_normal(const core::Vec3& x) {
+    const core::Vec3 g(rock_phi_(x + core::Vec3(h_, 0, 0)) - rock_phi_(x - core::Vec3(h_, 0, 0)),
+                       rock_phi_(x + core::Vec3(0, h_, 0)) - rock_phi_(x - core::Vec3(0, h_, 0)),
+                       rock_phi_(x + core::Vec3(0, 0, h_)) - rock_phi_(x - core::Vec3(0, 0, h_)));
     return g.norm() > 0 ? core::Vec3(g.normalized()) : core::Vec3::Zero();
-  };
+  }
 
-  core::ContactRecord& rec = out.record;
-  core::Vec3 normal_sum = core::Vec3::Zero(), centroid_sum = core::Vec3::Zero();
-  std::vector<Coord> contact_cells;
-  const double cell = surface.spacing_mm;
+  void finish() {
+    core::ContactRecord& rec = out_.record;
+    if (rec.area_mm2 <= 0) {
+      // Not in contact: the clearance matters (a near miss). The groups cleared within the band
+      // are read in the order of their bounds until no bound is below the least clearance seen.
+      std::sort(near_groups_.begin(), near_groups_.end(),
+                [](const NearGroup& a, const NearGroup& b) { return a.lower_bound < b.lower_bound; });
+      for (const NearGroup& group : near_groups_) {
+        if (group.lower_bound >= out_.gap_mm) break;
+        for (std::uint32_t b = group.first_sub; b < group.last_sub; ++b)
+          for (std::uint32_t i = surface_.sub_blocks[b].begin; i < surface_.sub_blocks[b].end; ++i) {
+            const core::Vec3 x = world(surface_.samples[i].point);
+            note_clearance(x, rock_phi_(x));
+          }
+      }
+      rec = core::ContactRecord{};
+      out_.deeper_than_band = false;
+      return;
+    }
+    rec.overlap_volume_mm3 = std::max(0.0, rec.overlap_volume_mm3);  // back faces can outweigh on a curved rock
+    rec.mean_penetration_mm = rec.overlap_volume_mm3 / rec.area_mm2;
+    rec.centroid = centroid_sum_ / rec.area_mm2;
+    if (normal_sum_.norm() > 0) rec.normal = normal_sum_.normalized();
+    rec.patches = count_patches(contact_cells_);
+  }
 
-  // False when no point of `group` can be in contact: within the band the distance is known
-  // and 1-Lipschitz, so a group whose nearest possible point is still clear holds no contact.
-  // Beyond the band (the distance reads +background, all eight voxels around at least that far
-  // from the rock) a group small enough is clear too; a larger one is cleared by the rock's
-  // topology, which costs a few leaf probes. A group cleared while within the band is a near
-  // miss, kept with its bound for the clearance, which is settled at the end only if needed.
   struct NearGroup {
     double lower_bound;
     std::uint32_t first_sub, last_sub;
   };
-  std::vector<NearGroup> near_groups;
-  const double clamped_reach = bg - 0.5 * std::sqrt(3.0) * h - floor_mm;
-  const auto may_touch = [&](const SampleBlock& group, bool small, std::uint32_t first_sub, std::uint32_t last_sub) {
-    const core::Vec3 centre = rotation * group.centre + pose.translation;
-    const double phi = rock_phi(centre);
-    if (phi < bg - 1e-6) {
-      const double clearance = phi - group.radius_mm;
-      if (clearance <= floor_mm) return true;
-      if (clearance < bg) {
-        near_groups.push_back({clearance, first_sub, last_sub});
-        out.near_box.extend(centre);
-      }
-      return false;
-    }
-    if (small && group.radius_mm < clamped_reach) return false;
-    return rock_surface_near(centre, group.radius_mm + h);
-  };
-  const auto note_clearance = [&](const core::Vec3& x, double phi) {
-    if (phi <= 0 || phi >= bg) return;
-    out.gap_mm = std::min(out.gap_mm, phi);
-    out.near_box.extend(x);
-  };
 
-  for (const SampleBlock& block : surface.blocks) {
-    if (!may_touch(block, false, block.begin, block.end)) continue;
-    for (std::uint32_t b = block.begin; b < block.end; ++b) {
-    const SampleBlock& sub = surface.sub_blocks[b];
-    if (!may_touch(sub, true, b, b + 1)) continue;
-    out.samples_evaluated += sub.end - sub.begin;
-    for (std::uint32_t i = sub.begin; i < sub.end; ++i) {
-      const SurfaceSample& sample = surface.samples[i];
-      const core::Vec3 x = rotation * sample.point + pose.translation;
-      const double phi = rock_phi(x);
-      if (phi > 0) {
-        note_clearance(x, phi);
-        continue;
-      }
-      // Interference = how deep the surface point is in the rock: zero for surfaces that merely
-      // touch, as it must be. A part flush with the rock (a gauge pad on the wall it rides)
-      // reads a few hundredths of a voxel either way from interpolation alone; below that floor
-      // the voxels cannot tell contact from clearance, and the near-miss flag sends it to the
-      // exact engine instead.
-      const core::Vec3 n = rotation * sample.normal;
-      double interference = -phi;
-      core::Vec3 rock_outward;
-      if (clamped_inside(phi)) {
-        interference = buried_depth(x, n, rock_outward);
-        out.deeper_than_band = true;
-      }
-      rec.max_penetration_mm = std::max(rec.max_penetration_mm, interference);
-      if (interference <= floor_mm) continue;
-      if (!clamped_inside(phi)) rock_outward = rock_normal(x);
-      const double a = sample.area_mm2;
-      // Overlap volume of part and rock, by the divergence theorem applied to the field -phi m
-      // (m the rock's outward normal, phi linear across the overlap): the integral over the
-      // part's surface inside the rock of the interference times -m . n. Exact where the rock
-      // is locally plane; a face along the rock normal (a pad's side) adds area but no volume.
-      const double facing = rock_outward.norm() > 0 ? -rock_outward.dot(n) : 1.0;
-      rec.overlap_volume_mm3 += a * interference * facing;
-      rec.area_mm2 += a;
-      normal_sum += a * n;
-      centroid_sum += a * x;
-      out.box.extend(x);
-      contact_cells.emplace_back(static_cast<int>(std::floor(sample.point.x() / cell)),
-                                 static_cast<int>(std::floor(sample.point.y() / cell)),
-                                 static_cast<int>(std::floor(sample.point.z() / cell)));
-    }
-    }
-  }
-  if (rec.area_mm2 <= 0) {
-    // Not in contact: the clearance matters (a near miss). The groups cleared within the band
-    // are read in the order of their bounds until no bound is below the least clearance seen.
-    std::sort(near_groups.begin(), near_groups.end(),
-              [](const NearGroup& a, const NearGroup& b) { return a.lower_bound < b.lower_bound; });
-    for (const NearGroup& group : near_groups) {
-      if (group.lower_bound >= out.gap_mm) break;
-      for (std::uint32_t b = group.first_sub; b < group.last_sub; ++b)
-        for (std::uint32_t i = surface.sub_blocks[b].begin; i < surface.sub_blocks[b].end; ++i) {
-          const core::Vec3 x = rotation * surface.samples[i].point + pose.translation;
-          note_clearance(x, rock_phi(x));
-        }
-    }
-    rec = core::ContactRecord{};
-    out.deeper_than_band = false;
-    return out;
-  }
-  rec.overlap_volume_mm3 = std::max(0.0, rec.overlap_volume_mm3);  // back faces can outweigh on a curved rock
-  rec.mean_penetration_mm = rec.overlap_volume_mm3 / rec.area_mm2;
-  rec.centroid = centroid_sum / rec.area_mm2;
-  if (normal_sum.norm() > 0) rec.normal = normal_sum.normalized();
-  rec.patches = count_patches(contact_cells);
-  return out;
+  const PartSurface& surface_;
+  const VoxelFrame& frame_;
+  RockSampler rock_phi_;
+  const core::Mat3 rotation_;
+  const core::Vec3 translation_;
+  const double h_, bg_, floor_mm_;
+  const double clamped_reach_;  ///< a group this small is clear where the rock reads beyond its band
+  ContactMeasure out_;
+  core::Vec3 normal_sum_ = core::Vec3::Zero(), centroid_sum_ = core::Vec3::Zero();
+  std::vector<Coord> contact_cells_;
+  std::vector<NearGroup> near_groups_;
+};
+
+}  // namespace
+
+ContactMeasure measure_contact(const Grid& rock, const PartSurface& surface, const core::Pose& pose,
+                               const VoxelFrame& frame) {
+  return ContactMeter(rock, surface, pose, frame).run();
 }
 
 }  // namespace bitsim::voxel
