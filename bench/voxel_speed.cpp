@@ -12,7 +12,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -27,14 +26,14 @@
 #include "core/results.hpp"
 #include "core/simulation.hpp"
 #include "core/units.hpp"
+#include "core/wall_clock.hpp"
 #include "voxel/voxel_engine.hpp"
 
 namespace {
 
 using namespace bitsim;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+using Clock = core::WallClock;
+using core::seconds_since;
 
 // What one run reports to the parent, as plain numbers through a pipe.
 struct Measured {

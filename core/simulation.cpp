@@ -1,17 +1,15 @@
 #include "core/simulation.hpp"
 
 #include <cassert>
-#include <chrono>
 #include <string>
 
 #include "core/error.hpp"
+#include "core/wall_clock.hpp"
 
 namespace bitsim::core {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+using Clock = WallClock;
 
 // Radius of the sphere about the B origin that holds every part: substeps keep the sagitta of
 // the farthest point of the bit within the engine's tolerance.

@@ -1,7 +1,6 @@
 // `bitsim simulate`: one case on one engine, its results folder (results.hpp), the meshes asked
 // for, and a few headline numbers on stdout.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -15,6 +14,7 @@
 #include "core/mesh_io.hpp"
 #include "core/results.hpp"
 #include "core/simulation.hpp"
+#include "core/wall_clock.hpp"
 #include "tools/commands.hpp"
 #include "tools/progress.hpp"
 #include "voxel/voxel_engine.hpp"
@@ -23,7 +23,8 @@ namespace bitsim::tools {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
+using Clock = core::WallClock;
+using core::seconds_since;
 using Json = nlohmann::ordered_json;
 
 struct SimulateArguments {
@@ -35,7 +36,6 @@ struct SimulateArguments {
   bool quiet = false;         ///< no progress bar, no summary on stdout
 };
 
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 std::string results_folder(const SimulateArguments& arguments) {
   if (!arguments.out.empty()) return arguments.out;

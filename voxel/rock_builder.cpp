@@ -135,7 +135,8 @@ RunReach run_reach(const core::Bit& bit, const core::Motion& motion, double end_
     for (const core::Part& part : bit.parts)
       for (const core::Vec3& v : part.mesh.vertices) {
         const core::Vec3 w = pose.apply(v);
-        if (std::sqrt(w.x() * w.x() + w.y() * w.y()) >= reach.max_radius_mm - pad) reach.wall_top_z = std::max(reach.wall_top_z, w.z());
+        if (std::sqrt(w.x() * w.x() + w.y() * w.y()) >= reach.max_radius_mm - pad)
+          reach.wall_top_z = std::max(reach.wall_top_z, w.z());
       }
   reach.wall_top_z += pad;
   reach.box.min -= core::Vec3::Constant(pad);
@@ -198,7 +199,7 @@ Grid::Ptr closed_copy(const Grid& rock, const openvdb::CoordBBox& extent, const 
       inside = std::min({inside, c[axis] - extent.min()[axis], extent.max()[axis] - c[axis]});
     return -static_cast<double>(inside) * frame.h;
   };
-  // Only a shell of the box's thickness one band can differ from the rock.
+  // Only voxels within a band of the box's faces change.
   const int band = static_cast<int>(std::ceil(frame.background / frame.h)) + 1;
   const float bg = frame.background;
   auto acc = copy->getAccessor();

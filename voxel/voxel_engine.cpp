@@ -1,6 +1,5 @@
 #include "voxel/voxel_engine.hpp"
 
-#include <chrono>
 #include <mutex>
 
 #include <openvdb/tools/Prune.h>
@@ -9,6 +8,7 @@
 
 #include "core/cutter_geometry.hpp"
 #include "core/error.hpp"
+#include "core/wall_clock.hpp"
 #include "voxel/carve.hpp"
 #include "voxel/contact.hpp"
 #include "voxel/rock_builder.hpp"
@@ -17,9 +17,8 @@
 namespace bitsim::voxel {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+using Clock = core::WallClock;
+using core::seconds_since;
 
 constexpr int prune_every_steps = 32;  // collapses band leaves the cutters pushed into air
 
