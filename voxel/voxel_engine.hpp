@@ -4,9 +4,10 @@
 /// carve their swept volumes out of it, contact parts are measured against it
 /// (DESIGN.md, "One step, both engines"). No OpenVDB type appears in this header.
 ///
-/// Accuracy is about the voxel size: volumes and areas come from smoothed Heaviside and delta
-/// functions of the signed distance, so they are good below it, and every measure that could
-/// change within a few voxels is flagged (core::Flag) for the exact engine to re-check.
+/// Accuracy is about the voxel size: chip volumes come from a smoothed Heaviside of the signed
+/// distance and contact areas from points on the parts' meshes, so both are good below it, and
+/// every measure that could change within a few voxels is flagged (core::Flag) for the exact
+/// engine to re-check.
 
 #include <memory>
 #include <string>
