@@ -17,6 +17,14 @@
 namespace bitsim::core {
 namespace {
 
+// The check of all the parts read, joined into one mesh and welded: a solid split into parts
+// reads back closed only if every part's triangles came back.
+MeshReport check_parts_together(const std::vector<NamedMesh>& parts) {
+  TriangleMesh whole;
+  for (const NamedMesh& part : parts) append(whole, part.mesh);
+  return check_mesh(welded(whole));
+}
+
 namespace fs = std::filesystem;
 
 // A fresh folder per test (tests may run in parallel processes), removed afterwards.
@@ -189,10 +197,8 @@ TEST_F(MeshIo, ReadsVtkPolygonsAndStripsSplitByThePartCellArrayInBothCellLayouts
     EXPECT_EQ(read[1].name, "part_1");    // part 1 has no name; part 7 has no triangles
     EXPECT_EQ(read[0].mesh.triangles.size(), 4u);
     EXPECT_EQ(read[1].mesh.triangles.size(), 8u);
-    TriangleMesh whole = read[0].mesh;
-    append(whole, read[1].mesh);
     // Closed and outward only if the strip's alternate triangles were turned the VTK way.
-    const MeshReport report = check_mesh(welded(whole));
+    const MeshReport report = check_parts_together(read);
     EXPECT_TRUE(report.ok()) << report.describe();
     EXPECT_DOUBLE_EQ(report.volume_mm3, 1.0);
   }
@@ -303,9 +309,7 @@ TEST_F(MeshIo, ReadsObjQuadsNegativeIndicesSlashFormsAndGroups) {
   EXPECT_EQ(read[0].mesh.triangles.size(), 10u);
   EXPECT_EQ(read[1].mesh.triangles.size(), 2u);
   EXPECT_EQ(read[1].mesh.vertices.size(), 4u);  // only the vertices the lid uses
-  TriangleMesh whole = read[0].mesh;
-  append(whole, read[1].mesh);
-  const MeshReport report = check_mesh(welded(whole));
+  const MeshReport report = check_parts_together(read);
   EXPECT_TRUE(report.ok()) << report.describe();
   EXPECT_DOUBLE_EQ(report.volume_mm3, 1.0);
 }
