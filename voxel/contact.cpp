@@ -46,17 +46,31 @@ int count_patches(const std::vector<Coord>& cells) {
 // and the samples of those that may touch are measured one by one.
 class ContactMeter {
 public:
-  ContactMeter(const Grid& rock, const PartSurface& surface, const core::Pose& pose, const VoxelFrame& frame)
-      : surface_(surface), frame_(frame), rock_phi_(rock, frame), rotation_(pose.matrix()),
+  ContactMeter(const Grid& rock, const AirClearance& air, const PartSurface& surface, const core::Pose& pose,
+               const VoxelFrame& frame, ClearanceMemory& memory)
+      : surface_(surface), frame_(frame), air_(air), memory_(memory), rock_phi_(rock, frame), rotation_(pose.matrix()),
         translation_(pose.translation), h_(frame.h), bg_(frame.background), floor_mm_(resolution_floor * frame.h),
         clamped_reach_(bg_ - 0.5 * std::sqrt(3.0) * h_ - floor_mm_) {}
 
   ContactMeasure run() {
-    for (const SampleBlock& block : surface_.blocks) {
-      if (!may_touch(block, false, block.begin, block.end)) continue;
+    const std::size_t blocks = surface_.blocks.size();
+    if (memory_.clearance_mm.size() != blocks) {
+      memory_.clearance_mm.assign(blocks, -1.0f);
+      memory_.centre.assign(blocks, core::Vec3::Zero());
+    }
+    for (std::size_t k = 0; k < blocks; ++k) {
+      const SampleBlock& block = surface_.blocks[k];
+      const core::Vec3 centre = world(block.centre);
+      // Still beyond the band since the clearance was last established: nothing to measure.
+      if (memory_.clearance_mm[k] - (centre - memory_.centre[k]).norm() >= bg_) continue;
+      const double air = air_(centre) - block.radius_mm;
+      memory_.clearance_mm[k] = static_cast<float>(air);
+      memory_.centre[k] = centre;
+      if (air >= bg_) continue;
+      if (!may_touch(block, centre, false, block.begin, block.end)) continue;
       for (std::uint32_t b = block.begin; b < block.end; ++b) {
         const SampleBlock& sub = surface_.sub_blocks[b];
-        if (!may_touch(sub, true, b, b + 1)) continue;
+        if (!may_touch(sub, world(sub.centre), true, b, b + 1)) continue;
         out_.samples_evaluated += sub.end - sub.begin;
         for (std::uint32_t i = sub.begin; i < sub.end; ++i) measure(surface_.samples[i]);
       }
@@ -69,14 +83,15 @@ private:
   core::Vec3 world(const core::Vec3& point_b) const { return rotation_ * point_b + translation_; }
   bool clamped_inside(double phi) const { return phi <= -bg_ + 1e-6; }
 
-  // False when no point of `group` can be in contact: within the band the distance is known
-  // and 1-Lipschitz, so a group whose nearest possible point is still clear holds no contact.
+  // False when no point of `group` (centred at `centre`, world) can be in contact: within the
+  // band the distance is known and 1-Lipschitz, so a group whose nearest possible point is still
+  // clear holds no contact.
   // Beyond the band (the distance reads +background, all eight voxels around at least that far
   // from the rock) a `small` group is clear too; a larger one is cleared by the rock's topology,
   // which costs a few leaf probes. A group cleared within the band is a near miss, kept with its
   // bound (sub-blocks [first_sub, last_sub)) for the clearance, settled at the end if needed.
-  bool may_touch(const SampleBlock& group, bool small, std::uint32_t first_sub, std::uint32_t last_sub) {
-    const core::Vec3 centre = world(group.centre);
+  bool may_touch(const SampleBlock& group, const core::Vec3& centre, bool small, std::uint32_t first_sub,
+                 std::uint32_t last_sub) {
     const double phi = rock_phi_(centre);
     if (phi < bg_ - 1e-6) {
       const double clearance = phi - group.radius_mm;
@@ -218,6 +233,8 @@ private:
 
   const PartSurface& surface_;
   const VoxelFrame& frame_;
+  const AirClearance& air_;
+  ClearanceMemory& memory_;
   RockSampler rock_phi_;
   const core::Mat3 rotation_;
   const core::Vec3 translation_;
@@ -231,9 +248,9 @@ private:
 
 }  // namespace
 
-ContactMeasure measure_contact(const Grid& rock, const PartSurface& surface, const core::Pose& pose,
-                               const VoxelFrame& frame) {
-  return ContactMeter(rock, surface, pose, frame).run();
+ContactMeasure measure_contact(const Grid& rock, const AirClearance& air, const PartSurface& surface,
+                               const core::Pose& pose, const VoxelFrame& frame, ClearanceMemory& memory) {
+  return ContactMeter(rock, air, surface, pose, frame, memory).run();
 }
 
 }  // namespace bitsim::voxel

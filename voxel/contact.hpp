@@ -4,7 +4,10 @@
 /// body) with the rock, measured at the part's surface samples (part_surface.hpp), built once in
 /// the bit frame and moved through the pose (DESIGN.md, "Voxel engine").
 
+#include <vector>
+
 #include "core/interaction.hpp"
+#include "voxel/air_clearance.hpp"
 #include "voxel/level_set.hpp"
 #include "voxel/part_surface.hpp"
 
@@ -20,9 +23,20 @@ struct ContactMeasure {
   std::size_t samples_evaluated = 0;  ///< surface samples the block culling did not settle
 };
 
-/// Measures the part whose surface is `surface` at `pose` (B -> W) against `rock`. Read-only:
-/// safe in parallel.
-ContactMeasure measure_contact(const Grid& rock, const PartSurface& surface, const core::Pose& pose,
-                               const VoxelFrame& frame);
+/// What the measure of one part carries from step to step: for each of its blocks, a clearance
+/// its bounding sphere had from the rock and where the sphere's centre was then. Rock is only
+/// ever removed, so the sphere stays at least that clear less the distance it has moved since,
+/// and a block far from the rock is retested only once it may have come within the band.
+struct ClearanceMemory {
+  std::vector<float> clearance_mm;  ///< per block; negative: nothing known
+  std::vector<core::Vec3> centre;   ///< world, where the clearance was established
+};
+
+/// Measures the part whose surface is `surface` at `pose` (B -> W) against `rock`. `air` bounds
+/// the distance to `rock` from below (built from it or from a rock it was carved from; a
+/// default AirClearance is always right, only slower); `memory` belongs to this part and this
+/// rock (start it empty). Reads the rock only: parts can be measured in parallel.
+ContactMeasure measure_contact(const Grid& rock, const AirClearance& air, const PartSurface& surface,
+                               const core::Pose& pose, const VoxelFrame& frame, ClearanceMemory& memory);
 
 }  // namespace bitsim::voxel

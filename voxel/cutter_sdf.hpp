@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <vector>
 
 #include "core/bit.hpp"
 
@@ -23,101 +25,154 @@ struct CutterDistance {
   double phi = 0;                  ///< signed distance, mm (negative inside the table)
   core::CutterRegion region = core::CutterRegion::face;  ///< of the nearest surface
   core::Vec3 gradient = core::Vec3::UnitZ();  ///< unit gradient of phi, local frame
+  int segment = 0;                 ///< nearest section segment: 0 face, 1 chamfer, 2 side, 3 back
 };
+
+/// Distances of many points at once, as evaluate_batch leaves them: point n's local position,
+/// distance, gradient (local frame) and nearest section segment (0 face, 1 chamfer, 2 side,
+/// 3 back). Single precision: the sweep needs its distances to a few hundredths of a voxel.
+struct TableBatch {
+  std::vector<float> x, y, z, phi, gx, gy, gz;
+  std::vector<int> segment;
+  void resize(std::size_t n) {
+    for (auto* v : {&x, &y, &z, &phi, &gx, &gy, &gz}) v->resize(n);
+    segment.resize(n);
+  }
+};
+
+/// The section polygon in the meridian half-plane, in the precision of one evaluation.
+template <class T>
+struct TableSection {
+  T corner_r[4], corner_z[4];  ///< start of segment i
+  T edge_r[4], edge_z[4];      ///< segment i, from its start to its end
+  T inverse_length2[4];        ///< of each segment; 0 for a zero-size chamfer
+  T normal_r[4], normal_z[4];  ///< outward, of each segment (a zero-size chamfer: the face's)
+  T r, t, rf, c;               ///< radius, thickness, face radius, chamfer height
+};
+
+/// Signed distance to the table of the point (x, y, z) (local frame), its unit gradient and the
+/// nearest segment. Written without branches (selects only) so that a loop over points
+/// vectorises: every point runs the same instructions, whatever its answer.
+template <class T>
+inline void table_distance(const TableSection<T>& s, T x, T y, T z, T& phi, T& gx, T& gy, T& gz, int& segment) {
+  const T rho = std::sqrt(x * x + y * y);
+  T best2 = T(1e30), qr = 0, qz = 0;
+  int best = 0;
+#pragma GCC unroll 4
+  for (int i = 0; i < 4; ++i) {
+    T u = ((rho - s.corner_r[i]) * s.edge_r[i] + (z - s.corner_z[i]) * s.edge_z[i]) * s.inverse_length2[i];
+    u = std::min(T(1), std::max(T(0), u));
+    const T ar = s.corner_r[i] + u * s.edge_r[i], az = s.corner_z[i] + u * s.edge_z[i];
+    const T d2 = (rho - ar) * (rho - ar) + (z - az) * (z - az);
+    const bool better = d2 < best2;
+    best2 = better ? d2 : best2;
+    qr = better ? ar : qr;
+    qz = better ? az : qz;
+    best = better ? i : best;
+  }
+  const T d = std::sqrt(best2);
+  // Inside: within the cylinder's slab and radius, and below the chamfer line from (rf, 0) to
+  // (r, -c). Bitwise & and |, not && and ||: no branches.
+  const bool in_cylinder = (z <= 0) & (z >= -s.t) & (rho <= s.r);
+  const bool below_chamfer = ((rho - s.rf) * s.c + z * (s.r - s.rf) <= 0) | (rho <= s.rf);
+  const bool inside = in_cylinder & ((s.c <= 0) | below_chamfer);
+  const T sign = inside ? T(-1) : T(1);
+  phi = sign * d;
+  // Gradient: from the nearest boundary point toward the point, flipped inside; on the
+  // boundary itself, the outward normal of the nearest segment.
+  const bool off_boundary = d > T(1e-12);
+  const T scale = sign / (off_boundary ? d : T(1));
+  // Every normal read, then one picked: a read under a condition would be a branch.
+  const T nr0 = s.normal_r[0], nr1 = s.normal_r[1], nr2 = s.normal_r[2], nr3 = s.normal_r[3];
+  const T nz0 = s.normal_z[0], nz1 = s.normal_z[1], nz2 = s.normal_z[2], nz3 = s.normal_z[3];
+  const T nr = best == 0 ? nr0 : best == 1 ? nr1 : best == 2 ? nr2 : nr3;
+  const T nz = best == 0 ? nz0 : best == 1 ? nz1 : best == 2 ? nz2 : nz3;
+  const T gr = off_boundary ? (rho - qr) * scale : nr;
+  gz = off_boundary ? (z - qz) * scale : nz;
+  const bool off_axis = rho > T(1e-12);
+  const T inverse_rho = T(1) / (off_axis ? rho : T(1));
+  gx = off_axis ? gr * x * inverse_rho : gr;
+  gy = off_axis ? gr * y * inverse_rho : T(0);
+  segment = best;
+}
 
 class CutterSdf {
 public:
   explicit CutterSdf(const core::Cutter& c) {
-    r_ = 0.5 * c.diameter_mm;
-    t_ = c.table_thickness_mm;
-    const double radial = c.chamfer_size_mm * std::tan(c.chamfer_angle_rad);
-    rf_ = r_ - radial;
-    c_ = c.chamfer_size_mm;
+    const double r = 0.5 * c.diameter_mm, t = c.table_thickness_mm, ch = c.chamfer_size_mm;
+    const double rf = r - ch * std::tan(c.chamfer_angle_rad);
     // Section corners, in boundary order; segment i joins corner i and i + 1.
-    corners_ = {{{0, 0}, {rf_, 0}, {r_, -c_}, {r_, -t_}, {0, -t_}}};
+    const double corners[5][2] = {{0, 0}, {rf, 0}, {r, -ch}, {r, -t}, {0, -t}};
+    TableSection<double>& s = exact_;
+    s.r = r;
+    s.t = t;
+    s.rf = rf;
+    s.c = ch;
     for (int i = 0; i < 4; ++i) {
-      const double er = corners_[i + 1][0] - corners_[i][0], ez = corners_[i + 1][1] - corners_[i][1];
+      const double er = corners[i + 1][0] - corners[i][0], ez = corners[i + 1][1] - corners[i][1];
       const double n = std::hypot(er, ez);
-      edges_[i] = {er, ez};
-      inverse_length2_[i] = n > 0 ? 1.0 / (n * n) : 0.0;
+      s.corner_r[i] = corners[i][0];
+      s.corner_z[i] = corners[i][1];
+      s.edge_r[i] = er;
+      s.edge_z[i] = ez;
+      s.inverse_length2[i] = n > 0 ? 1.0 / (n * n) : 0.0;
       // The boundary runs clockwise in (rho, z'), so (-ez, er) points out.
-      normals_[i] = n > 0 ? std::array<double, 2>{-ez / n, er / n} : std::array<double, 2>{0.0, 1.0};
+      s.normal_r[i] = n > 0 ? -ez / n : 0.0;
+      s.normal_z[i] = n > 0 ? er / n : 1.0;
     }
+    fast_ = convert<float>(exact_);
   }
 
-  double radius() const { return r_; }
-  double thickness() const { return t_; }
+  double radius() const { return exact_.r; }
+  double thickness() const { return exact_.t; }
 
-  /// Signed distance only.
-  double phi(const core::Vec3& p) const {
-    const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
-    double best2 = 1e300;
-    for (int i = 0; i < 4; ++i) best2 = std::min(best2, segment_distance2(rho, p.z(), i));
-    const double d = std::sqrt(best2);
-    return inside(rho, p.z()) ? -d : d;
-  }
-
-  /// Signed distance, region of the nearest surface and unit gradient (the hot path of the
-  /// sweep: the distance of a convex solid is convex along any line, and the gradient's
-  /// tangent lines bound it from below).
+  /// Signed distance, region of the nearest surface and unit gradient, in double precision (the
+  /// distance of a convex solid is convex along any line, and the gradient's tangent lines
+  /// bound it from below).
   CutterDistance evaluate(const core::Vec3& p) const {
-    const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
-    double best2 = 1e300;
-    int best = 0;
-    std::array<double, 2> q{};
-    for (int i = 0; i < 4; ++i) {
-      const std::array<double, 2> qi = closest_point(rho, p.z(), i);
-      const double d2 = (rho - qi[0]) * (rho - qi[0]) + (p.z() - qi[1]) * (p.z() - qi[1]);
-      if (d2 < best2) { best2 = d2; best = i; q = qi; }
-    }
-    CutterDistance out;
-    const double d = std::sqrt(best2);
-    const bool in = inside(rho, p.z());
-    out.phi = in ? -d : d;
-    out.region = best == 0 ? core::CutterRegion::face
-                 : best == 1 ? (c_ > 0 ? core::CutterRegion::chamfer : core::CutterRegion::face)
-                             : core::CutterRegion::side;
-    // Gradient: from the nearest boundary point toward p, flipped inside; on the boundary
-    // itself, the outward normal of the nearest segment.
-    double gr = rho - q[0], gz = p.z() - q[1];
-    if (d > 1e-12) {
-      gr /= d;
-      gz /= d;
-      if (in) { gr = -gr; gz = -gz; }
-    } else {
-      gr = normals_[best][0];
-      gz = normals_[best][1];
-    }
-    const double inv_rho = rho > 1e-12 ? 1.0 / rho : 0.0;
-    out.gradient = rho > 1e-12 ? core::Vec3(gr * p.x() * inv_rho, gr * p.y() * inv_rho, gz) : core::Vec3(gr, 0, gz);
-    return out;
+    double phi, gx, gy, gz;
+    int segment;
+    table_distance(exact_, p.x(), p.y(), p.z(), phi, gx, gy, gz, segment);
+    return {phi, region(segment), core::Vec3(gx, gy, gz), segment};
+  }
+
+  /// evaluate() in single precision for `count` points given by their world offsets (dx, dy,
+  /// dz) from a point whose table-frame position is `origin_local`; `rotation` maps world
+  /// directions into the table frame. Offsets keep single precision exact enough far from the
+  /// world origin. The sweep's inner loop: built vectorised for the machine it runs on
+  /// (cutter_sdf.cpp).
+  void evaluate_batch(const core::Mat3& rotation, const core::Vec3& origin_local, std::size_t count,
+                      const float* dx, const float* dy, const float* dz, TableBatch& out) const;
+
+  /// The region a section segment belongs to.
+  core::CutterRegion region(int segment) const {
+    return segment == 0 ? core::CutterRegion::face
+           : segment == 1 ? (exact_.c > 0 ? core::CutterRegion::chamfer : core::CutterRegion::face)
+                          : core::CutterRegion::side;
   }
 
 private:
-  bool inside(double rho, double z) const {
-    if (z > 0 || z < -t_ || rho > r_) return false;
-    if (c_ <= 0) return true;
-    // Below the chamfer line from (rf, 0) to (r, -c).
-    return (rho - rf_) * c_ + (z) * (r_ - rf_) <= 0 || rho <= rf_;
+  template <class T>
+  static TableSection<T> convert(const TableSection<double>& d) {
+    TableSection<T> s;
+    for (int i = 0; i < 4; ++i) {
+      s.corner_r[i] = T(d.corner_r[i]);
+      s.corner_z[i] = T(d.corner_z[i]);
+      s.edge_r[i] = T(d.edge_r[i]);
+      s.edge_z[i] = T(d.edge_z[i]);
+      s.inverse_length2[i] = T(d.inverse_length2[i]);
+      s.normal_r[i] = T(d.normal_r[i]);
+      s.normal_z[i] = T(d.normal_z[i]);
+    }
+    s.r = T(d.r);
+    s.t = T(d.t);
+    s.rf = T(d.rf);
+    s.c = T(d.c);
+    return s;
   }
 
-  std::array<double, 2> closest_point(double rho, double z, int i) const {
-    const auto& a = corners_[i];
-    const auto& e = edges_[i];
-    const double u = std::clamp(((rho - a[0]) * e[0] + (z - a[1]) * e[1]) * inverse_length2_[i], 0.0, 1.0);
-    return {a[0] + u * e[0], a[1] + u * e[1]};
-  }
-
-  double segment_distance2(double rho, double z, int i) const {
-    const auto q = closest_point(rho, z, i);
-    return (rho - q[0]) * (rho - q[0]) + (z - q[1]) * (z - q[1]);
-  }
-
-  double r_ = 8, t_ = 2.5, rf_ = 8, c_ = 0;
-  std::array<std::array<double, 2>, 5> corners_{};
-  std::array<std::array<double, 2>, 4> edges_{};    ///< corner i + 1 - corner i
-  std::array<double, 4> inverse_length2_{};         ///< of each edge; 0 for a zero-size chamfer
-  std::array<std::array<double, 2>, 4> normals_{};  ///< outward, of each segment (a zero-size chamfer: the face's)
+  TableSection<double> exact_{};
+  TableSection<float> fast_{};
 };
 
 }  // namespace bitsim::voxel

@@ -3,11 +3,11 @@
 /// @brief Internal to bitsim::voxel: trilinear interpolation of the rock's distance at world
 /// points, the inner loop of the contact measures.
 ///
-/// Same values as openvdb::tools::BoxSampler through an accessor, but when the eight corners
-/// lie in one leaf-sized cell (7 times in 8 along each axis) they are read straight from the
-/// leaf's buffer, or are the one value of the tile that covers the cell, instead of coming from
-/// eight tree lookups. Leaves keep a meaningful value (+-background) in their inactive voxels,
-/// so the buffer is read whole.
+/// Same values as openvdb::tools::BoxSampler through an accessor, but the eight corners are
+/// read straight from the buffers of the leaves they lie in (one leaf 7 times in 8 along each
+/// axis), or are the one value of the tile that covers a leaf-sized cell, instead of coming
+/// from eight tree lookups. Leaves keep a meaningful value (+-background) in their inactive
+/// voxels, so the buffer is read whole.
 
 #include <cmath>
 
@@ -26,28 +26,32 @@ public:
     const int i = static_cast<int>(fx), j = static_cast<int>(fy), k = static_cast<int>(fz);
     const double u = x - fx, v = y - fy, w = z - fz;
     constexpr int last = static_cast<int>(Leaf::DIM) - 1;
-    double c[8];
-    const bool one_cell = (i & last) != last && (j & last) != last && (k & last) != last;
-    const Leaf* leaf = one_cell ? accessor_.probeConstLeaf(Coord(i, j, k)) : nullptr;
-    if (one_cell && !leaf) {
-      // A leaf-sized cell without a leaf lies within one tile: one value throughout.
-      return accessor_.getValue(Coord(i, j, k));
+    constexpr int log2 = static_cast<int>(Leaf::LOG2DIM);
+    const int li = i & last, lj = j & last, lk = k & last;
+    // Along each axis the second corner lies in the next leaf-sized cell when the first is on
+    // the cell's last voxel (1 time in 8): up to 2 x 2 x 2 cells, each a leaf or one tile value.
+    const int ni = li == last ? 2 : 1, nj = lj == last ? 2 : 1, nk = lk == last ? 2 : 1;
+    const float* data[2][2][2] = {};
+    float tile[2][2][2] = {};
+    for (int a = 0; a < ni; ++a)
+      for (int b = 0; b < nj; ++b)
+        for (int c = 0; c < nk; ++c) {
+          const Coord cell(i + a, j + b, k + c);
+          if (const Leaf* leaf = accessor_.probeConstLeaf(cell)) data[a][b][c] = leaf->buffer().data();
+          else tile[a][b][c] = accessor_.getValue(cell);
+        }
+    // A single cell without a leaf lies within one tile: one value throughout.
+    if (ni * nj * nk == 1 && !data[0][0][0]) return tile[0][0][0];
+    double corner[8];
+    for (int n = 0; n < 8; ++n) {
+      const int di = n >> 2, dj = (n >> 1) & 1, dk = n & 1;
+      // Which cell the corner is in, and its place in that cell's buffer (x-major).
+      const int a = di & (ni - 1), b = dj & (nj - 1), c = dk & (nk - 1);
+      const int offset = (((li + di) & last) << (2 * log2)) + (((lj + dj) & last) << log2) + ((lk + dk) & last);
+      corner[n] = data[a][b][c] ? data[a][b][c][offset] : tile[a][b][c];
     }
-    if (leaf) {
-      // Leaf buffers are x-major: offset = (x << 2 log2 DIM) + (y << log2 DIM) + z.
-      constexpr int log2 = static_cast<int>(Leaf::LOG2DIM);
-      constexpr int dy = 1 << log2, dx = 1 << (2 * log2);
-      const float* data = leaf->buffer().data();
-      const int o = ((i & last) << (2 * log2)) + ((j & last) << log2) + (k & last);
-      c[0] = data[o];          c[1] = data[o + 1];
-      c[2] = data[o + dy];     c[3] = data[o + dy + 1];
-      c[4] = data[o + dx];     c[5] = data[o + dx + 1];
-      c[6] = data[o + dx + dy]; c[7] = data[o + dx + dy + 1];
-    } else {
-      for (int n = 0; n < 8; ++n) c[n] = accessor_.getValue(Coord(i + (n >> 2), j + ((n >> 1) & 1), k + (n & 1)));
-    }
-    const double c00 = c[0] + w * (c[1] - c[0]), c01 = c[2] + w * (c[3] - c[2]);
-    const double c10 = c[4] + w * (c[5] - c[4]), c11 = c[6] + w * (c[7] - c[6]);
+    const double c00 = corner[0] + w * (corner[1] - corner[0]), c01 = corner[2] + w * (corner[3] - corner[2]);
+    const double c10 = corner[4] + w * (corner[5] - corner[4]), c11 = corner[6] + w * (corner[7] - corner[6]);
     const double c0 = c00 + v * (c01 - c00), c1 = c10 + v * (c11 - c10);
     return c0 + u * (c1 - c0);
   }

@@ -32,6 +32,7 @@ struct CutterState {
 struct ContactState {
   int part = -1;
   PartSurface surface;
+  ClearanceMemory memory;
 };
 
 // Contact surfaces are sampled about as finely as the rock is resolved, in blocks of a leaf's
@@ -69,6 +70,7 @@ struct VoxelEngine::Impl {
   const core::Bit* bit = nullptr;
   Grid::Ptr rock;
   openvdb::CoordBBox rock_extent;  ///< where the initial rock was cut off (rock_builder.hpp)
+  AirClearance air;                ///< from the initial rock: holds for every later one
   std::vector<CutterState> cutters;
   std::vector<ContactState> contacts;
   std::size_t steps_done = 0;
@@ -107,12 +109,13 @@ void VoxelEngine::start(const core::Bit& bit, const core::RockOptions& rock, con
     } else {
       m.contacts.push_back({static_cast<int>(p), make_part_surface(part.mesh, sample_spacing_voxels * m.frame.h,
                                                                    sample_sub_block_voxels * m.frame.h,
-                                                                   sub_blocks_per_side)});
+                                                                   sub_blocks_per_side), {}});
     }
   }
   InitialRock initial = build_rock(bit, rock, motion, run_reach(bit, motion, end_time_s), m.frame);
   m.rock = initial.grid;
   m.rock_extent = initial.extent;
+  m.air = AirClearance(*m.rock, m.frame);
 }
 
 core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
@@ -162,7 +165,8 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
   phase = Clock::now();
   std::vector<ContactMeasure> measures(m.contacts.size());
   tbb::parallel_for(std::size_t(0), m.contacts.size(), [&](std::size_t i) {
-    measures[i] = measure_contact(*m.rock, m.contacts[i].surface, span.poses.back(), m.frame);
+    measures[i] = measure_contact(*m.rock, m.air, m.contacts[i].surface, span.poses.back(), m.frame,
+                                  m.contacts[i].memory);
   });
   for (std::size_t i = 0; i < m.contacts.size(); ++i) {
     const int part = m.contacts[i].part;

@@ -2,6 +2,7 @@
 // rock (inside the band and deeper than it), two punches in one part, a punch held clear.
 #include "voxel/contact.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -33,9 +34,19 @@ PartSurface punch(double bottom_z, double offset_x = 0) {
                            1.5 * h, 8 * h / 3, 3);
 }
 
+const Grid& rock() {
+  static const Grid::Ptr grid = flat_rock();
+  return *grid;
+}
+
+const AirClearance& air() {
+  static const AirClearance bound(rock(), frame());
+  return bound;
+}
+
 ContactMeasure measure(const PartSurface& part) {
-  static const Grid::Ptr rock = flat_rock();
-  return measure_contact(*rock, part, core::Pose{}, frame());
+  ClearanceMemory memory;
+  return measure_contact(rock(), air(), part, core::Pose{}, frame(), memory);
 }
 
 TEST(VoxelContact, PunchWithinTheBand) {
@@ -52,6 +63,37 @@ TEST(VoxelContact, PunchWithinTheBand) {
   EXPECT_GT(-c.normal.z(), 0.999);  // outward normal of the part over the patch: down, into the rock
   EXPECT_NEAR(c.centroid.x(), 0, 0.05 * h);  // the samples lie in rows: nearly, not exactly, symmetric
   EXPECT_FALSE(m.deeper_than_band);
+}
+
+TEST(VoxelContact, TheAirClearanceBoundChangesNothing) {
+  // A tall punch reaches far out of the band, where the bound clears its blocks: the answer is
+  // the one measured without the bound, to the last bit.
+  const PartSurface tall = make_part_surface(test::box_mesh({-side / 2, -side / 2, -0.5}, {side / 2, side / 2, 40}),
+                                             1.5 * h, 8 * h / 3, 3);
+  const ContactMeasure with = measure(tall);
+  ClearanceMemory memory;
+  const ContactMeasure without = measure_contact(rock(), AirClearance(), tall, core::Pose{}, frame(), memory);
+  EXPECT_GT(with.record.area_mm2, side * side);
+  EXPECT_EQ(with.record.area_mm2, without.record.area_mm2);
+  EXPECT_EQ(with.record.overlap_volume_mm3, without.record.overlap_volume_mm3);
+  EXPECT_EQ(with.record.max_penetration_mm, without.record.max_penetration_mm);
+  EXPECT_EQ(with.samples_evaluated, without.samples_evaluated);
+}
+
+TEST(VoxelContact, RememberedClearanceDoesNotHideAContactOnceThePartHasMoved) {
+  // Held 20 mm clear, the part's blocks are remembered as clear; pressed 0.5 mm into the rock
+  // with the same memory, it measures what a fresh measure does.
+  const double depth = 0.5;
+  const PartSurface p = punch(-depth);
+  ClearanceMemory memory;
+  const core::Pose lifted = core::Pose::from(core::Mat3::Identity(), core::Vec3(0, 0, 20 + depth));
+  EXPECT_EQ(measure_contact(rock(), air(), p, lifted, frame(), memory).record.area_mm2, 0.0);
+  EXPECT_GT(*std::max_element(memory.clearance_mm.begin(), memory.clearance_mm.end()), 10.0f);
+  const ContactMeasure pressed = measure_contact(rock(), air(), p, core::Pose{}, frame(), memory);
+  const ContactMeasure fresh = measure(p);
+  EXPECT_NEAR(pressed.record.overlap_volume_mm3, side * side * depth, 0.01 * side * side * depth);
+  EXPECT_EQ(pressed.record.overlap_volume_mm3, fresh.record.overlap_volume_mm3);
+  EXPECT_EQ(pressed.record.area_mm2, fresh.record.area_mm2);
 }
 
 TEST(VoxelContact, PunchDeeperThanTheBand) {

@@ -1,0 +1,141 @@
+#include "voxel/air_clearance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bitsim::voxel {
+namespace {
+
+constexpr int cell_voxels = static_cast<int>(Leaf::DIM);
+constexpr int log2_cell = static_cast<int>(Leaf::LOG2DIM);
+constexpr int margin_cells = 4;
+constexpr double unreached = 1e12;  // squared cell distance standing for "no rock": above any real one
+
+// Exact squared Euclidean distance transform of one line of samples, in place: f[q] becomes
+// min over p of (q - p)^2 + f[p]. The lower envelope of parabolas of Felzenszwalb and
+// Huttenlocher, "Distance Transforms of Sampled Functions" (Theory of Computing 8, 2012).
+void distance_transform_line(std::vector<double>& f, std::vector<int>& v, std::vector<double>& z,
+                             std::vector<double>& out) {
+  const int n = static_cast<int>(f.size());
+  v.assign(n, 0);
+  z.assign(n + 1, 0.0);
+  out.resize(n);
+  int k = 0;
+  z[0] = -1e300;
+  z[1] = 1e300;
+  const auto meet = [&](int q, int p) { return ((f[q] + double(q) * q) - (f[p] + double(p) * p)) / (2.0 * (q - p)); };
+  for (int q = 1; q < n; ++q) {
+    double s = meet(q, v[k]);
+    while (s <= z[k]) s = meet(q, v[--k]);
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = 1e300;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    out[q] = double(q - v[k]) * (q - v[k]) + f[v[k]];
+  }
+  f.swap(out);
+}
+
+Coord cell_of_voxel(const Coord& ijk) {
+  // Arithmetic shifts: floor division by the leaf size, negative indices included.
+  return Coord(ijk.x() >> log2_cell, ijk.y() >> log2_cell, ijk.z() >> log2_cell);
+}
+
+}  // namespace
+
+AirClearance::AirClearance(const Grid& rock, const VoxelFrame& frame)
+    : cell_mm_(cell_voxels * frame.h),
+      // The rock's interpolated distance can be <= 0 only within a voxel of a voxel that holds
+      // rock, so a cell's rock lies in a cube of cell_voxels + 1 voxels a side about its centre.
+      reach_mm_(0.5 * std::sqrt(3.0) * (cell_voxels + 1) * frame.h), h_(frame.h) {
+  std::vector<Coord> cells;
+  for (auto leaf = rock.tree().cbeginLeaf(); leaf; ++leaf) cells.push_back(cell_of_voxel(leaf->origin()));
+  std::vector<openvdb::CoordBBox> rock_tiles;
+  auto tile = rock.tree().cbeginValueAll();
+  tile.setMaxDepth(Grid::TreeType::ValueAllCIter::LEAF_DEPTH - 1);  // tiles only, not leaf voxels
+  for (; tile; ++tile)
+    if (*tile < 0) rock_tiles.push_back(tile.getBoundingBox());
+  if (cells.empty() && rock_tiles.empty()) {
+    no_rock_ = true;
+    return;
+  }
+
+  openvdb::CoordBBox box;
+  for (const Coord& c : cells) box.expand(c);
+  for (const openvdb::CoordBBox& t : rock_tiles) {
+    box.expand(cell_of_voxel(t.min()));
+    box.expand(cell_of_voxel(t.max()));
+  }
+  // Every rock point lies in the box of the rock's cells, grown by the voxel of reach.
+  for (int axis = 0; axis < 3; ++axis) {
+    rock_lo_[axis] = (box.min()[axis] * cell_voxels - 1) * h_;
+    rock_hi_[axis] = ((box.max()[axis] + 1) * cell_voxels) * h_;
+  }
+  // A margin of cells: the rock's reach beyond its cells stays inside the table's box, and
+  // points near the rock get the table's bound rather than the looser one from the box.
+  box.expand(margin_cells);
+  lo_ = box.min();
+  dims_ = box.dim();
+  const std::size_t nx = dims_.x(), ny = dims_.y(), nz = dims_.z();
+  const auto index = [&](std::size_t x, std::size_t y, std::size_t z) { return (x * ny + y) * nz + z; };
+  std::vector<double> squared(nx * ny * nz, unreached);
+  const auto mark = [&](const Coord& c) { squared[index(c.x() - lo_.x(), c.y() - lo_.y(), c.z() - lo_.z())] = 0; };
+  for (const Coord& c : cells) mark(c);
+  for (const openvdb::CoordBBox& t : rock_tiles) {
+    const openvdb::CoordBBox tile_cells(cell_of_voxel(t.min()), cell_of_voxel(t.max()));
+    for (auto c = tile_cells.begin(); c; ++c) mark(*c);
+  }
+
+  // Separable: one pass of line transforms along each axis.
+  std::vector<double> line, out, z_buffer;
+  std::vector<int> v_buffer;
+  const auto pass = [&](std::size_t n, std::size_t outer_a, std::size_t outer_b, auto at) {
+    line.resize(n);
+    for (std::size_t a = 0; a < outer_a; ++a)
+      for (std::size_t b = 0; b < outer_b; ++b) {
+        for (std::size_t q = 0; q < n; ++q) line[q] = squared[at(a, b, q)];
+        distance_transform_line(line, v_buffer, z_buffer, out);
+        for (std::size_t q = 0; q < n; ++q) squared[at(a, b, q)] = line[q];
+      }
+  };
+  pass(nz, nx, ny, [&](std::size_t x, std::size_t y, std::size_t q) { return index(x, y, q); });
+  pass(ny, nx, nz, [&](std::size_t x, std::size_t z, std::size_t q) { return index(x, q, z); });
+  pass(nx, ny, nz, [&](std::size_t y, std::size_t z, std::size_t q) { return index(q, y, z); });
+  distance_.resize(squared.size());
+  for (std::size_t i = 0; i < squared.size(); ++i) distance_[i] = static_cast<float>(std::sqrt(squared[i]));
+}
+
+double AirClearance::operator()(const core::Vec3& world) const {
+  if (no_rock_) return 1e300;
+  if (distance_.empty()) return 0.0;  // default-constructed
+  // Outside the table's box, the nearest point q of the box: every rock point r lies in the
+  // box, so |p - r|^2 >= |p - q|^2 + |q - r|^2.
+  core::Vec3 q = world;
+  double outside2 = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double a = (lo_[axis] * cell_voxels - 0.5) * h_;
+    const double b = ((lo_[axis] + dims_[axis]) * cell_voxels - 0.5) * h_;
+    const double clamped = std::clamp(world[axis], a, b);
+    outside2 += (world[axis] - clamped) * (world[axis] - clamped);
+    q[axis] = clamped;
+  }
+  // q's cell, the distance to the nearest rock cell's centre from there, less q's offset from its
+  // cell centre and the reach of that cell's rock.
+  Coord c;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int voxel = static_cast<int>(std::lround(q[axis] / h_));
+    c[axis] = std::clamp(voxel >> log2_cell, lo_[axis], lo_[axis] + dims_[axis] - 1);
+  }
+  const core::Vec3 centre = (core::Vec3(c.x(), c.y(), c.z()) * cell_voxels + core::Vec3::Constant(0.5 * (cell_voxels - 1))) * h_;
+  const std::size_t i =
+      (std::size_t(c.x() - lo_.x()) * dims_.y() + std::size_t(c.y() - lo_.y())) * dims_.z() + std::size_t(c.z() - lo_.z());
+  const double inside = std::max(0.0, distance_[i] * cell_mm_ - (q - centre).norm() - reach_mm_);
+  const core::Vec3 off_rock_box = (rock_lo_ - world).cwiseMax(world - rock_hi_).cwiseMax(core::Vec3::Zero());
+  return std::max(std::sqrt(outside2 + inside * inside), off_rock_box.norm());
+}
+
+}  // namespace bitsim::voxel
