@@ -29,11 +29,6 @@ struct ChordEnd {
   int segment = 0;
 };
 
-ChordEnd chord_end(const CutterSdf& sdf, const core::Vec3& local) {
-  const CutterDistance e = sdf.evaluate(local);
-  return {local, e.phi, e.gradient, e.segment};
-}
-
 // Least table distance along the chord a -> b, to within `tolerance` from above, or a lower
 // bound >= `stop` once the minimum is proven to be no less (the caller needs only phi < stop),
 // or the first value <= `floor` (the caller clamps there). The distance is convex along the
@@ -93,9 +88,135 @@ SweepPoint sweep_distance(const CutterSdf& sdf, const std::vector<ChordEnd>& end
   return best;
 }
 
-// One carve() call: walks the sweep's box a leaf at a time, and each leaf by halving cubes, so
-// that a cube whose centre is far enough from the sweep settles all its voxels at once (the
-// distance is 1-Lipschitz), and records each voxel the sweep changes with its measures.
+// Where one chord a -> b per voxel (a step of a single substep) settles the voxel from its
+// ends alone, as chord_minimum's first tests do, for a whole batch at once: the minimum at an
+// end (rising from a, or falling into b), or the first cutting-plane lower bound already
+// >= stop. Written without branches so that it vectorises (AVX2 where the CPU has it; same bits
+// either way); single precision, as the ends are.
+enum ChordVerdict : int { unchanged = 0, minimum_at_start = 1, minimum_at_end = 2, to_search = 3 };
+
+__attribute__((target_clones("avx2", "default")))
+void screen_chords(std::size_t count, const float* __restrict stop, const float* __restrict ax,
+                   const float* __restrict ay, const float* __restrict az, const float* __restrict aphi,
+                   const float* __restrict agx, const float* __restrict agy, const float* __restrict agz,
+                   const float* __restrict bx, const float* __restrict by, const float* __restrict bz,
+                   const float* __restrict bphi, const float* __restrict bgx, const float* __restrict bgy,
+                   const float* __restrict bgz, int* __restrict verdict) {
+  for (std::size_t n = 0; n < count; ++n) {
+    const float dx = bx[n] - ax[n], dy = by[n] - ay[n], dz = bz[n] - az[n];
+    const float glo = agx[n] * dx + agy[n] * dy + agz[n] * dz;
+    const float ghi = bgx[n] * dx + bgy[n] * dy + bgz[n] * dz;
+    const bool at_start = glo >= 0;
+    const bool at_end = !at_start & (ghi <= 0);
+    const float slope = at_start | at_end ? -1.0f : glo - ghi;  // < 0 in the search case
+    const float s = std::min(1.0f, std::max(0.0f, (bphi[n] - aphi[n] - ghi) / slope));
+    const float lower = aphi[n] + glo * s;
+    const int settled = at_start ? (aphi[n] < stop[n] ? minimum_at_start : unchanged)
+                                 : (bphi[n] < stop[n] ? minimum_at_end : unchanged);
+    verdict[n] = at_start | at_end ? settled : (lower >= stop[n] ? unchanged : to_search);
+  }
+}
+
+// The cutting-plane search of chord_minimum for the chords screen_chords left open, all at
+// once and for a fixed number of rounds, in single precision: each chord ends `unchanged` (its
+// minimum proven >= its stop), `found` (the minimum below the stop, to within the tolerance,
+// at parameter s: at an end, or inside with its gradient and segment), or `unfinished` after
+// the rounds (searched again one by one). The rounds are unrolled inside the loop over chords,
+// which GCC then vectorises like distance_loop (cutter_sdf.cpp).
+enum SearchState : int { search_unchanged = 0, search_found = 1, search_unfinished = 2 };
+enum SearchBest : int { best_at_start = 0, best_at_end = 1, best_inside = 2 };
+
+struct ChordSearch {
+  std::vector<std::uint32_t> lanes;                                // points of the batch searched
+  std::vector<float> ax, ay, az, dx, dy, dz, flo, glo, fhi, ghi, stop;  // chord: start, b - a, ends
+  std::vector<float> phi, s, gx, gy, gz;                           // the least distance found
+  std::vector<int> where, segment, state, evaluations;
+  void resize(std::size_t n) {
+    for (auto* v : {&ax, &ay, &az, &dx, &dy, &dz, &flo, &glo, &fhi, &ghi, &stop, &phi, &s, &gx, &gy, &gz}) v->resize(n);
+    for (auto* v : {&where, &segment, &state, &evaluations}) v->resize(n);
+  }
+};
+
+__attribute__((target_clones("avx2", "default")))
+void search_chord_loop(const TableSection<float>& section, float floor, float tolerance, std::size_t count,
+                       const float* __restrict ax, const float* __restrict ay, const float* __restrict az,
+                       const float* __restrict dx, const float* __restrict dy, const float* __restrict dz,
+                       const float* __restrict flo_in, const float* __restrict glo_in,
+                       const float* __restrict fhi_in, const float* __restrict ghi_in, const float* __restrict stop,
+                       float* __restrict best_phi, float* __restrict best_s, float* __restrict best_gx,
+                       float* __restrict best_gy, float* __restrict best_gz, int* __restrict best_where,
+                       int* __restrict best_segment, int* __restrict state_out, int* __restrict evaluations) {
+  constexpr int rounds = 8;
+  const TableSection<float> local = section;  // a local: its reads are safe to hoist
+  for (std::size_t n = 0; n < count; ++n) {
+    float lo = 0, flo = flo_in[n], glo = glo_in[n], hi = 1, fhi = fhi_in[n], ghi = ghi_in[n];
+    const int from_start = flo <= fhi;
+    float best = from_start ? flo : fhi, bs = from_start ? 0.0f : 1.0f, bgx = 0, bgy = 0, bgz = 0;
+    int where = from_start ? best_at_start : best_at_end, bseg = 0, state = search_unfinished, evaluated = 0;
+    // Masks as 32-bit ints, the width of the floats: GCC does not vectorise mixed-width ones.
+    int active = 1;
+#pragma GCC unroll 8
+    for (int round = 0; round < rounds; ++round) {
+      const float s = std::min(hi, std::max(lo, (fhi - flo + glo * lo - ghi * hi) / (glo - ghi)));
+      const float lower = flo + glo * (s - lo);
+      const int proven = lower >= stop[n];
+      // One comparison of one float: GCC does not vectorise a select between two comparisons.
+      const int converged = std::min(best - lower - tolerance, best - floor) <= 0;
+      // One two-way select per statement: GCC if-converts no more.
+      const int settled = best < stop[n] ? search_found : search_unchanged;
+      state = active & proven ? search_unchanged : state;
+      state = active & !proven & converged ? settled : state;
+      const int go = active & !proven & !converged;
+      float phi, gx, gy, gz;
+      int segment;
+      table_distance(local, ax[n] + s * dx[n], ay[n] + s * dy[n], az[n] + s * dz[n], phi, gx, gy, gz, segment);
+      evaluated += go;
+      const int better = go & (phi < best);
+      best = better ? phi : best;
+      bs = better ? s : bs;
+      bgx = better ? gx : bgx;
+      bgy = better ? gy : bgy;
+      bgz = better ? gz : bgz;
+      bseg = better ? segment : bseg;
+      where = better ? best_inside : where;
+      const float g = gx * dx[n] + gy * dy[n] + gz * dz[n];
+      const int falling = go & (g < 0), rising = go & (g > 0);
+      lo = falling ? s : lo;
+      flo = falling ? phi : flo;
+      glo = falling ? g : glo;
+      hi = rising ? s : hi;
+      fhi = rising ? phi : fhi;
+      ghi = rising ? g : ghi;
+      // Level: s is the minimum.
+      const int level = best < stop[n] ? search_found : search_unchanged;
+      state = go & !falling & !rising ? level : state;
+      active = go & (falling | rising);
+    }
+    best_phi[n] = best;
+    best_s[n] = bs;
+    best_gx[n] = bgx;
+    best_gy[n] = bgy;
+    best_gz[n] = bgz;
+    best_where[n] = where;
+    best_segment[n] = bseg;
+    state_out[n] = state;
+    evaluations[n] = evaluated;
+  }
+}
+
+void search_chords(const TableSection<float>& section, float floor, float tolerance, ChordSearch& c) {
+  search_chord_loop(section, floor, tolerance, c.lanes.size(), c.ax.data(), c.ay.data(), c.az.data(), c.dx.data(),
+                    c.dy.data(), c.dz.data(), c.flo.data(), c.glo.data(), c.fhi.data(), c.ghi.data(), c.stop.data(),
+                    c.phi.data(), c.s.data(), c.gx.data(), c.gy.data(), c.gz.data(), c.where.data(),
+                    c.segment.data(), c.state.data(), c.evaluations.data());
+}
+
+// One carve() call. The sweep's box is walked in cubes of three sizes: every leaf-sized cube
+// (8 voxels a side) that is not a tile of air, then the 4-voxel cubes of those the sweep comes
+// near, then the voxels of those. At each size the sweep distance at every cube centre (or
+// voxel) is found in one batch, and a cube far enough from the sweep settles all its voxels at
+// once (the distance is 1-Lipschitz). Each voxel the sweep changes is recorded with what it
+// adds to the chip's measures.
 class Carver {
 public:
   Carver(const Grid& rock, const TableSweep& sweep, const VoxelFrame& frame)
@@ -107,40 +228,79 @@ public:
     const int dim = static_cast<int>(Leaf::DIM);
     const core::Vec3 pad = core::Vec3::Constant(bg_ + frame_.h);
     const Coord lo = frame_.floor(sweep_.world_box.min - pad), hi = frame_.ceil(sweep_.world_box.max + pad);
+    const core::Vec3 box_centre = 0.5 * (sweep_.world_box.min + sweep_.world_box.max);
+    // No voxel of a cube is within the band of the sweep (so none changes: phi_old > -bg)
+    // when its centre is farther from the sweep than its half-diagonal plus the band.
+    const float leaf_stop = static_cast<float>(half_diagonal(dim) + bg_);
+    std::vector<const Leaf*> leaves;
+    std::vector<Coord> origins;
+    Points& cubes = points_[0];
+    cubes.clear();
     for (int i = lo.x() & ~(dim - 1); i <= hi.x(); i += dim)
       for (int j = lo.y() & ~(dim - 1); j <= hi.y(); j += dim)
         for (int k = lo.z() & ~(dim - 1); k <= hi.z(); k += dim) {
           const Coord origin(i, j, k);
           const Leaf* leaf = accessor_.probeConstLeaf(origin);
           if (!leaf && accessor_.getValue(origin) > 0) continue;  // a tile of air
-          visit_cube(leaf, origin, dim);
+          leaves.push_back(leaf);
+          origins.push_back(origin);
+          cubes.add(cube_centre(origin, dim) - box_centre, leaf_stop);
         }
+    sweep_batch(box_centre, cubes, found_[0]);
+    for (const auto& [n, sp] : found_[0]) visit_leaf(leaves[n], origins[n]);
     finish();
     return std::move(out_);
   }
 
 private:
-  // Cubes of `size` voxels a side: test the centre, then the 8 halves, down to the smallest
-  // cubes, whose voxels are tested against the cube's bound.
-  void visit_cube(const Leaf* leaf, const Coord& origin, int size) {
-    const core::Vec3 centre = frame_.centre(origin) + core::Vec3::Constant(0.5 * (size - 1) * frame_.h);
-    // No voxel of the cube is within the band of the sweep: nothing to change (phi_old > -bg).
-    const double stop = 0.5 * std::sqrt(3.0) * (size - 1) * frame_.h + bg_;
-    const double phi = distance(centre, stop);
-    if (phi >= stop) return;
-    const int half = size / 2;
-    if (size > smallest_cube) {
-      for (int n = 0; n < 8; ++n) visit_cube(leaf, origin.offsetBy((n >> 2) * half, ((n >> 1) & 1) * half, (n & 1) * half), half);
-      return;
+  static constexpr int smallest_cube = 4;  // voxels a side; 2 tests fewer voxels but evaluates more (measured)
+  static constexpr int cube_voxel_count = smallest_cube * smallest_cube * smallest_cube;
+
+  // What the batch of one cube size holds: each point's world offset from the batch's centre
+  // and the distance below which the sweep matters there.
+  struct Points {
+    std::vector<float> dx, dy, dz, stop;
+    void clear() {
+      for (auto* v : {&dx, &dy, &dz, &stop}) v->clear();
     }
-    visit_voxels(leaf, origin, phi, centre);
+    void add(const core::Vec3& offset, float below) {
+      dx.push_back(static_cast<float>(offset.x()));
+      dy.push_back(static_cast<float>(offset.y()));
+      dz.push_back(static_cast<float>(offset.z()));
+      stop.push_back(below);
+    }
+    std::size_t size() const { return stop.size(); }
+  };
+  using Found = std::vector<std::pair<std::size_t, SweepPoint>>;  // point, its sweep distance < stop
+
+  double half_diagonal(int size) const { return 0.5 * std::sqrt(3.0) * (size - 1) * frame_.h; }
+  core::Vec3 cube_centre(const Coord& origin, int size) const {
+    return frame_.centre(origin) + core::Vec3::Constant(0.5 * (size - 1) * frame_.h);
   }
 
-  // The voxels of a smallest cube: those the cube's bound leaves open are tested together, the
-  // table's distances at every substep pose in one vectorised batch per pose, then each one's
-  // chords.
-  void visit_voxels(const Leaf* leaf, const Coord& origin, double phi_cube, const core::Vec3& cube_centre) {
-    open_.clear();
+  // A leaf-sized cube the sweep comes near: its eight 4-voxel cubes.
+  void visit_leaf(const Leaf* leaf, const Coord& origin) {
+    const int dim = static_cast<int>(Leaf::DIM), half = dim / 2;
+    static_assert(static_cast<int>(Leaf::DIM) == 2 * smallest_cube);
+    const core::Vec3 centre = cube_centre(origin, dim);
+    const float stop = static_cast<float>(half_diagonal(half) + bg_);
+    Points& cubes = points_[1];
+    cubes.clear();
+    Coord children[8];
+    for (int n = 0; n < 8; ++n) {
+      children[n] = origin.offsetBy((n >> 2) * half, ((n >> 1) & 1) * half, (n & 1) * half);
+      cubes.add(cube_centre(children[n], half) - centre, stop);
+    }
+    sweep_batch(centre, cubes, found_[1]);
+    for (const auto& [n, sp] : found_[1]) visit_voxels(leaf, children[n], sp.phi);
+  }
+
+  // The voxels of a smallest cube whose centre is `phi_cube` from the sweep.
+  void visit_voxels(const Leaf* leaf, const Coord& origin, double phi_cube) {
+    const core::Vec3 centre = cube_centre(origin, smallest_cube);
+    Points& open = points_[2];
+    open.clear();
+    open_ijk_.clear();
     // Read straight from the leaf's buffer; no leaf: a tile of rock (run() skips air tiles).
     const float* buffer = leaf ? leaf->buffer().data() : nullptr;
     const Index cube_offset = leaf ? Leaf::coordToOffset(origin) : 0;
@@ -151,29 +311,97 @@ private:
       const float phi_old = buffer ? buffer[cube_offset + v.buffer_offset] : -bg_;
       if (phi_old >= bg_) continue;  // air beyond the band: nothing to remove
       if (phi_old >= v.distance + open_below) continue;
-      open_.add(origin.offsetBy(v.di, v.dj, v.dk), phi_old, v.offset);
+      open.add(v.offset, -phi_old);
+      open_ijk_.push_back(origin.offsetBy(v.di, v.dj, v.dk));
     }
-    if (open_.size() == 0) return;
-    const std::size_t poses = sweep_.world_to_table.size();
+    if (open.size() == 0) return;
+    out_.voxels_tested += open.size();
+    sweep_batch(centre, open, found_[2]);
+    for (const auto& [v, sp] : found_[2]) record(open_ijk_[v], -open.stop[v], sp);
+  }
+
+  // The sweep distance at every point of `points` (offsets from `centre`) that is below the
+  // point's stop, into `found`. The table's distances at the substep poses come in one
+  // vectorised batch per pose; with a single chord the ends settle most points in another
+  // (screen_chords); the rest are searched one by one.
+  void sweep_batch(const core::Vec3& centre, const Points& points, Found& found) {
+    found.clear();
+    const std::size_t count = points.size(), poses = sweep_.world_to_table.size();
+    if (count == 0) return;
     batches_.resize(poses);
     for (std::size_t i = 0; i < poses; ++i) {
       const RigidMap& to_table = sweep_.world_to_table[i];
-      sweep_.sdf->evaluate_batch(to_table.rotation, to_table.apply(cube_centre), open_.size(), open_.dx.data(),
-                                 open_.dy.data(), open_.dz.data(), batches_[i]);
+      sweep_.sdf->evaluate_batch(to_table.rotation, to_table.apply(centre), count, points.dx.data(),
+                                 points.dy.data(), points.dz.data(), batches_[i]);
     }
-    out_.table_evaluations += poses * open_.size();
-    out_.voxels_tested += open_.size();
-    ends_.resize(poses);
-    for (std::size_t v = 0; v < open_.size(); ++v) {
-      for (std::size_t i = 0; i < poses; ++i) {
-        const TableBatch& batch = batches_[i];
-        ends_[i] = {core::Vec3(batch.x[v], batch.y[v], batch.z[v]), batch.phi[v],
-                    core::Vec3(batch.gx[v], batch.gy[v], batch.gz[v]), batch.segment[v]};
+    out_.table_evaluations += poses * count;
+    if (poses != 2) {
+      for (std::size_t n = 0; n < count; ++n) search(n, points.stop[n], found);
+      return;
+    }
+    const TableBatch& a = batches_[0];
+    const TableBatch& b = batches_[1];
+    verdicts_.resize(count);
+    screen_chords(count, points.stop.data(), a.x.data(), a.y.data(), a.z.data(), a.phi.data(), a.gx.data(),
+                  a.gy.data(), a.gz.data(), b.x.data(), b.y.data(), b.z.data(), b.phi.data(), b.gx.data(),
+                  b.gy.data(), b.gz.data(), verdicts_.data());
+    searches_.lanes.clear();
+    for (std::size_t n = 0; n < count; ++n) {
+      if (verdicts_[n] == unchanged) continue;
+      if (verdicts_[n] == to_search) {
+        searches_.lanes.push_back(static_cast<std::uint32_t>(n));
+        continue;
       }
-      const float phi_old = open_.phi_old[v];
-      const SweepPoint sp = sweep_distance(*sweep_.sdf, ends_, -phi_old, -bg_, tolerance_, out_.table_evaluations);
-      if (sp.phi < -phi_old) record(open_.ijk[v], phi_old, sp);
+      const bool start = verdicts_[n] == minimum_at_start;
+      const TableBatch& end = start ? a : b;
+      found.emplace_back(n, SweepPoint{end.phi[n], 0, start ? 0.0 : 1.0,
+                                       core::Vec3(end.gx[n], end.gy[n], end.gz[n]), end.segment[n]});
     }
+    if (searches_.lanes.empty()) return;
+    // The open chords, packed for the vectorised search.
+    ChordSearch& c = searches_;
+    c.resize(c.lanes.size());
+    for (std::size_t l = 0; l < c.lanes.size(); ++l) {
+      const std::size_t n = c.lanes[l];
+      c.ax[l] = a.x[n];
+      c.ay[l] = a.y[n];
+      c.az[l] = a.z[n];
+      c.dx[l] = b.x[n] - a.x[n];
+      c.dy[l] = b.y[n] - a.y[n];
+      c.dz[l] = b.z[n] - a.z[n];
+      c.flo[l] = a.phi[n];
+      c.glo[l] = a.gx[n] * c.dx[l] + a.gy[n] * c.dy[l] + a.gz[n] * c.dz[l];
+      c.fhi[l] = b.phi[n];
+      c.ghi[l] = b.gx[n] * c.dx[l] + b.gy[n] * c.dy[l] + b.gz[n] * c.dz[l];
+      c.stop[l] = points.stop[n];
+    }
+    search_chords(sweep_.sdf->single_precision(), -bg_, static_cast<float>(tolerance_), c);
+    for (std::size_t l = 0; l < c.lanes.size(); ++l) {
+      const std::size_t n = c.lanes[l];
+      out_.table_evaluations += c.evaluations[l];
+      if (c.state[l] == search_unfinished) {
+        search(n, points.stop[n], found);
+      } else if (c.state[l] == search_found) {
+        const TableBatch* end = c.where[l] == best_at_start ? &a : c.where[l] == best_at_end ? &b : nullptr;
+        found.emplace_back(n, end ? SweepPoint{c.phi[l], 0, c.s[l], core::Vec3(end->gx[n], end->gy[n], end->gz[n]),
+                                               end->segment[n]}
+                                  : SweepPoint{c.phi[l], 0, c.s[l], core::Vec3(c.gx[l], c.gy[l], c.gz[l]),
+                                               c.segment[l]});
+      }
+    }
+  }
+
+  // Point n of the batch, by the chords' cutting planes from its ends in the batches.
+  void search(std::size_t n, double stop, Found& found) {
+    const std::size_t poses = sweep_.world_to_table.size();
+    ends_.resize(poses);
+    for (std::size_t i = 0; i < poses; ++i) {
+      const TableBatch& batch = batches_[i];
+      ends_[i] = {core::Vec3(batch.x[n], batch.y[n], batch.z[n]), batch.phi[n],
+                  core::Vec3(batch.gx[n], batch.gy[n], batch.gz[n]), batch.segment[n]};
+    }
+    const SweepPoint sp = sweep_distance(*sweep_.sdf, ends_, stop, -bg_, tolerance_, out_.table_evaluations);
+    if (sp.phi < stop) found.emplace_back(n, sp);
   }
 
   // A voxel the sweep changes: its new value and what it adds to the chip's measures.
@@ -210,9 +438,6 @@ private:
     double distance = 0;  ///< |offset|
   };
 
-  static constexpr int smallest_cube = 4;  // voxels a side; 2 tests fewer voxels but evaluates more (measured)
-  static constexpr int cube_voxel_count = smallest_cube * smallest_cube * smallest_cube;
-
   static std::array<CubeVoxel, cube_voxel_count> make_cube_voxels(double h) {
     std::array<CubeVoxel, cube_voxel_count> voxels;
     const double middle = 0.5 * (smallest_cube - 1);
@@ -227,33 +452,6 @@ private:
     }
     return voxels;
   }
-
-  // Sweep distance at a cube's centre, in double precision.
-  double distance(const core::Vec3& world, double stop) {
-    const std::size_t poses = sweep_.world_to_table.size();
-    ends_.resize(poses);
-    for (std::size_t i = 0; i < poses; ++i) ends_[i] = chord_end(*sweep_.sdf, sweep_.world_to_table[i].apply(world));
-    out_.table_evaluations += poses;
-    return sweep_distance(*sweep_.sdf, ends_, stop, -bg_, tolerance_, out_.table_evaluations).phi;
-  }
-
-  // The voxels of a cube left to test, with their offsets from its centre (world, mm).
-  struct OpenVoxels {
-    std::vector<Coord> ijk;
-    std::vector<float> phi_old, dx, dy, dz;
-    void clear() {
-      ijk.clear();
-      for (auto* v : {&phi_old, &dx, &dy, &dz}) v->clear();
-    }
-    void add(const Coord& c, float phi, const core::Vec3& offset) {
-      ijk.push_back(c);
-      phi_old.push_back(phi);
-      dx.push_back(static_cast<float>(offset.x()));
-      dy.push_back(static_cast<float>(offset.y()));
-      dz.push_back(static_cast<float>(offset.z()));
-    }
-    std::size_t size() const { return ijk.size(); }
-  };
 
   void finish() {
     core::CutRecord& cut = out_.cut;
@@ -280,10 +478,14 @@ private:
   Grid::ConstAccessor accessor_;
   const float bg_;
   const double eps_, voxel_volume_, tolerance_;
-  std::vector<ChordEnd> ends_;
   const std::array<CubeVoxel, cube_voxel_count> cube_voxels_;
-  OpenVoxels open_;
+  Points points_[3];                 // per cube size: leaf-sized cubes, 4-voxel cubes, voxels
+  Found found_[3];
+  std::vector<Coord> open_ijk_;      // the voxels in points_[2]
   std::vector<TableBatch> batches_;  // one per substep pose
+  std::vector<int> verdicts_;        // ChordVerdict of each point of a batch
+  ChordSearch searches_;             // of the points screen_chords left open
+  std::vector<ChordEnd> ends_;
   Carving out_;
   core::Vec3 centroid_sum_ = core::Vec3::Zero(), normal_sum_ = core::Vec3::Zero();
   double depth_band_ = 0;

@@ -56,7 +56,7 @@ struct TableSection {
 template <class T>
 inline void table_distance(const TableSection<T>& s, T x, T y, T z, T& phi, T& gx, T& gy, T& gz, int& segment) {
   const T rho = std::sqrt(x * x + y * y);
-  T best2 = T(1e30), qr = 0, qz = 0;
+  T best2 = T(1e30), qr = 0, qz = 0, nr = 0, nz = 1;
   int best = 0;
 #pragma GCC unroll 4
   for (int i = 0; i < 4; ++i) {
@@ -68,6 +68,8 @@ inline void table_distance(const TableSection<T>& s, T x, T y, T z, T& phi, T& g
     best2 = better ? d2 : best2;
     qr = better ? ar : qr;
     qz = better ? az : qz;
+    nr = better ? s.normal_r[i] : nr;
+    nz = better ? s.normal_z[i] : nz;
     best = better ? i : best;
   }
   const T d = std::sqrt(best2);
@@ -82,11 +84,6 @@ inline void table_distance(const TableSection<T>& s, T x, T y, T z, T& phi, T& g
   // boundary itself, the outward normal of the nearest segment.
   const bool off_boundary = d > T(1e-12);
   const T scale = sign / (off_boundary ? d : T(1));
-  // Every normal read, then one picked: a read under a condition would be a branch.
-  const T nr0 = s.normal_r[0], nr1 = s.normal_r[1], nr2 = s.normal_r[2], nr3 = s.normal_r[3];
-  const T nz0 = s.normal_z[0], nz1 = s.normal_z[1], nz2 = s.normal_z[2], nz3 = s.normal_z[3];
-  const T nr = best == 0 ? nr0 : best == 1 ? nr1 : best == 2 ? nr2 : nr3;
-  const T nz = best == 0 ? nz0 : best == 1 ? nz1 : best == 2 ? nz2 : nz3;
   const T gr = off_boundary ? (rho - qr) * scale : nr;
   gz = off_boundary ? (z - qz) * scale : nz;
   const bool off_axis = rho > T(1e-12);
@@ -143,6 +140,9 @@ public:
   /// (cutter_sdf.cpp).
   void evaluate_batch(const core::Mat3& rotation, const core::Vec3& origin_local, std::size_t count,
                       const float* dx, const float* dy, const float* dz, TableBatch& out) const;
+
+  /// The section in single precision, for vectorised loops elsewhere (carve.cpp).
+  const TableSection<float>& single_precision() const { return fast_; }
 
   /// The region a section segment belongs to.
   core::CutterRegion region(int segment) const {

@@ -9,6 +9,7 @@
 /// from eight tree lookups. Leaves keep a meaningful value (+-background) in their inactive
 /// voxels, so the buffer is read whole.
 
+#include <array>
 #include <cmath>
 
 #include "voxel/level_set.hpp"
@@ -28,8 +29,16 @@ public:
     constexpr int last = static_cast<int>(Leaf::DIM) - 1;
     constexpr int log2 = static_cast<int>(Leaf::LOG2DIM);
     const int li = i & last, lj = j & last, lk = k & last;
-    // Along each axis the second corner lies in the next leaf-sized cell when the first is on
-    // the cell's last voxel (1 time in 8): up to 2 x 2 x 2 cells, each a leaf or one tile value.
+    if (li != last && lj != last && lk != last) {
+      // All eight corners in one leaf-sized cell (the common case, written out).
+      const Leaf* leaf = accessor_.probeConstLeaf(Coord(i, j, k));
+      if (!leaf) return accessor_.getValue(Coord(i, j, k));  // within one tile: one value throughout
+      constexpr int dy = 1 << log2, dx = 1 << (2 * log2);
+      const float* d = leaf->buffer().data() + (li << (2 * log2)) + (lj << log2) + lk;
+      return interpolate({d[0], d[1], d[dy], d[dy + 1], d[dx], d[dx + 1], d[dx + dy], d[dx + dy + 1]}, u, v, w);
+    }
+    // Otherwise, along an axis where the first corner is on the cell's last voxel, the second
+    // lies in the next cell: up to 2 x 2 x 2 cells, each a leaf or one tile value.
     const int ni = li == last ? 2 : 1, nj = lj == last ? 2 : 1, nk = lk == last ? 2 : 1;
     const float* data[2][2][2] = {};
     float tile[2][2][2] = {};
@@ -40,9 +49,7 @@ public:
           if (const Leaf* leaf = accessor_.probeConstLeaf(cell)) data[a][b][c] = leaf->buffer().data();
           else tile[a][b][c] = accessor_.getValue(cell);
         }
-    // A single cell without a leaf lies within one tile: one value throughout.
-    if (ni * nj * nk == 1 && !data[0][0][0]) return tile[0][0][0];
-    double corner[8];
+    std::array<double, 8> corner;
     for (int n = 0; n < 8; ++n) {
       const int di = n >> 2, dj = (n >> 1) & 1, dk = n & 1;
       // Which cell the corner is in, and its place in that cell's buffer (x-major).
@@ -50,15 +57,20 @@ public:
       const int offset = (((li + di) & last) << (2 * log2)) + (((lj + dj) & last) << log2) + ((lk + dk) & last);
       corner[n] = data[a][b][c] ? data[a][b][c][offset] : tile[a][b][c];
     }
-    const double c00 = corner[0] + w * (corner[1] - corner[0]), c01 = corner[2] + w * (corner[3] - corner[2]);
-    const double c10 = corner[4] + w * (corner[5] - corner[4]), c11 = corner[6] + w * (corner[7] - corner[6]);
-    const double c0 = c00 + v * (c01 - c00), c1 = c10 + v * (c11 - c10);
-    return c0 + u * (c1 - c0);
+    return interpolate(corner, u, v, w);
   }
 
   const Grid::ConstAccessor& accessor() const { return accessor_; }
 
 private:
+  // Trilinear interpolation of corners ordered (x, y, z) = (n >> 2, (n >> 1) & 1, n & 1).
+  static double interpolate(const std::array<double, 8>& c, double u, double v, double w) {
+    const double c00 = c[0] + w * (c[1] - c[0]), c01 = c[2] + w * (c[3] - c[2]);
+    const double c10 = c[4] + w * (c[5] - c[4]), c11 = c[6] + w * (c[7] - c[6]);
+    const double c0 = c00 + v * (c01 - c00), c1 = c10 + v * (c11 - c10);
+    return c0 + u * (c1 - c0);
+  }
+
   Grid::ConstAccessor accessor_;
   double inverse_h_;
 };
