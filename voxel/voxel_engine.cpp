@@ -5,6 +5,7 @@
 #include <openvdb/tools/Prune.h>
 #include <openvdb/tools/VolumeToMesh.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include "core/cutter_geometry.hpp"
 #include "core/error.hpp"
@@ -107,12 +108,21 @@ void VoxelEngine::start(const core::Bit& bit, const core::RockOptions& rock, con
           for (double z : {-t, 0.0}) s.corners.emplace_back(x, y, z);
       m.cutters.push_back(std::move(s));
     } else {
-      m.contacts.push_back({static_cast<int>(p), make_part_surface(part.mesh, sample_spacing_voxels * m.frame.h,
-                                                                   sample_sub_block_voxels * m.frame.h,
-                                                                   sub_blocks_per_side), {}});
+      m.contacts.push_back({static_cast<int>(p), {}, {}});
     }
   }
-  InitialRock initial = build_rock(bit, rock, motion, run_reach(bit, motion, end_time_s), m.frame);
+  // The contact surfaces and the rock at once: neither needs the other, and the biggest
+  // surface (the body's) alone takes about as long as the rock.
+  InitialRock initial;
+  tbb::parallel_invoke(
+      [&] {
+        tbb::parallel_for(std::size_t(0), m.contacts.size(), [&](std::size_t i) {
+          m.contacts[i].surface = make_part_surface(bit.parts[m.contacts[i].part].mesh,
+                                                    sample_spacing_voxels * m.frame.h,
+                                                    sample_sub_block_voxels * m.frame.h, sub_blocks_per_side);
+        });
+      },
+      [&] { initial = build_rock(bit, rock, motion, run_reach(bit, motion, end_time_s), m.frame); });
   m.rock = initial.grid;
   m.rock_extent = initial.extent;
   m.air = AirClearance(*m.rock, m.frame);
