@@ -25,6 +25,12 @@ public:
   /// (mm, >= 0), for this rock and any rock carved from it.
   double operator()(const core::Vec3& world) const;
 
+  /// Within a few cells of the rock the bound falls short of the true distance by less than
+  /// this (mm): a cell's reach, the offset from its centre, and the band's leaves standing out of
+  /// the rock by up to a cell. A bound b at a point then caps it anywhere within d of there
+  /// at b + d + slack.
+  double slack_mm() const { return 3 * cell_mm_; }
+
 private:
   double cell_mm_ = 0;            ///< a leaf's side
   double reach_mm_ = 0;           ///< half-diagonal of the region a cell's voxels can make rock

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
-#include <unordered_map>
 
 #include "voxel/rock_sampler.hpp"
 
@@ -13,17 +13,34 @@ namespace {
 constexpr double resolution_floor = 0.05;  // interference below this many voxels is not contact
 constexpr double deepest_march_mm = 50;    // a buried surface point deeper than this is reported at this depth
 
-struct CoordHash {
-  std::size_t operator()(const Coord& c) const {
-    return (static_cast<std::size_t>(c.x()) * 73856093u) ^ (static_cast<std::size_t>(c.y()) * 19349663u) ^
-           (static_cast<std::size_t>(c.z()) * 83492791u);
-  }
-};
-
-// Connected components of a cell set (26-neighbourhood), by union-find.
+// Connected components of a cell set (26-neighbourhood), by union-find. Cells are found by a
+// dense index of their bounding box when that is small (a patch spans few cells), else by
+// binary search in the sorted cells.
 int count_patches(const std::vector<Coord>& cells) {
-  std::unordered_map<Coord, int, CoordHash> index;
-  for (std::size_t i = 0; i < cells.size(); ++i) index.emplace(cells[i], static_cast<int>(i));
+  if (cells.empty()) return 0;
+  openvdb::CoordBBox box;
+  for (const Coord& c : cells) box.expand(c);
+  box.expand(1);  // every neighbour looked up lies in the box
+  const Coord dims = box.dim();
+  const std::size_t volume = static_cast<std::size_t>(dims.x()) * dims.y() * dims.z();
+  const bool dense = volume <= 64 * cells.size() + 4096;
+  const auto slot = [&](const Coord& c) {
+    return (static_cast<std::size_t>(c.x() - box.min().x()) * dims.y() + (c.y() - box.min().y())) * dims.z() +
+           (c.z() - box.min().z());
+  };
+  std::vector<int> index(dense ? volume : 0, -1);
+  std::vector<std::pair<Coord, int>> sorted;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (dense) index[slot(cells[i])] = static_cast<int>(i);
+    else sorted.emplace_back(cells[i], static_cast<int>(i));
+  }
+  std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  const auto lookup = [&](const Coord& c) {
+    if (dense) return index[slot(c)];
+    const auto it = std::lower_bound(sorted.begin(), sorted.end(), c,
+                                     [](const auto& entry, const Coord& key) { return entry.first < key; });
+    return it != sorted.end() && it->first == c ? it->second : -1;
+  };
   std::vector<int> parent(cells.size());
   std::iota(parent.begin(), parent.end(), 0);
   const auto find = [&](int i) {
@@ -34,8 +51,8 @@ int count_patches(const std::vector<Coord>& cells) {
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = index.find(cells[i].offsetBy(dx, dy, dz));
-          if (it != index.end()) parent[find(static_cast<int>(i))] = find(it->second);
+          const int j = lookup(cells[i].offsetBy(dx, dy, dz));
+          if (j >= 0) parent[find(static_cast<int>(i))] = find(j);
         }
   int patches = 0;
   for (std::size_t i = 0; i < cells.size(); ++i) patches += find(static_cast<int>(i)) == static_cast<int>(i);
@@ -55,18 +72,22 @@ public:
   ContactMeasure run() {
     const std::size_t blocks = surface_.blocks.size();
     if (memory_.clearance_mm.size() != blocks) {
-      memory_.clearance_mm.assign(blocks, -1.0f);
+      memory_.clearance_mm.assign(blocks, std::numeric_limits<float>::quiet_NaN());
       memory_.centre.assign(blocks, core::Vec3::Zero());
     }
     for (std::size_t k = 0; k < blocks; ++k) {
       const SampleBlock& block = surface_.blocks[k];
       const core::Vec3 centre = world(block.centre);
       // Still beyond the band since the clearance was last established: nothing to measure.
-      if (memory_.clearance_mm[k] - (centre - memory_.centre[k]).norm() >= bg_) continue;
-      const double air = air_(centre) - block.radius_mm;
-      memory_.clearance_mm[k] = static_cast<float>(air);
-      memory_.centre[k] = centre;
-      if (air >= bg_) continue;
+      const double moved = (centre - memory_.centre[k]).norm();
+      if (memory_.clearance_mm[k] - moved >= bg_) continue;
+      // A new bound, unless it cannot reach the band's width yet (the part is near the rock).
+      if (std::isnan(memory_.clearance_mm[k]) || memory_.clearance_mm[k] + moved + air_.slack_mm() >= bg_) {
+        const double air = air_(centre) - block.radius_mm;
+        memory_.clearance_mm[k] = static_cast<float>(air);
+        memory_.centre[k] = centre;
+        if (air >= bg_) continue;
+      }
       if (!may_touch(block, centre, false, block.begin, block.end)) continue;
       for (std::uint32_t b = block.begin; b < block.end; ++b) {
         const SampleBlock& sub = surface_.sub_blocks[b];

@@ -28,7 +28,7 @@ struct ContactMeasure {
 /// ever removed, so the sphere stays at least that clear less the distance it has moved since,
 /// and a block far from the rock is retested only once it may have come within the band.
 struct ClearanceMemory {
-  std::vector<float> clearance_mm;  ///< per block; negative: nothing known
+  std::vector<float> clearance_mm;  ///< per block, mm; NaN: nothing known yet
   std::vector<core::Vec3> centre;   ///< world, where the clearance was established
 };
 
