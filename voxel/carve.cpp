@@ -146,7 +146,7 @@ void search_chord_loop(const TableSection<float>& section, float floor, float to
                        float* __restrict best_phi, float* __restrict best_s, float* __restrict best_gx,
                        float* __restrict best_gy, float* __restrict best_gz, int* __restrict best_where,
                        int* __restrict best_segment, int* __restrict state_out, int* __restrict evaluations) {
-  constexpr int rounds = 8;
+  constexpr int rounds = 6;
   const TableSection<float> local = section;  // a local: its reads are safe to hoist
   for (std::size_t n = 0; n < count; ++n) {
     float lo = 0, flo = flo_in[n], glo = glo_in[n], hi = 1, fhi = fhi_in[n], ghi = ghi_in[n];
@@ -155,7 +155,7 @@ void search_chord_loop(const TableSection<float>& section, float floor, float to
     int where = from_start ? best_at_start : best_at_end, bseg = 0, state = search_unfinished, evaluated = 0;
     // Masks as 32-bit ints, the width of the floats: GCC does not vectorise mixed-width ones.
     int active = 1;
-#pragma GCC unroll 8
+#pragma GCC unroll 6
     for (int round = 0; round < rounds; ++round) {
       const float s = std::min(hi, std::max(lo, (fhi - flo + glo * lo - ghi * hi) / (glo - ghi)));
       const float lower = flo + glo * (s - lo);
