@@ -80,6 +80,11 @@ AirClearance::AirClearance(const Grid& rock, const VoxelFrame& frame)
   box.expand(margin_cells);
   lo_ = box.min();
   dims_ = box.dim();
+  inverse_h_ = 1.0 / h_;
+  for (int axis = 0; axis < 3; ++axis) {
+    table_lo_[axis] = (lo_[axis] * cell_voxels - 0.5) * h_;
+    table_hi_[axis] = ((lo_[axis] + dims_[axis]) * cell_voxels - 0.5) * h_;
+  }
   const std::size_t nx = dims_.x(), ny = dims_.y(), nz = dims_.z();
   const auto index = [&](std::size_t x, std::size_t y, std::size_t z) { return (x * ny + y) * nz + z; };
   std::vector<double> squared(nx * ny * nz, unreached);
@@ -114,28 +119,23 @@ double AirClearance::operator()(const core::Vec3& world) const {
   if (distance_.empty()) return 0.0;  // default-constructed
   // Outside the table's box, the nearest point q of the box: every rock point r lies in the
   // box, so |p - r|^2 >= |p - q|^2 + |q - r|^2.
-  core::Vec3 q = world;
-  double outside2 = 0;
-  for (int axis = 0; axis < 3; ++axis) {
-    const double a = (lo_[axis] * cell_voxels - 0.5) * h_;
-    const double b = ((lo_[axis] + dims_[axis]) * cell_voxels - 0.5) * h_;
-    const double clamped = std::clamp(world[axis], a, b);
-    outside2 += (world[axis] - clamped) * (world[axis] - clamped);
-    q[axis] = clamped;
-  }
+  const core::Vec3 q = world.cwiseMax(table_lo_).cwiseMin(table_hi_);
+  const double outside2 = (world - q).squaredNorm();
   // q's cell, the distance to the nearest rock cell's centre from there, less q's offset from its
   // cell centre and the reach of that cell's rock.
   Coord c;
   for (int axis = 0; axis < 3; ++axis) {
-    const int voxel = static_cast<int>(std::lround(q[axis] / h_));
+    const int voxel = static_cast<int>(std::floor(q[axis] * inverse_h_ + 0.5));
     c[axis] = std::clamp(voxel >> log2_cell, lo_[axis], lo_[axis] + dims_[axis] - 1);
   }
-  const core::Vec3 centre = (core::Vec3(c.x(), c.y(), c.z()) * cell_voxels + core::Vec3::Constant(0.5 * (cell_voxels - 1))) * h_;
-  const std::size_t i =
-      (std::size_t(c.x() - lo_.x()) * dims_.y() + std::size_t(c.y() - lo_.y())) * dims_.z() + std::size_t(c.z() - lo_.z());
+  const core::Vec3 centre = (core::Vec3(c.x(), c.y(), c.z()) * cell_voxels +
+                             core::Vec3::Constant(0.5 * (cell_voxels - 1))) * h_;
+  const std::size_t i = (std::size_t(c.x() - lo_.x()) * dims_.y() + std::size_t(c.y() - lo_.y())) * dims_.z() +
+                        std::size_t(c.z() - lo_.z());
   const double inside = std::max(0.0, distance_[i] * cell_mm_ - (q - centre).norm() - reach_mm_);
-  const core::Vec3 off_rock_box = (rock_lo_ - world).cwiseMax(world - rock_hi_).cwiseMax(core::Vec3::Zero());
-  return std::max(std::sqrt(outside2 + inside * inside), off_rock_box.norm());
+  const double off_rock_box2 =
+      (rock_lo_ - world).cwiseMax(world - rock_hi_).cwiseMax(core::Vec3::Zero()).squaredNorm();
+  return std::sqrt(std::max(outside2 + inside * inside, off_rock_box2));
 }
 
 }  // namespace bitsim::voxel

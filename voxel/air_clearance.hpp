@@ -38,6 +38,8 @@ private:
   bool no_rock_ = false;          ///< built from a grid without rock: everything is clear
   core::Vec3 rock_lo_ = core::Vec3::Zero(), rock_hi_ = core::Vec3::Zero();  ///< world box holding all rock
   Coord lo_, dims_;               ///< cell index box of the table
+  core::Vec3 table_lo_ = core::Vec3::Zero(), table_hi_ = core::Vec3::Zero();  ///< its world box
+  double inverse_h_ = 0;
   std::vector<float> distance_;   ///< cell units, to the nearest cell with rock or band
 };
 
