@@ -413,7 +413,8 @@ private:
     const core::CutterRegion region = sweep_.sdf->region(sp.segment);
     const core::Vec3 outward = -(sweep_.table_to_world[sp.interval].rotation * sp.gradient);
     out_.changes.push_back({ijk, phi_old, phi_new, static_cast<std::uint8_t>(region)});
-    const double dv = (inside_fraction(phi_old, eps_) - inside_fraction(phi_new, eps_)) * voxel_volume_;
+    const SmoothedIndicator after = smoothed_indicator(phi_new, eps_);
+    const double dv = (inside_fraction(phi_old, eps_) - after.inside) * voxel_volume_;
     if (dv > 0) {
       out_.cut.removed_volume_mm3 += dv;
       out_.cut.region_volume_mm3[static_cast<int>(region)] += dv;
@@ -422,7 +423,7 @@ private:
     }
     // The new rock surface is the sweep's: its normal, out of the rock, is minus the sweep's
     // gradient.
-    normal_sum_ += surface_delta(phi_new, eps_) * voxel_volume_ * outward;
+    normal_sum_ += after.delta * voxel_volume_ * outward;
     if (std::abs(phi_new) <= frame_.h) {
       depth_band_ = std::max(depth_band_, double(phi_new) - double(phi_old));
       if (phi_old <= -bg_ + 1e-6f) depth_clamped_ = true;

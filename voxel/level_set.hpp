@@ -38,6 +38,21 @@ inline double surface_delta(double phi, double eps) {
   return 0.5 / eps * (1.0 + std::cos(core::pi * phi / eps));
 }
 
+/// inside_fraction and surface_delta of one value at once, with one sincos call (the sweep
+/// needs both for every voxel it changes).
+struct SmoothedIndicator {
+  double inside = 0;  ///< inside_fraction
+  double delta = 0;   ///< surface_delta
+};
+inline SmoothedIndicator smoothed_indicator(double phi, double eps) {
+  if (phi <= -eps) return {1.0, 0.0};
+  if (phi >= eps) return {0.0, 0.0};
+  const double x = phi / eps;
+  double sine, cosine;
+  ::sincos(core::pi * x, &sine, &cosine);
+  return {0.5 * (1.0 - x - sine / core::pi), 0.5 / eps * (1.0 + cosine)};
+}
+
 /// Voxel index space: voxel (i, j, k) has its centre at (i, j, k) * h in the world frame.
 struct VoxelFrame {
   double h = 0.25;       ///< voxel size, mm

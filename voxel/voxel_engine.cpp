@@ -161,11 +161,14 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
     if (cut.removed_volume_mm3 > 0 && cut.depth_mm < 2 * m.frame.h)
       add_flag(out, part, "thin_chip", span, carvings[i].box, cut.depth_mm);
   }
-  // Slivers, once every carving of the step is in the rock.
-  for (std::size_t i = 0; i < m.cutters.size(); ++i) {
-    const SliverReport sliver = find_slivers(*m.rock, carvings[i], m.frame, 2 * m.frame.h);
-    if (sliver.found) add_flag(out, m.cutters[i].part, "rock_sliver", span, sliver.box, sliver.thickness_mm);
-  }
+  // Slivers, once every carving of the step is in the rock (read-only: in parallel).
+  std::vector<SliverReport> slivers(m.cutters.size());
+  tbb::parallel_for(std::size_t(0), m.cutters.size(), [&](std::size_t i) {
+    slivers[i] = find_slivers(*m.rock, carvings[i], m.frame, 2 * m.frame.h);
+  });
+  for (std::size_t i = 0; i < m.cutters.size(); ++i)
+    if (slivers[i].found)
+      add_flag(out, m.cutters[i].part, "rock_sliver", span, slivers[i].box, slivers[i].thickness_mm);
 
   // Exact pruning (uniform nodes only), not pruneLevelSet: see fill_rock in rock_builder.cpp.
   if (++m.steps_done % prune_every_steps == 0) openvdb::tools::prune(m.rock->tree());
