@@ -31,8 +31,9 @@ public:
     const int li = i & last, lj = j & last, lk = k & last;
     if (li != last && lj != last && lk != last) {
       // All eight corners in one leaf-sized cell (the common case, written out).
-      const Leaf* leaf = accessor_.probeConstLeaf(Coord(i, j, k));
-      if (!leaf) return accessor_.getValue(Coord(i, j, k));  // within one tile: one value throughout
+      const Cell& cell = cell_at(i, j, k);
+      const Leaf* leaf = cell.leaf;
+      if (!leaf) return cell.tile;  // within one tile: one value throughout
       constexpr int dy = 1 << log2, dx = 1 << (2 * log2);
       const float* d = leaf->buffer().data() + (li << (2 * log2)) + (lj << log2) + lk;
       return interpolate({d[0], d[1], d[dy], d[dy + 1], d[dx], d[dx + 1], d[dx + dy], d[dx + dy + 1]}, u, v, w);
@@ -45,9 +46,9 @@ public:
     for (int a = 0; a < ni; ++a)
       for (int b = 0; b < nj; ++b)
         for (int c = 0; c < nk; ++c) {
-          const Coord cell(i + a, j + b, k + c);
-          if (const Leaf* leaf = accessor_.probeConstLeaf(cell)) data[a][b][c] = leaf->buffer().data();
-          else tile[a][b][c] = accessor_.getValue(cell);
+          const Cell& cell = cell_at(i + a, j + b, k + c);
+          if (cell.leaf) data[a][b][c] = cell.leaf->buffer().data();
+          else tile[a][b][c] = cell.tile;
         }
     std::array<double, 8> corner;
     for (int n = 0; n < 8; ++n) {
@@ -63,6 +64,33 @@ public:
   const Grid::ConstAccessor& accessor() const { return accessor_; }
 
 private:
+  // A leaf-sized cell: its leaf, or the value of the tile covering it.
+  struct Cell {
+    Coord origin = Coord::max();
+    const Leaf* leaf = nullptr;
+    float tile = 0;
+  };
+
+  // The cell holding voxel (i, j, k), through a small direct-mapped cache of cells: the
+  // points a contact part's samples read in turn come from a handful of leaves, which the
+  // accessor's one-leaf cache keeps evicting.
+  const Cell& cell_at(int i, int j, int k) {
+    constexpr int mask = ~(static_cast<int>(Leaf::DIM) - 1);
+    const Coord origin(i & mask, j & mask, k & mask);
+    const unsigned slot = (static_cast<unsigned>(origin.x() >> Leaf::LOG2DIM) * 1u +
+                           static_cast<unsigned>(origin.y() >> Leaf::LOG2DIM) * 3u +
+                           static_cast<unsigned>(origin.z() >> Leaf::LOG2DIM) * 5u) % cache_size;
+    Cell& cell = cache_[slot];
+    if (cell.origin != origin) {
+      cell.origin = origin;
+      cell.leaf = accessor_.probeConstLeaf(origin);
+      cell.tile = cell.leaf ? 0.0f : accessor_.getValue(origin);
+    }
+    return cell;
+  }
+
+  static constexpr unsigned cache_size = 16;
+
   // Trilinear interpolation of corners ordered (x, y, z) = (n >> 2, (n >> 1) & 1, n & 1).
   static double interpolate(const std::array<double, 8>& c, double u, double v, double w) {
     const double c00 = c[0] + w * (c[1] - c[0]), c01 = c[2] + w * (c[3] - c[2]);
@@ -73,6 +101,7 @@ private:
 
   Grid::ConstAccessor accessor_;
   double inverse_h_;
+  std::array<Cell, cache_size> cache_{};
 };
 
 }  // namespace bitsim::voxel
