@@ -139,8 +139,12 @@ int main(int argc, char** argv) {
     if (cases.count("steady")) rows.push_back(helix("steady helix, pdc-8.5in-6blade", {}, h));
     if (cases.count("gauge")) rows.push_back(gauge(h, 1.0));
     for (const Row& r : rows) {
-      std::printf("| %s | %.2f | %.4f | %.4f | %+.2f %% | %s | %.1f |\n", r.name.c_str(), r.size, r.value, r.expected,
-                  100 * (r.value / r.expected - 1), r.unit.c_str(), r.seconds);
+      // A penetration's target is a fraction of a voxel: its error in mm; the others' relative.
+      char error[32];
+      if (r.unit == "mm") std::snprintf(error, sizeof error, "%+.4f mm", r.value - r.expected);
+      else std::snprintf(error, sizeof error, "%+.2f %%", 100 * (r.value / r.expected - 1));
+      std::printf("| %s | %.2f | %.4f | %.4f | %s | %s | %.1f |\n", r.name.c_str(), r.size, r.value, r.expected, error,
+                  r.unit.c_str(), r.seconds);
       std::fflush(stdout);
     }
   }

@@ -13,52 +13,6 @@ namespace {
 constexpr double resolution_floor = 0.05;  // interference below this many voxels is not contact
 constexpr double deepest_march_mm = 50;    // a buried surface point deeper than this is reported at this depth
 
-// Connected components of a cell set (26-neighbourhood), by union-find. Cells are found by a
-// dense index of their bounding box when that is small (a patch spans few cells), else by
-// binary search in the sorted cells.
-int count_patches(const std::vector<Coord>& cells) {
-  if (cells.empty()) return 0;
-  openvdb::CoordBBox box;
-  for (const Coord& c : cells) box.expand(c);
-  box.expand(1);  // every neighbour looked up lies in the box
-  const Coord dims = box.dim();
-  const std::size_t volume = static_cast<std::size_t>(dims.x()) * dims.y() * dims.z();
-  const bool dense = volume <= 64 * cells.size() + 4096;
-  const auto slot = [&](const Coord& c) {
-    return (static_cast<std::size_t>(c.x() - box.min().x()) * dims.y() + (c.y() - box.min().y())) * dims.z() +
-           (c.z() - box.min().z());
-  };
-  std::vector<int> index(dense ? volume : 0, -1);
-  std::vector<std::pair<Coord, int>> sorted;
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    if (dense) index[slot(cells[i])] = static_cast<int>(i);
-    else sorted.emplace_back(cells[i], static_cast<int>(i));
-  }
-  std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  const auto lookup = [&](const Coord& c) {
-    if (dense) return index[slot(c)];
-    const auto it = std::lower_bound(sorted.begin(), sorted.end(), c,
-                                     [](const auto& entry, const Coord& key) { return entry.first < key; });
-    return it != sorted.end() && it->first == c ? it->second : -1;
-  };
-  std::vector<int> parent(cells.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  const auto find = [&](int i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (std::size_t i = 0; i < cells.size(); ++i)
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const int j = lookup(cells[i].offsetBy(dx, dy, dz));
-          if (j >= 0) parent[find(static_cast<int>(i))] = find(j);
-        }
-  int patches = 0;
-  for (std::size_t i = 0; i < cells.size(); ++i) patches += find(static_cast<int>(i)) == static_cast<int>(i);
-  return patches;
-}
-
 // One measure_contact() call: the part's blocks, then sub-blocks, are tested against the rock
 // and the samples of those that may touch are measured one by one.
 class ContactMeter {
@@ -268,6 +222,51 @@ private:
 };
 
 }  // namespace
+
+// By union-find. Cells are found by a dense index of their bounding box when that is small (a
+// part's patches span few cells), else by binary search in the sorted cells.
+int count_patches(const std::vector<Coord>& cells) {
+  if (cells.empty()) return 0;
+  openvdb::CoordBBox box;
+  for (const Coord& c : cells) box.expand(c);
+  box.expand(1);  // every neighbour looked up lies in the box
+  const Coord dims = box.dim();
+  const std::size_t volume = static_cast<std::size_t>(dims.x()) * dims.y() * dims.z();
+  const bool dense = volume <= 64 * cells.size() + 4096;
+  const auto slot = [&](const Coord& c) {
+    return (static_cast<std::size_t>(c.x() - box.min().x()) * dims.y() + (c.y() - box.min().y())) * dims.z() +
+           (c.z() - box.min().z());
+  };
+  std::vector<int> index(dense ? volume : 0, -1);
+  std::vector<std::pair<Coord, int>> sorted;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (dense) index[slot(cells[i])] = static_cast<int>(i);
+    else sorted.emplace_back(cells[i], static_cast<int>(i));
+  }
+  std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  const auto lookup = [&](const Coord& c) {
+    if (dense) return index[slot(c)];
+    const auto it = std::lower_bound(sorted.begin(), sorted.end(), c,
+                                     [](const auto& entry, const Coord& key) { return entry.first < key; });
+    return it != sorted.end() && it->first == c ? it->second : -1;
+  };
+  std::vector<int> parent(cells.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto find = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const int j = lookup(cells[i].offsetBy(dx, dy, dz));
+          if (j >= 0) parent[find(static_cast<int>(i))] = find(j);
+        }
+  int patches = 0;
+  for (std::size_t i = 0; i < cells.size(); ++i) patches += find(static_cast<int>(i)) == static_cast<int>(i);
+  return patches;
+}
 
 ContactMeasure measure_contact(const Grid& rock, const AirClearance& air, const PartSurface& surface,
                                const core::Pose& pose, const VoxelFrame& frame, ClearanceMemory& memory) {

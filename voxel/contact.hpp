@@ -32,6 +32,10 @@ struct ClearanceMemory {
   std::vector<core::Vec3> centre;   ///< world, where the clearance was established
 };
 
+/// Number of connected components of a set of cells (26-neighbourhood; repeats allowed): the
+/// contact patches, from the cells of the samples in contact.
+int count_patches(const std::vector<Coord>& cells);
+
 /// Measures the part whose surface is `surface` at `pose` (B -> W) against `rock`. `air` bounds
 /// the distance to `rock` from below (built from it or from a rock it was carved from; a
 /// default AirClearance is always right, only slower); `memory` belongs to this part and this

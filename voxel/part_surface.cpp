@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <utility>
 
 namespace bitsim::voxel {
@@ -53,19 +55,33 @@ PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_m
   }
 
   // Order the samples by block cell and sub-block cell, then give each sub-block and block its
-  // bounding sphere about the mean of the samples it holds.
-  using Key = std::array<int, 6>;  // block cell, sub-block cell
-  const auto key_of = [&](const core::Vec3& p) {
-    Key key{};
+  // bounding sphere about the mean of the samples it holds. The order is that of one integer
+  // key: the block's index in the part's box of blocks, then the sub-block's within the block.
+  const auto floor_div = [](int a, int b) { return a >= 0 ? a / b : -((-a - 1) / b) - 1; };
+  std::vector<std::array<int, 3>> subs(samples.size());
+  std::array<int, 3> lo{{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(),
+                         std::numeric_limits<int>::max()}};
+  std::array<int, 3> hi{{std::numeric_limits<int>::min(), std::numeric_limits<int>::min(),
+                         std::numeric_limits<int>::min()}};
+  for (std::size_t i = 0; i < samples.size(); ++i)
     for (int axis = 0; axis < 3; ++axis) {
-      const int sub = static_cast<int>(std::floor(p[axis] / sub_block_mm));
-      key[axis] = sub >= 0 ? sub / per_side : -((-sub - 1) / per_side) - 1;  // floor division
-      key[axis + 3] = sub;
+      subs[i][axis] = static_cast<int>(std::floor(samples[i].point[axis] / sub_block_mm));
+      const int block = floor_div(subs[i][axis], per_side);
+      lo[axis] = std::min(lo[axis], block);
+      hi[axis] = std::max(hi[axis], block);
     }
-    return key;
+  const std::uint64_t per_block = static_cast<std::uint64_t>(per_side) * per_side * per_side;
+  const auto key_of = [&](const std::array<int, 3>& sub) {
+    std::uint64_t block = 0, within = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int b = floor_div(sub[axis], per_side);
+      block = block * static_cast<std::uint64_t>(hi[axis] - lo[axis] + 1) + static_cast<std::uint64_t>(b - lo[axis]);
+      within = within * per_side + static_cast<std::uint64_t>(sub[axis] - b * per_side);
+    }
+    return block * per_block + within;
   };
-  std::vector<std::pair<Key, std::uint32_t>> order(samples.size());
-  for (std::uint32_t i = 0; i < samples.size(); ++i) order[i] = {key_of(samples[i].point), i};
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(samples.size());
+  for (std::uint32_t i = 0; i < samples.size(); ++i) order[i] = {key_of(subs[i]), i};
   std::sort(order.begin(), order.end());
 
   PartSurface surface;
@@ -74,8 +90,7 @@ PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_m
   for (std::size_t first = 0; first < order.size();) {
     std::size_t last = first;
     while (last < order.size() && order[last].first == order[first].first) ++last;
-    const bool new_block = first == 0 || !std::equal(order[first].first.begin(), order[first].first.begin() + 3,
-                                                     order[first - 1].first.begin());
+    const bool new_block = first == 0 || order[first].first / per_block != order[first - 1].first / per_block;
     if (new_block) {
       const auto at = static_cast<std::uint32_t>(surface.sub_blocks.size());
       surface.blocks.push_back({core::Vec3::Zero(), 0, at, at});

@@ -175,5 +175,18 @@ TEST(VoxelContact, RockSamplerMatchesTheTreeInterpolation) {
   EXPECT_GT(n, 1000);
 }
 
+TEST(VoxelContact, PatchesAreTheConnectedComponentsOfTheContactCells) {
+  // Diagonal neighbours join; a repeated cell counts once; a gap of one cell separates.
+  EXPECT_EQ(count_patches({}), 0);
+  EXPECT_EQ(count_patches({Coord(0, 0, 0), Coord(1, 1, 1), Coord(1, 1, 1), Coord(2, 2, 0)}), 1);
+  EXPECT_EQ(count_patches({Coord(0, 0, 0), Coord(2, 0, 0)}), 2);
+  // Far apart (the sorted-cell path, not the dense index of the box): still two, and a line of
+  // cells between them makes one.
+  std::vector<Coord> far = {Coord(-5000, 0, 0), Coord(-4999, 1, 0), Coord(5000, 0, 1)};
+  EXPECT_EQ(count_patches(far), 2);
+  for (int x = -4998; x < 5000; ++x) far.emplace_back(x, 0, 0);
+  EXPECT_EQ(count_patches(far), 1);
+}
+
 }  // namespace
 }  // namespace bitsim::voxel
