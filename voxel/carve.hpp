@@ -5,9 +5,10 @@
 ///
 /// Between consecutive substep poses each point of the rock moves, in the cutter's frame, along
 /// a straight chord (the substeps bound how far that is from the true arc). The distance to the
-/// swept table is then the least distance of the table from that chord, found by a golden-section
-/// search (the distance to a convex solid is convex along a line), and the rock becomes
-/// max(rock, -sweep): rock the sweep covers is gone, rock near it gets its new distance.
+/// swept table is then the least distance of the table from that chord, found by cutting planes
+/// (the distance to a convex solid is convex along a line, so its tangents bound it from below),
+/// and the rock becomes max(rock, -sweep): rock the sweep covers is gone, rock near it gets its
+/// new distance. Distances are found for many points at once, in vectorised batches.
 
 #include <cstdint>
 #include <vector>
