@@ -211,51 +211,9 @@ void search_chords(const TableSection<float>& section, float floor, float tolera
                     c.segment.data(), c.state.data(), c.evaluations.data());
 }
 
-// One carve() call. The sweep's box is walked in cubes of three sizes: every leaf-sized cube
-// (8 voxels a side) that is not a tile of air, then the 4-voxel cubes of those the sweep comes
-// near, then the voxels of those. At each size the sweep distance at every cube centre (or
-// voxel) is found in one batch, and a cube far enough from the sweep settles all its voxels at
-// once (the distance is 1-Lipschitz). Each voxel the sweep changes is recorded with what it
-// adds to the chip's measures.
-class Carver {
-public:
-  Carver(const Grid& rock, const TableSweep& sweep, const VoxelFrame& frame)
-      : sweep_(sweep), frame_(frame), accessor_(rock.getConstAccessor()), bg_(frame.background),
-        eps_(frame.eps()), voxel_volume_(frame.h * frame.h * frame.h), tolerance_(0.002 * frame.h),
-        cube_voxels_(make_cube_voxels(frame.h)) {}
-
-  Carving run() {
-    const int dim = static_cast<int>(Leaf::DIM);
-    const core::Vec3 pad = core::Vec3::Constant(bg_ + frame_.h);
-    const Coord lo = frame_.floor(sweep_.world_box.min - pad), hi = frame_.ceil(sweep_.world_box.max + pad);
-    const core::Vec3 box_centre = 0.5 * (sweep_.world_box.min + sweep_.world_box.max);
-    // No voxel of a cube is within the band of the sweep (so none changes: phi_old > -bg)
-    // when its centre is farther from the sweep than its half-diagonal plus the band.
-    const float leaf_stop = static_cast<float>(half_diagonal(dim) + bg_);
-    std::vector<const Leaf*> leaves;
-    std::vector<Coord> origins;
-    Points& cubes = points_[0];
-    cubes.clear();
-    for (int i = lo.x() & ~(dim - 1); i <= hi.x(); i += dim)
-      for (int j = lo.y() & ~(dim - 1); j <= hi.y(); j += dim)
-        for (int k = lo.z() & ~(dim - 1); k <= hi.z(); k += dim) {
-          const Coord origin(i, j, k);
-          const Leaf* leaf = accessor_.probeConstLeaf(origin);
-          if (!leaf && accessor_.getValue(origin) > 0) continue;  // a tile of air
-          leaves.push_back(leaf);
-          origins.push_back(origin);
-          cubes.add(cube_centre(origin, dim) - box_centre, leaf_stop);
-        }
-    sweep_batch(box_centre, cubes, found_[0]);
-    for (const auto& [n, sp] : found_[0]) visit_leaf(leaves[n], origins[n]);
-    finish();
-    return std::move(out_);
-  }
-
-private:
-  static constexpr int smallest_cube = 4;  // voxels a side; 2 tests fewer voxels but evaluates more (measured)
-  static constexpr int cube_voxel_count = smallest_cube * smallest_cube * smallest_cube;
-
+// The buffers one carve() call works in, kept per thread from call to call so that the sweep
+// of every cutter and step does not allocate them afresh.
+struct Workspace {
   // What the batch of one cube size holds: each point's world offset from the batch's centre
   // and the distance below which the sweep matters there.
   struct Points {
@@ -271,7 +229,72 @@ private:
     }
     std::size_t size() const { return stop.size(); }
   };
-  using Found = std::vector<std::pair<std::size_t, SweepPoint>>;  // point, its sweep distance < stop
+
+  Points points[3];                  // per cube size: leaf-sized cubes, 4-voxel cubes, voxels
+  std::vector<std::size_t> found[2];  // leaf-sized and 4-voxel cubes the sweep comes near
+  std::vector<double> found_phi[2];   // their sweep distances
+  std::vector<const Leaf*> leaves;    // of the leaf-sized cubes in points[0]
+  std::vector<Coord> origins;
+  std::vector<Coord> open_ijk;        // the voxels in points[2]
+  std::vector<TableBatch> batches;    // one per substep pose
+  std::vector<int> verdicts;          // ChordVerdict of each point of a batch
+  ChordSearch searches;               // of the points screen_chords left open
+  std::vector<ChordEnd> ends;
+  std::vector<std::pair<core::Vec3, double>> removed;  // voxel centre, removed volume
+};
+
+// One carve() call. The sweep's box is walked in cubes of three sizes: every leaf-sized cube
+// (8 voxels a side) that is not a tile of air, then the 4-voxel cubes of those the sweep comes
+// near, then the voxels of those. At each size the sweep distance at every cube centre (or
+// voxel) is found in one batch, and a cube far enough from the sweep settles all its voxels at
+// once (the distance is 1-Lipschitz). Each voxel the sweep changes is recorded with what it
+// adds to the chip's measures.
+class Carver {
+public:
+  Carver(const Grid& rock, const TableSweep& sweep, const VoxelFrame& frame, Workspace& work, Carving& out)
+      : sweep_(sweep), frame_(frame), accessor_(rock.getConstAccessor()), bg_(frame.background),
+        eps_(frame.eps()), voxel_volume_(frame.h * frame.h * frame.h), tolerance_(0.002 * frame.h),
+        cube_voxels_(make_cube_voxels(frame.h)), work_(work), out_(out) {
+    out_.changes.clear();  // keeps its capacity for the next step's changes
+    out_.cut = core::CutRecord{};
+    out_.box = core::Box{};
+    out_.voxels_tested = out_.table_evaluations = 0;
+    work_.removed.clear();
+  }
+
+  void run() {
+    const int dim = static_cast<int>(Leaf::DIM);
+    const core::Vec3 pad = core::Vec3::Constant(bg_ + frame_.h);
+    const Coord lo = frame_.floor(sweep_.world_box.min - pad), hi = frame_.ceil(sweep_.world_box.max + pad);
+    const core::Vec3 box_centre = 0.5 * (sweep_.world_box.min + sweep_.world_box.max);
+    // No voxel of a cube is within the band of the sweep (so none changes: phi_old > -bg)
+    // when its centre is farther from the sweep than its half-diagonal plus the band.
+    const float leaf_stop = static_cast<float>(half_diagonal(dim) + bg_);
+    std::vector<const Leaf*>& leaves = work_.leaves;
+    std::vector<Coord>& origins = work_.origins;
+    leaves.clear();
+    origins.clear();
+    Workspace::Points& cubes = work_.points[0];
+    cubes.clear();
+    for (int i = lo.x() & ~(dim - 1); i <= hi.x(); i += dim)
+      for (int j = lo.y() & ~(dim - 1); j <= hi.y(); j += dim)
+        for (int k = lo.z() & ~(dim - 1); k <= hi.z(); k += dim) {
+          const Coord origin(i, j, k);
+          const Leaf* leaf = accessor_.probeConstLeaf(origin);
+          if (!leaf && accessor_.getValue(origin) > 0) continue;  // a tile of air
+          leaves.push_back(leaf);
+          origins.push_back(origin);
+          cubes.add(cube_centre(origin, dim) - box_centre, leaf_stop);
+        }
+    found_near(box_centre, cubes, 0);
+    for (const std::size_t n : work_.found[0]) visit_leaf(leaves[n], origins[n]);
+    finish();
+  }
+
+private:
+  static constexpr int smallest_cube = 4;  // voxels a side; 2 tests fewer voxels but evaluates more (measured)
+  static constexpr int cube_voxel_count = smallest_cube * smallest_cube * smallest_cube;
+
 
   double half_diagonal(int size) const { return 0.5 * std::sqrt(3.0) * (size - 1) * frame_.h; }
   core::Vec3 cube_centre(const Coord& origin, int size) const {
@@ -284,82 +307,106 @@ private:
     static_assert(static_cast<int>(Leaf::DIM) == 2 * smallest_cube);
     const core::Vec3 centre = cube_centre(origin, dim);
     const float stop = static_cast<float>(half_diagonal(half) + bg_);
-    Points& cubes = points_[1];
+    Workspace::Points& cubes = work_.points[1];
     cubes.clear();
     Coord children[8];
     for (int n = 0; n < 8; ++n) {
       children[n] = origin.offsetBy((n >> 2) * half, ((n >> 1) & 1) * half, (n & 1) * half);
       cubes.add(cube_centre(children[n], half) - centre, stop);
     }
-    sweep_batch(centre, cubes, found_[1]);
-    for (const auto& [n, sp] : found_[1]) visit_voxels(leaf, children[n], sp.phi);
+    found_near(centre, cubes, 1);
+    for (std::size_t f = 0; f < work_.found[1].size(); ++f)
+      visit_voxels(leaf, children[work_.found[1][f]], work_.found_phi[1][f]);
   }
 
   // The voxels of a smallest cube whose centre is `phi_cube` from the sweep.
   void visit_voxels(const Leaf* leaf, const Coord& origin, double phi_cube) {
     const core::Vec3 centre = cube_centre(origin, smallest_cube);
-    Points& open = points_[2];
-    open.clear();
-    open_ijk_.clear();
     // Read straight from the leaf's buffer; no leaf: a tile of rock (run() skips air tiles).
     const float* buffer = leaf ? leaf->buffer().data() : nullptr;
     const Index cube_offset = leaf ? Leaf::coordToOffset(origin) : 0;
     // The cube's distance bounds each voxel's (1-Lipschitz): the voxel needs testing only if
-    // phi_cube - tolerance - |offset| < -phi_old.
+    // phi_cube - tolerance - |offset| < -phi_old, and only if it is not air beyond the band.
+    // Gathered without a branch per voxel (which of them are open is close to random).
     const double open_below = tolerance_ - phi_cube;
-    for (const CubeVoxel& v : cube_voxels_) {
+    int open_voxel[cube_voxel_count];
+    float open_phi[cube_voxel_count];
+    int count = 0;
+    for (int n = 0; n < cube_voxel_count; ++n) {
+      const CubeVoxel& v = cube_voxels_[n];
       const float phi_old = buffer ? buffer[cube_offset + v.buffer_offset] : -bg_;
-      if (phi_old >= bg_) continue;  // air beyond the band: nothing to remove
-      if (phi_old >= v.distance + open_below) continue;
-      open.add(v.offset, -phi_old);
-      open_ijk_.push_back(origin.offsetBy(v.di, v.dj, v.dk));
+      open_voxel[count] = n;
+      open_phi[count] = phi_old;
+      count += static_cast<int>((phi_old < bg_) & (phi_old < v.distance + open_below));
     }
-    if (open.size() == 0) return;
+    if (count == 0) return;
+    Workspace::Points& open = work_.points[2];
+    open.clear();
+    work_.open_ijk.clear();
+    for (int i = 0; i < count; ++i) {
+      const CubeVoxel& v = cube_voxels_[open_voxel[i]];
+      open.add(v.offset, -open_phi[i]);
+      work_.open_ijk.push_back(origin.offsetBy(v.di, v.dj, v.dk));
+    }
     out_.voxels_tested += open.size();
-    sweep_batch(centre, open, found_[2]);
-    for (const auto& [v, sp] : found_[2]) record(open_ijk_[v], -open.stop[v], sp);
+    sweep_batch(centre, open, [&](std::size_t n, const SweepPoint& sp) {
+      record(work_.open_ijk[n], -open.stop[n], sp);
+    });
+  }
+
+  // The cubes of `points` (offsets from `centre`) that the sweep comes near, with their sweep
+  // distances, into the workspace's lists for cube size `level`.
+  void found_near(const core::Vec3& centre, const Workspace::Points& points, int level) {
+    work_.found[level].clear();
+    work_.found_phi[level].clear();
+    sweep_batch(centre, points, [&](std::size_t n, const SweepPoint& sp) {
+      work_.found[level].push_back(n);
+      work_.found_phi[level].push_back(sp.phi);
+    });
   }
 
   // The sweep distance at every point of `points` (offsets from `centre`) that is below the
-  // point's stop, into `found`. The table's distances at the substep poses come in one
+  // point's stop, to found(point, distance). The table's distances at the substep poses come in one
   // vectorised batch per pose; with a single chord the ends settle most points in another
   // (screen_chords); the rest are searched one by one.
-  void sweep_batch(const core::Vec3& centre, const Points& points, Found& found) {
-    found.clear();
+  template <class Found>
+  void sweep_batch(const core::Vec3& centre, const Workspace::Points& points, const Found& found) {
     const std::size_t count = points.size(), poses = sweep_.world_to_table.size();
     if (count == 0) return;
-    batches_.resize(poses);
+    std::vector<TableBatch>& batches = work_.batches;
+    std::vector<int>& verdicts = work_.verdicts;
+    batches.resize(poses);
     for (std::size_t i = 0; i < poses; ++i) {
       const RigidMap& to_table = sweep_.world_to_table[i];
       sweep_.sdf->evaluate_batch(to_table.rotation, to_table.apply(centre), count, points.dx.data(),
-                                 points.dy.data(), points.dz.data(), batches_[i]);
+                                 points.dy.data(), points.dz.data(), batches[i]);
     }
     out_.table_evaluations += poses * count;
     if (poses != 2) {
       for (std::size_t n = 0; n < count; ++n) search(n, points.stop[n], found);
       return;
     }
-    const TableBatch& a = batches_[0];
-    const TableBatch& b = batches_[1];
-    verdicts_.resize(count);
+    const TableBatch& a = batches[0];
+    const TableBatch& b = batches[1];
+    verdicts.resize(count);
     screen_chords(count, points.stop.data(), a.x.data(), a.y.data(), a.z.data(), a.phi.data(), a.gx.data(),
                   a.gy.data(), a.gz.data(), b.x.data(), b.y.data(), b.z.data(), b.phi.data(), b.gx.data(),
-                  b.gy.data(), b.gz.data(), verdicts_.data());
-    searches_.lanes.clear();
+                  b.gy.data(), b.gz.data(), verdicts.data());
+    ChordSearch& c = work_.searches;
+    c.lanes.clear();
     for (std::size_t n = 0; n < count; ++n) {
-      if (verdicts_[n] == unchanged) continue;
-      if (verdicts_[n] == to_search) {
-        searches_.lanes.push_back(static_cast<std::uint32_t>(n));
+      if (verdicts[n] == unchanged) continue;
+      if (verdicts[n] == to_search) {
+        c.lanes.push_back(static_cast<std::uint32_t>(n));
         continue;
       }
-      const bool start = verdicts_[n] == minimum_at_start;
+      const bool start = verdicts[n] == minimum_at_start;
       const TableBatch& end = start ? a : b;
-      found.emplace_back(n, SweepPoint{end.phi[n], 0, start ? 0.0 : 1.0,
-                                       core::Vec3(end.gx[n], end.gy[n], end.gz[n]), end.segment[n]});
+      found(n, SweepPoint{end.phi[n], 0, start ? 0.0 : 1.0, core::Vec3(end.gx[n], end.gy[n], end.gz[n]),
+                          end.segment[n]});
     }
-    if (searches_.lanes.empty()) return;
+    if (c.lanes.empty()) return;
     // The open chords, packed for the vectorised search.
-    ChordSearch& c = searches_;
     c.resize(c.lanes.size());
     for (std::size_t l = 0; l < c.lanes.size(); ++l) {
       const std::size_t n = c.lanes[l];
@@ -383,25 +430,26 @@ private:
         search(n, points.stop[n], found);
       } else if (c.state[l] == search_found) {
         const TableBatch* end = c.where[l] == best_at_start ? &a : c.where[l] == best_at_end ? &b : nullptr;
-        found.emplace_back(n, end ? SweepPoint{c.phi[l], 0, c.s[l], core::Vec3(end->gx[n], end->gy[n], end->gz[n]),
-                                               end->segment[n]}
-                                  : SweepPoint{c.phi[l], 0, c.s[l], core::Vec3(c.gx[l], c.gy[l], c.gz[l]),
-                                               c.segment[l]});
+        found(n, end ? SweepPoint{c.phi[l], 0, c.s[l], core::Vec3(end->gx[n], end->gy[n], end->gz[n]),
+                                  end->segment[n]}
+                     : SweepPoint{c.phi[l], 0, c.s[l], core::Vec3(c.gx[l], c.gy[l], c.gz[l]), c.segment[l]});
       }
     }
   }
 
   // Point n of the batch, by the chords' cutting planes from its ends in the batches.
-  void search(std::size_t n, double stop, Found& found) {
+  template <class Found>
+  void search(std::size_t n, double stop, const Found& found) {
     const std::size_t poses = sweep_.world_to_table.size();
-    ends_.resize(poses);
+    std::vector<ChordEnd>& ends = work_.ends;
+    ends.resize(poses);
     for (std::size_t i = 0; i < poses; ++i) {
-      const TableBatch& batch = batches_[i];
-      ends_[i] = {core::Vec3(batch.x[n], batch.y[n], batch.z[n]), batch.phi[n],
-                  core::Vec3(batch.gx[n], batch.gy[n], batch.gz[n]), batch.segment[n]};
+      const TableBatch& batch = work_.batches[i];
+      ends[i] = {core::Vec3(batch.x[n], batch.y[n], batch.z[n]), batch.phi[n],
+                 core::Vec3(batch.gx[n], batch.gy[n], batch.gz[n]), batch.segment[n]};
     }
-    const SweepPoint sp = sweep_distance(*sweep_.sdf, ends_, stop, -bg_, tolerance_, out_.table_evaluations);
-    if (sp.phi < stop) found.emplace_back(n, sp);
+    const SweepPoint sp = sweep_distance(*sweep_.sdf, ends, stop, -bg_, tolerance_, out_.table_evaluations);
+    if (sp.phi < stop) found(n, sp);
   }
 
   // A voxel the sweep changes: its new value and what it adds to the chip's measures.
@@ -419,7 +467,7 @@ private:
       out_.cut.removed_volume_mm3 += dv;
       out_.cut.region_volume_mm3[static_cast<int>(region)] += dv;
       centroid_sum_ += dv * x;
-      removed_.emplace_back(x, dv);
+      work_.removed.emplace_back(x, dv);
     }
     // The new rock surface is the sweep's: its normal, out of the rock, is minus the sweep's
     // gradient.
@@ -466,7 +514,7 @@ private:
       return;
     }
     double lo_n = 1e300, hi_n = -1e300;
-    for (const auto& [x, dv] : removed_) {
+    for (const auto& [x, dv] : work_.removed) {
       if (dv < 0.5 * voxel_volume_) continue;
       lo_n = std::min(lo_n, x.dot(cut.rock_normal));
       hi_n = std::max(hi_n, x.dot(cut.rock_normal));
@@ -480,24 +528,18 @@ private:
   const float bg_;
   const double eps_, voxel_volume_, tolerance_;
   const std::array<CubeVoxel, cube_voxel_count> cube_voxels_;
-  Points points_[3];                 // per cube size: leaf-sized cubes, 4-voxel cubes, voxels
-  Found found_[3];
-  std::vector<Coord> open_ijk_;      // the voxels in points_[2]
-  std::vector<TableBatch> batches_;  // one per substep pose
-  std::vector<int> verdicts_;        // ChordVerdict of each point of a batch
-  ChordSearch searches_;             // of the points screen_chords left open
-  std::vector<ChordEnd> ends_;
-  Carving out_;
+  Workspace& work_;
+  Carving& out_;
   core::Vec3 centroid_sum_ = core::Vec3::Zero(), normal_sum_ = core::Vec3::Zero();
   double depth_band_ = 0;
   bool depth_clamped_ = false;
-  std::vector<std::pair<core::Vec3, double>> removed_;  // voxel centre, removed volume
 };
 
 }  // namespace
 
-Carving carve(const Grid& rock, const TableSweep& sweep, const VoxelFrame& frame) {
-  return Carver(rock, sweep, frame).run();
+void carve(const Grid& rock, const TableSweep& sweep, const VoxelFrame& frame, Carving& out) {
+  thread_local Workspace work;
+  Carver(rock, sweep, frame, work, out).run();
 }
 
 void apply(Grid& rock, Carving& carving, const VoxelFrame& frame) {

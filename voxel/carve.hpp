@@ -52,9 +52,10 @@ struct TableSweep {
   core::Box world_box;                   ///< of the table over the step
 };
 
-/// Computes (without changing `rock`) the carving of `sweep` in `rock`. Safe to call from
-/// several threads on one grid while nothing writes to it.
-Carving carve(const Grid& rock, const TableSweep& sweep, const VoxelFrame& frame);
+/// Computes (without changing `rock`) the carving of `sweep` in `rock` into `out`, whose
+/// buffers it reuses (keep one Carving per cutter from step to step). Safe to call from several
+/// threads on one grid while nothing writes to it.
+void carve(const Grid& rock, const TableSweep& sweep, const VoxelFrame& frame, Carving& out);
 
 /// Writes the changes into `rock`, keeping the band tidy: a voxel pushed beyond the band goes
 /// inactive at the background value. Carvings of one step are computed against the same rock and

@@ -74,6 +74,7 @@ struct VoxelEngine::Impl {
   AirClearance air;                ///< from the initial rock: holds for every later one
   std::vector<CutterState> cutters;
   std::vector<ContactState> contacts;
+  std::vector<Carving> carvings;   ///< one per cutter, its buffers reused from step to step
   std::size_t steps_done = 0;
   core::EngineWork work;
 };
@@ -135,7 +136,8 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
   Clock::time_point phase = Clock::now();
 
   // Cutters: carve in parallel against the rock of the step's start, then apply in part order.
-  std::vector<Carving> carvings(m.cutters.size());
+  std::vector<Carving>& carvings = m.carvings;
+  carvings.resize(m.cutters.size());
   tbb::parallel_for(std::size_t(0), m.cutters.size(), [&](std::size_t i) {
     const CutterState& c = m.cutters[i];
     TableSweep sweep;
@@ -146,7 +148,7 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
       sweep.world_to_table.emplace_back(to_world.inverse());
       for (const core::Vec3& corner : c.corners) sweep.world_box.extend(to_world.apply(corner));
     }
-    carvings[i] = carve(*m.rock, sweep, m.frame);
+    carve(*m.rock, sweep, m.frame, carvings[i]);
   });
   for (std::size_t i = 0; i < m.cutters.size(); ++i) {
     const Clock::time_point write_start = Clock::now();
