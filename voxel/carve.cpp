@@ -315,16 +315,17 @@ private:
       cubes.add(cube_centre(children[n], half) - centre, stop);
     }
     found_near(centre, cubes, 1);
-    for (std::size_t f = 0; f < work_.found[1].size(); ++f)
-      visit_voxels(leaf, children[work_.found[1][f]], work_.found_phi[1][f]);
-  }
-
-  // The voxels of a smallest cube whose centre is `phi_cube` from the sweep.
-  void visit_voxels(const Leaf* leaf, const Coord& origin, double phi_cube) {
-    const core::Vec3 centre = cube_centre(origin, smallest_cube);
     // Read straight from the leaf's buffer; no leaf: a tile of rock (run() skips air tiles).
     const float* buffer = leaf ? leaf->buffer().data() : nullptr;
-    const Index cube_offset = leaf ? Leaf::coordToOffset(origin) : 0;
+    for (std::size_t f = 0; f < work_.found[1].size(); ++f)
+      visit_voxels(buffer, children[work_.found[1][f]], work_.found_phi[1][f]);
+  }
+
+  // The voxels of a smallest cube whose centre is `phi_cube` from the sweep, in the leaf whose
+  // values are `buffer` (null: in a tile of rock).
+  void visit_voxels(const float* buffer, const Coord& origin, double phi_cube) {
+    const core::Vec3 centre = cube_centre(origin, smallest_cube);
+    const Index cube_offset = buffer ? Leaf::coordToOffset(origin) : 0;
     // The cube's distance bounds each voxel's (1-Lipschitz): the voxel needs testing only if
     // phi_cube - tolerance - |offset| < -phi_old, and only if it is not air beyond the band.
     // Gathered without a branch per voxel (which of them are open is close to random).

@@ -32,10 +32,9 @@ public:
     if (li != last && lj != last && lk != last) {
       // All eight corners in one leaf-sized cell (the common case, written out).
       const Cell& cell = cell_at(i, j, k);
-      const Leaf* leaf = cell.leaf;
-      if (!leaf) return cell.tile;  // within one tile: one value throughout
+      if (!cell.data) return cell.tile;  // within one tile: one value throughout
       constexpr int dy = 1 << log2, dx = 1 << (2 * log2);
-      const float* d = leaf->buffer().data() + (li << (2 * log2)) + (lj << log2) + lk;
+      const float* d = cell.data + (li << (2 * log2)) + (lj << log2) + lk;
       return interpolate({d[0], d[1], d[dy], d[dy + 1], d[dx], d[dx + 1], d[dx + dy], d[dx + dy + 1]}, u, v, w);
     }
     // Otherwise, along an axis where the first corner is on the cell's last voxel, the second
@@ -47,8 +46,8 @@ public:
       for (int b = 0; b < nj; ++b)
         for (int c = 0; c < nk; ++c) {
           const Cell& cell = cell_at(i + a, j + b, k + c);
-          if (cell.leaf) data[a][b][c] = cell.leaf->buffer().data();
-          else tile[a][b][c] = cell.tile;
+          data[a][b][c] = cell.data;
+          tile[a][b][c] = cell.tile;
         }
     std::array<double, 8> corner;
     for (int n = 0; n < 8; ++n) {
@@ -64,10 +63,10 @@ public:
   const Grid::ConstAccessor& accessor() const { return accessor_; }
 
 private:
-  // A leaf-sized cell: its leaf, or the value of the tile covering it.
+  // A leaf-sized cell: its leaf's values, or the value of the tile covering it.
   struct Cell {
     Coord origin = Coord::max();
-    const Leaf* leaf = nullptr;
+    const float* data = nullptr;  ///< the leaf's buffer; null: a tile
     float tile = 0;
   };
 
@@ -83,8 +82,9 @@ private:
     Cell& cell = cache_[slot];
     if (cell.origin != origin) {
       cell.origin = origin;
-      cell.leaf = accessor_.probeConstLeaf(origin);
-      cell.tile = cell.leaf ? 0.0f : accessor_.getValue(origin);
+      const Leaf* leaf = accessor_.probeConstLeaf(origin);
+      cell.data = leaf ? leaf->buffer().data() : nullptr;
+      cell.tile = leaf ? 0.0f : accessor_.getValue(origin);
     }
     return cell;
   }
