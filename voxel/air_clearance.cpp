@@ -9,6 +9,7 @@ namespace {
 constexpr int cell_voxels = static_cast<int>(Leaf::DIM);
 constexpr int log2_cell = static_cast<int>(Leaf::LOG2DIM);
 constexpr int margin_cells = 4;
+constexpr double max_cells = 16e6;  // 128 MB of squared distances while building, 64 MB kept
 constexpr double unreached = 1e12;  // squared cell distance standing for "no rock": above any real one
 
 // Exact squared Euclidean distance transform of one line of samples, in place: f[q] becomes
@@ -78,6 +79,9 @@ AirClearance::AirClearance(const Grid& rock, const VoxelFrame& frame)
   // A margin of cells: the rock's reach beyond its cells stays inside the table's box, and
   // points near the rock get the table's bound rather than the looser one from the box.
   box.expand(margin_cells);
+  // A rock so large that the table would take hundreds of MB gets none: the default bounds
+  // nothing, which is always right, only slower.
+  if (static_cast<double>(box.dim().x()) * box.dim().y() * box.dim().z() > max_cells) return;
   lo_ = box.min();
   dims_ = box.dim();
   inverse_h_ = 1.0 / h_;

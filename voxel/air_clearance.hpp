@@ -19,6 +19,7 @@ namespace bitsim::voxel {
 class AirClearance {
 public:
   AirClearance() = default;  ///< bounds nothing (0 everywhere)
+  /// Bounds nothing either when the rock's leaf-cell box exceeds 16 M cells (the table's memory).
   AirClearance(const Grid& rock, const VoxelFrame& frame);
 
   /// No point where the rock's interpolated distance is <= 0 lies closer than this to `world`
