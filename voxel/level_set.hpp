@@ -20,6 +20,13 @@ using Grid = openvdb::FloatGrid;
 using Leaf = Grid::TreeType::LeafNodeType;
 using openvdb::Coord;
 
+namespace smoothing {
+// The smoothed indicator and delta between -eps and eps, at x = phi / eps, from the sine and
+// cosine of pi x: one formula each for inside_fraction, surface_delta and smoothed_indicator.
+inline double inside(double x, double sine) { return 0.5 * (1.0 - x - sine / core::pi); }
+inline double delta(double eps, double cosine) { return 0.5 / eps * (1.0 + cosine); }
+}  // namespace smoothing
+
 /// Smoothed indicator of the solid: 1 deep inside (phi <= -eps), 0 outside (phi >= eps),
 /// 0.5 (1 - phi/eps - sin(pi phi / eps) / pi) between. Summed over voxels times the voxel
 /// volume it gives the solid's volume with an error far below the voxel size for smooth
@@ -28,14 +35,14 @@ inline double inside_fraction(double phi, double eps) {
   if (phi <= -eps) return 1.0;
   if (phi >= eps) return 0.0;
   const double x = phi / eps;
-  return 0.5 * (1.0 - x - std::sin(core::pi * x) / core::pi);
+  return smoothing::inside(x, std::sin(core::pi * x));
 }
 
 /// Smoothed surface delta, the derivative of inside_fraction's complement: summed over voxels
 /// times the voxel volume it gives the surface area.
 inline double surface_delta(double phi, double eps) {
   if (phi <= -eps || phi >= eps) return 0.0;
-  return 0.5 / eps * (1.0 + std::cos(core::pi * phi / eps));
+  return smoothing::delta(eps, std::cos(core::pi * phi / eps));
 }
 
 /// inside_fraction and surface_delta of one value at once, with one sincos call (the sweep
@@ -50,7 +57,7 @@ inline SmoothedIndicator smoothed_indicator(double phi, double eps) {
   const double x = phi / eps;
   double sine, cosine;
   ::sincos(core::pi * x, &sine, &cosine);
-  return {0.5 * (1.0 - x - sine / core::pi), 0.5 / eps * (1.0 + cosine)};
+  return {smoothing::inside(x, sine), smoothing::delta(eps, cosine)};
 }
 
 /// Voxel index space: voxel (i, j, k) has its centre at (i, j, k) * h in the world frame.
