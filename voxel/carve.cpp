@@ -101,11 +101,14 @@ void screen_chords(std::size_t count, const float* __restrict stop, const float*
                    const float* __restrict agx, const float* __restrict agy, const float* __restrict agz,
                    const float* __restrict bx, const float* __restrict by, const float* __restrict bz,
                    const float* __restrict bphi, const float* __restrict bgx, const float* __restrict bgy,
-                   const float* __restrict bgz, int* __restrict verdict) {
+                   const float* __restrict bgz, int* __restrict verdict, float* __restrict glo_out,
+                   float* __restrict ghi_out) {
   for (std::size_t n = 0; n < count; ++n) {
     const float dx = bx[n] - ax[n], dy = by[n] - ay[n], dz = bz[n] - az[n];
     const float glo = agx[n] * dx + agy[n] * dy + agz[n] * dz;
     const float ghi = bgx[n] * dx + bgy[n] * dy + bgz[n] * dz;
+    glo_out[n] = glo;  // the slopes at the ends, which the search starts from
+    ghi_out[n] = ghi;
     const bool at_start = glo >= 0;
     const bool at_end = !at_start & (ghi <= 0);
     const float slope = at_start | at_end ? -1.0f : glo - ghi;  // < 0 in the search case
@@ -238,6 +241,7 @@ struct Workspace {
   std::vector<Coord> open_ijk;        // the voxels in points[2]
   std::vector<TableBatch> batches;    // one per substep pose
   std::vector<int> verdicts;          // ChordVerdict of each point of a batch
+  std::vector<float> slope_start, slope_end;  // of its chord at each end (screen_chords)
   ChordSearch searches;               // of the points screen_chords left open
   std::vector<ChordEnd> ends;
   std::vector<std::pair<core::Vec3, double>> removed;  // voxel centre, removed volume
@@ -390,9 +394,11 @@ private:
     const TableBatch& a = batches[0];
     const TableBatch& b = batches[1];
     verdicts.resize(count);
+    work_.slope_start.resize(count);
+    work_.slope_end.resize(count);
     screen_chords(count, points.stop.data(), a.x.data(), a.y.data(), a.z.data(), a.phi.data(), a.gx.data(),
                   a.gy.data(), a.gz.data(), b.x.data(), b.y.data(), b.z.data(), b.phi.data(), b.gx.data(),
-                  b.gy.data(), b.gz.data(), verdicts.data());
+                  b.gy.data(), b.gz.data(), verdicts.data(), work_.slope_start.data(), work_.slope_end.data());
     ChordSearch& c = work_.searches;
     c.lanes.clear();
     for (std::size_t n = 0; n < count; ++n) {
@@ -418,9 +424,9 @@ private:
       c.dy[l] = b.y[n] - a.y[n];
       c.dz[l] = b.z[n] - a.z[n];
       c.flo[l] = a.phi[n];
-      c.glo[l] = a.gx[n] * c.dx[l] + a.gy[n] * c.dy[l] + a.gz[n] * c.dz[l];
+      c.glo[l] = work_.slope_start[n];
       c.fhi[l] = b.phi[n];
-      c.ghi[l] = b.gx[n] * c.dx[l] + b.gy[n] * c.dy[l] + b.gz[n] * c.dz[l];
+      c.ghi[l] = work_.slope_end[n];
       c.stop[l] = points.stop[n];
     }
     search_chords(sweep_.sdf->single_precision(), -bg_, static_cast<float>(tolerance_), c);
