@@ -11,10 +11,11 @@ namespace {
 
 constexpr double unreached = std::numeric_limits<double>::infinity();
 
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+// Distance from p to the segment a -> b, or to the ray from a through b when `ray`.
+double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b, bool ray = false) {
   const Vec2 ab = b - a;
   const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, ray ? unreached : 1.0) : 0.0;
   return (p - (a + t * ab)).norm();
 }
 
@@ -109,14 +110,16 @@ void SteadyHole::build_table(double cap_mm) {
   table_.assign(static_cast<std::size_t>(table_nr_) * table_nz_, static_cast<float>(cap_mm));
   for (std::size_t i = 0; i + 1 < polyline_.size(); ++i) {
     const Vec2 &a = polyline_[i], &b = polyline_[i + 1];
+    const bool wall = i + 2 == polyline_.size();
     const int r0 = std::max(0, static_cast<int>(std::floor((std::min(a.x(), b.x()) - cap_mm) / bin_)));
     const int r1 = std::min(table_nr_ - 1, static_cast<int>(std::ceil((std::max(a.x(), b.x()) + cap_mm) / bin_)));
     const int z0 = std::max(0, static_cast<int>(std::floor((std::min(a.y(), b.y()) - cap_mm - table_z0_) / bin_)));
-    const int z1 = std::min(table_nz_ - 1, static_cast<int>(std::ceil((std::max(a.y(), b.y()) + cap_mm - table_z0_) / bin_)));
+    const int z1 = wall ? table_nz_ - 1
+                        : std::min(table_nz_ - 1, static_cast<int>(std::ceil((std::max(a.y(), b.y()) + cap_mm - table_z0_) / bin_)));
     for (int ir = r0; ir <= r1; ++ir)
       for (int iz = z0; iz <= z1; ++iz) {
         float& cell = table_[static_cast<std::size_t>(ir) * table_nz_ + iz];
-        const double d = segment_distance(Vec2(ir * bin_, table_z0_ + iz * bin_), a, b);
+        const double d = segment_distance(Vec2(ir * bin_, table_z0_ + iz * bin_), a, b, wall);
         cell = std::min(cell, static_cast<float>(d));
       }
   }
@@ -174,13 +177,14 @@ double SteadyHole::exact_signed_distance(double r_mm, double z_mm) const {
   double best = unreached;
   const auto n = polyline_.size();
   const auto start = static_cast<std::size_t>(std::clamp(r_mm / bin_, 0.0, double(n - 2)));
+  const auto piece = [&](std::size_t i) { return segment_distance(p, polyline_[i], polyline_[i + 1], i + 2 == n); };
   for (std::size_t i = start; i + 1 < n; ++i) {
     if (polyline_[i].x() - r_mm > best) break;
-    best = std::min(best, segment_distance(p, polyline_[i], polyline_[i + 1]));
+    best = std::min(best, piece(i));
   }
   for (std::size_t i = std::min(start, n - 2) + 1; i-- > 0;) {
     if (r_mm - polyline_[i + 1].x() > best) break;
-    best = std::min(best, segment_distance(p, polyline_[i], polyline_[i + 1]));
+    best = std::min(best, piece(i));
   }
   return in_hole(r_mm, z_mm) ? best : -best;
 }

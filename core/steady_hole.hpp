@@ -6,8 +6,9 @@
 ///
 /// At each radius r the hole bottom is the lowest point any cutting part reaches at that radius
 /// (the surface of revolution of the cutting profile), so every cutter just touches it. Out to
-/// the reach radius the hole is open above that bottom; beyond it is the hole wall. A radius no
-/// cutting part reaches (a core left at the centre) is rock all the way up.
+/// the reach radius the hole is open above that bottom; beyond it is rock, the hole wall rising
+/// at the reach radius without end (the engines cut the rock off at a box). A radius no cutting
+/// part reaches (a core left at the centre) is rock up to the wall top.
 
 #include <vector>
 
@@ -18,7 +19,7 @@ namespace bitsim::core {
 
 struct SteadyHoleOptions {
   double resolution_mm = 0.05;   ///< radial bin width and triangle sampling step
-  double wall_top_mm = 0;        ///< z (B) where the hole wall ends; 0 = 10 mm above the highest part of the bit
+  double wall_top_mm = 0;        ///< z (B) the rock is built up to; 0 = 10 mm above the highest part of the bit
   /// When > 0: signed_distance is looked up (bilinearly) in a table of spacing resolution_mm
   /// built once, and distances beyond `cap_mm` come back as +-cap_mm. For callers that only
   /// need the distance near the surface (a narrow band) and ask for it millions of times.
@@ -42,7 +43,8 @@ public:
   double bottom_z(double r_mm) const;
   double reach_radius_mm() const { return reach_; }
   double wall_top_mm() const { return wall_top_; }
-  /// The profile polyline: from the axis along the bottom, then up the wall.
+  /// The profile polyline: from the axis along the bottom, then up the wall to the wall top; the
+  /// distances take its last piece as a ray, the wall going on up.
   const std::vector<Vec2>& polyline() const { return polyline_; }
 
 private:

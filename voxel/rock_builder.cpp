@@ -21,6 +21,9 @@ constexpr double margin_mm = 3.0;  // rock beyond the farthest reach of the bit
 // The rock inside the voxel box `box`, whose signed distance (world, mm; 1-Lipschitz) is `sdf`:
 // the narrow band is filled a leaf (8^3 voxels) at a time in parallel, and every leaf-sized
 // block without band voxels becomes a tile, of rock (-background) or of air (the background).
+// Within a leaf the band is looked for in its eight 4^3 cubes: a cube whose centre is farther
+// from the surface than its half-diagonal plus the band holds no band voxel, and its voxels get
+// the clamped value without a distance each.
 // Only the surfaces `sdf` describes get a band; where the box cuts the rock off, the rock simply
 // stops, without a band: the box lies beyond anything the bit reaches, and a band over those
 // cut faces (the outside of the rock block) would double the voxels to keep for nothing.
@@ -33,7 +36,9 @@ Grid::Ptr fill_rock(const VoxelFrame& frame, const openvdb::CoordBBox& box, cons
     for (int j = lo.y(); j <= box.max().y(); j += dim)
       for (int k = lo.z(); k <= box.max().z(); k += dim) origins.emplace_back(i, j, k);
 
+  const int half = dim / 2;
   const double half_diagonal = 0.5 * std::sqrt(3.0) * dim * frame.h;
+  const double cube_reach = 0.5 * std::sqrt(3.0) * (half - 1) * frame.h + frame.background;
   const float bg = frame.background;
   std::vector<Leaf*> leaves(origins.size(), nullptr);
   std::vector<char> rock_tile(origins.size(), 0);
@@ -47,15 +52,22 @@ Grid::Ptr fill_rock(const VoxelFrame& frame, const openvdb::CoordBBox& box, cons
     }
     auto leaf = std::make_unique<Leaf>(o, bg, false);
     bool any = false;
-    for (auto it = leaf->beginValueAll(); it; ++it) {
-      const double phi = sdf(frame.centre(it.getCoord()));
-      if (std::abs(phi) < bg) {
-        it.setValue(static_cast<float>(phi));
-        it.setValueOn();
-        any = true;
-      } else {
-        it.setValue(phi < 0 ? -bg : bg);
-      }
+    for (int cube = 0; cube < 8; ++cube) {
+      const Coord first = o.offsetBy((cube >> 2) * half, ((cube >> 1) & 1) * half, (cube & 1) * half);
+      const double phi_cube = sdf(frame.centre(first) + core::Vec3::Constant(0.5 * (half - 1) * frame.h));
+      const bool clamped = std::abs(phi_cube) > cube_reach;
+      for (int i = 0; i < half; ++i)
+        for (int j = 0; j < half; ++j)
+          for (int k = 0; k < half; ++k) {
+            const Coord ijk = first.offsetBy(i, j, k);
+            const double phi = clamped ? phi_cube : sdf(frame.centre(ijk));
+            if (std::abs(phi) < bg) {
+              leaf->setValueOn(ijk, static_cast<float>(phi));
+              any = true;
+            } else {
+              leaf->setValueOnly(ijk, phi < 0 ? -bg : bg);
+            }
+          }
     }
     if (any) leaves[n] = leaf.release();
     else rock_tile[n] = phi_centre < 0;

@@ -39,6 +39,19 @@ TEST(SteadyHole, WallStandsAtTheReachRadius) {
   }
 }
 
+TEST(SteadyHole, WallGoesOnAboveItsTop) {
+  // Regression: above the wall top the distance was taken to the wall's top end, so it jumped
+  // from +d to -d across the reach radius there, in the rock the engines build up to that top.
+  for (const SteadyHole& hole : {SteadyHole(default_bit()), SteadyHole(default_bit(), {0.05, 0, 2.0})}) {
+    const double reach = hole.reach_radius_mm();
+    for (double above : {0.3, 1.0, 1.9}) {
+      const double z = hole.wall_top_mm() + above;
+      EXPECT_NEAR(hole.signed_distance(reach - 0.5, z), 0.5, 0.01) << above;
+      EXPECT_NEAR(hole.signed_distance(reach + 0.5, z), -0.5, 0.01) << above;
+    }
+  }
+}
+
 TEST(SteadyHole, TableAgreesWithTheExactDistanceNearTheSurface) {
   const SteadyHole exact(default_bit());
   const SteadyHole table(default_bit(), {0.05, 0, 2.0});
