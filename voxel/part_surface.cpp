@@ -10,96 +10,133 @@
 namespace bitsim::voxel {
 namespace {
 
-// Places points on triangle (a, b, c) on rows parallel to its longest edge, `spacing` apart
-// both ways, each carrying the area of its share of its row, so the weights sum to the
-// triangle's area exactly. Rows rather than a subdivision keep long slivers (cylinder-side
-// facets) at about one point per spacing squared.
-void sample_triangle(const core::Vec3& a, const core::Vec3& b, const core::Vec3& c, double spacing,
-                     const core::Vec3& normal, std::vector<SurfaceSample>& out) {
-  // Base p0 -> p1 the longest edge, apex p2.
-  core::Vec3 p0 = a, p1 = b, p2 = c;
-  const double ab = (b - a).squaredNorm(), bc = (c - b).squaredNorm(), ca = (a - c).squaredNorm();
-  if (bc >= ab && bc >= ca) { p0 = b; p1 = c; p2 = a; }
-  else if (ca >= ab && ca >= bc) { p0 = c; p1 = a; p2 = b; }
-  const core::Vec3 base = p1 - p0;
-  const double length = base.norm();
-  const double area = 0.5 * base.cross(p2 - p0).norm();
-  if (length <= 0 || area <= 0) return;
-  const double height = 2 * area / length;
-  const int rows = std::max(1, static_cast<int>(std::ceil(height / spacing)));
-  for (int j = 0; j < rows; ++j) {
-    // Row between heights v0 and v1 (fractions of the height): the chord at fraction v runs
-    // from p0 + v (p2 - p0) to p1 + v (p2 - p1), of length (1 - v) * length.
-    const double v0 = double(j) / rows, v1 = double(j + 1) / rows, v = 0.5 * (v0 + v1);
-    const double row_area = area * ((1 - v0) * (1 - v0) - (1 - v1) * (1 - v1));
-    const core::Vec3 from = p0 + v * (p2 - p0), to = p1 + v * (p2 - p1);
-    const int count = std::max(1, static_cast<int>(std::ceil((1 - v) * length / spacing)));
-    for (int i = 0; i < count; ++i) {
-      const double u = (i + 0.5) / count;
-      out.push_back({from + u * (to - from), normal, row_area / count});
+// The sample points of triangle (a, b, c): on rows parallel to its longest edge, `spacing`
+// apart both ways.
+class TriangleRows {
+public:
+  TriangleRows(const core::Vec3& a, const core::Vec3& b, const core::Vec3& c, double spacing) : spacing_(spacing) {
+    // Base p0 -> p1 the longest edge, apex p2.
+    p0_ = a, p1_ = b, p2_ = c;
+    const double ab = (b - a).squaredNorm(), bc = (c - b).squaredNorm(), ca = (a - c).squaredNorm();
+    if (bc >= ab && bc >= ca) { p0_ = b; p1_ = c; p2_ = a; }
+    else if (ca >= ab && ca >= bc) { p0_ = c; p1_ = a; p2_ = b; }
+    const core::Vec3 base = p1_ - p0_;
+    length_ = base.norm();
+    area_ = 0.5 * base.cross(p2_ - p0_).norm();
+    if (length_ <= 0 || area_ <= 0) return;
+    rows_ = std::max(1, static_cast<int>(std::ceil(2 * area_ / length_ / spacing)));
+  }
+
+  std::size_t count() const {
+    std::size_t n = 0;
+    for (int j = 0; j < rows_; ++j) n += row_count(j);
+    return n;
+  }
+
+  // Each point carries the area of its share of its row, so the weights sum to the triangle's
+  // area exactly. Rows rather than a subdivision keep long slivers (cylinder-side facets) at
+  // about one point per spacing squared.
+  template <class Emit>
+  void emit(const Emit& point) const {
+    for (int j = 0; j < rows_; ++j) {
+      // The chord at fraction v runs from p0 + v (p2 - p0) to p1 + v (p2 - p1).
+      const double v0 = double(j) / rows_, v1 = double(j + 1) / rows_, v = middle(j);
+      const double row_area = area_ * ((1 - v0) * (1 - v0) - (1 - v1) * (1 - v1));
+      const core::Vec3 from = p0_ + v * (p2_ - p0_), to = p1_ + v * (p2_ - p1_);
+      const int count = row_count(j);
+      for (int i = 0; i < count; ++i) point(from + ((i + 0.5) / count) * (to - from), row_area / count);
     }
   }
-}
+
+private:
+  double middle(int j) const { return 0.5 * (double(j) / rows_ + double(j + 1) / rows_); }
+  int row_count(int j) const {
+    const double v = middle(j);  // the chord there is (1 - v) * length long
+    return std::max(1, static_cast<int>(std::ceil((1 - v) * length_ / spacing_)));
+  }
+
+  core::Vec3 p0_, p1_, p2_;
+  double spacing_, length_ = 0, area_ = 0;
+  int rows_ = 0;  ///< 0: a degenerate triangle, no points
+};
+
+int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a - 1) / b) - 1; }
 
 }  // namespace
 
 PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_mm, double sub_block_mm,
                               int per_side) {
-  std::vector<SurfaceSample> samples;
+  // Counted first, so that each array is allocated once at its size (the body of a bit has
+  // hundreds of thousands of samples).
+  std::vector<TriangleRows> rows;
+  std::vector<core::Vec3> normals;
+  rows.reserve(mesh_b.triangles.size());
+  normals.reserve(mesh_b.triangles.size());
+  std::size_t total = 0;
   for (std::size_t t = 0; t < mesh_b.triangles.size(); ++t) {
     const core::Vec3 n = core::triangle_normal(mesh_b, t);
     if (n.norm() <= 0) continue;  // degenerate: no area to carry
     const auto& tri = mesh_b.triangles[t];
-    sample_triangle(mesh_b.vertices[tri[0]], mesh_b.vertices[tri[1]], mesh_b.vertices[tri[2]], spacing_mm,
-                    n.normalized(), samples);
+    rows.emplace_back(mesh_b.vertices[tri[0]], mesh_b.vertices[tri[1]], mesh_b.vertices[tri[2]], spacing_mm);
+    normals.push_back(n.normalized());
+    total += rows.back().count();
   }
+  PartSurface surface;
+  surface.spacing_mm = spacing_mm;
+  if (total == 0) return surface;
 
-  // Order the samples by block cell and sub-block cell, then give each sub-block and block its
-  // bounding sphere about the mean of the samples it holds. The order is that of one integer
-  // key: the block's index in the part's box of blocks, then the sub-block's within the block.
-  const auto floor_div = [](int a, int b) { return a >= 0 ? a / b : -((-a - 1) / b) - 1; };
-  std::vector<std::array<int, 3>> subs(samples.size());
-  std::array<int, 3> lo{{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(),
-                         std::numeric_limits<int>::max()}};
-  std::array<int, 3> hi{{std::numeric_limits<int>::min(), std::numeric_limits<int>::min(),
-                         std::numeric_limits<int>::min()}};
-  for (std::size_t i = 0; i < samples.size(); ++i)
-    for (int axis = 0; axis < 3; ++axis) {
-      subs[i][axis] = static_cast<int>(std::floor(samples[i].point[axis] / sub_block_mm));
-      const int block = floor_div(subs[i][axis], per_side);
-      lo[axis] = std::min(lo[axis], block);
-      hi[axis] = std::max(hi[axis], block);
+  // Samples are ordered by block cell and sub-block cell: one integer key, the block's index in
+  // the box of blocks the mesh spans, then the sub-block's within the block.
+  std::array<int, 3> lo{}, hi{};
+  for (int axis = 0; axis < 3; ++axis) {
+    double min = std::numeric_limits<double>::max(), max = std::numeric_limits<double>::lowest();
+    for (const core::Vec3& v : mesh_b.vertices) {
+      min = std::min(min, v[axis]);
+      max = std::max(max, v[axis]);
     }
+    lo[axis] = floor_div(static_cast<int>(std::floor(min / sub_block_mm)), per_side);
+    hi[axis] = floor_div(static_cast<int>(std::floor(max / sub_block_mm)), per_side);
+  }
   const std::uint64_t per_block = static_cast<std::uint64_t>(per_side) * per_side * per_side;
-  const auto key_of = [&](const std::array<int, 3>& sub) {
+  const auto key_of = [&](const core::Vec3& point) {
     std::uint64_t block = 0, within = 0;
     for (int axis = 0; axis < 3; ++axis) {
-      const int b = floor_div(sub[axis], per_side);
+      // Clamped: a point rounded a hair past the mesh's box stays in its outermost block.
+      const int sub = static_cast<int>(std::floor(point[axis] / sub_block_mm));
+      const int b = std::clamp(floor_div(sub, per_side), lo[axis], hi[axis]);
       block = block * static_cast<std::uint64_t>(hi[axis] - lo[axis] + 1) + static_cast<std::uint64_t>(b - lo[axis]);
-      within = within * per_side + static_cast<std::uint64_t>(sub[axis] - b * per_side);
+      within = within * per_side + static_cast<std::uint64_t>(std::clamp(sub - b * per_side, 0, per_side - 1));
     }
     return block * per_block + within;
   };
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(samples.size());
-  for (std::uint32_t i = 0; i < samples.size(); ++i) order[i] = {key_of(subs[i]), i};
-  std::sort(order.begin(), order.end());
 
-  PartSurface surface;
-  surface.spacing_mm = spacing_mm;
-  surface.samples.reserve(samples.size());
-  for (std::size_t first = 0; first < order.size();) {
+  // The keys first, then the samples made again straight into their places in key order: the
+  // samples are not held twice.
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> order;
+  order.reserve(total);
+  for (const TriangleRows& triangle : rows)
+    triangle.emit([&](const core::Vec3& point, double) {
+      order.emplace_back(key_of(point), static_cast<std::uint32_t>(order.size()));
+    });
+  std::sort(order.begin(), order.end());
+  std::vector<std::uint32_t> place(total);
+  for (std::size_t k = 0; k < total; ++k) place[order[k].second] = static_cast<std::uint32_t>(k);
+  surface.samples.resize(total);
+  std::size_t made = 0;
+  for (std::size_t t = 0; t < rows.size(); ++t)
+    rows[t].emit([&](const core::Vec3& point, double area) { surface.samples[place[made++]] = {point, normals[t], area}; });
+
+  // Sub-blocks are the runs of equal keys, blocks the runs of equal block parts; each gets its
+  // bounding sphere about the mean of the samples it holds.
+  for (std::size_t first = 0; first < total;) {
     std::size_t last = first;
-    while (last < order.size() && order[last].first == order[first].first) ++last;
+    while (last < total && order[last].first == order[first].first) ++last;
     const bool new_block = first == 0 || order[first].first / per_block != order[first - 1].first / per_block;
     if (new_block) {
       const auto at = static_cast<std::uint32_t>(surface.sub_blocks.size());
       surface.blocks.push_back({core::Vec3::Zero(), 0, at, at});
     }
-    SampleBlock sub;
-    sub.begin = static_cast<std::uint32_t>(surface.samples.size());
-    for (std::size_t k = first; k < last; ++k) surface.samples.push_back(samples[order[k].second]);
-    sub.end = static_cast<std::uint32_t>(surface.samples.size());
-    surface.sub_blocks.push_back(sub);
+    surface.sub_blocks.push_back({core::Vec3::Zero(), 0, static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(last)});
     ++surface.blocks.back().end;
     first = last;
   }
