@@ -123,33 +123,46 @@ double linear_rock_length(const core::Bit& bit, const core::Motion& motion) {
 
 RunReach run_reach(const core::Bit& bit, const core::Motion& motion, double end_time_s) {
   // Sample the run densely enough that no part moves more than a few millimetres between
-  // samples: the box is then padded by that much.
-  RunReach reach;
+  // samples: the box is then padded by that much. The poses are independent: each pass over
+  // them runs in parallel into one summary per pose, combined after.
   const int samples = 720;
   std::vector<core::Pose> poses;
   for (int i = 0; i <= samples; ++i) poses.push_back(motion.pose(end_time_s * i / samples));
-  double max_step = 0;
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    if (i > 0) max_step = std::max(max_step, (poses[i].translation - poses[i - 1].translation).norm());
+  const auto radius = [](const core::Vec3& w) { return std::sqrt(w.x() * w.x() + w.y() * w.y()); };
+  struct PoseReach {
+    core::Box box;
+    double max_radius_mm = 0;
+    double top_near_radius_z = -std::numeric_limits<double>::infinity();
+  };
+  std::vector<PoseReach> at(poses.size());
+  tbb::parallel_for(std::size_t(0), poses.size(), [&](std::size_t i) {
     for (const core::Part& part : bit.parts)
       for (const core::Vec3& v : part.mesh.vertices) {
         const core::Vec3 w = poses[i].apply(v);
-        reach.box.extend(w);
-        reach.max_radius_mm = std::max(reach.max_radius_mm, std::sqrt(w.x() * w.x() + w.y() * w.y()));
+        at[i].box.extend(w);
+        at[i].max_radius_mm = std::max(at[i].max_radius_mm, radius(w));
       }
+  });
+  RunReach reach;
+  double max_step = 0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (i > 0) max_step = std::max(max_step, (poses[i].translation - poses[i - 1].translation).norm());
+    reach.box.extend(at[i].box);
+    reach.max_radius_mm = std::max(reach.max_radius_mm, at[i].max_radius_mm);
   }
   const double pad = margin_mm + max_step + 0.5 * end_time_s / samples * motion.spin_rate_rad_s() *
                                                  reach.max_radius_mm;
   // The highest point of any part that comes within the pad of the outermost radius: above it
   // nothing reaches the hole wall.
-  reach.wall_top_z = reach.box.min.z();
-  for (const core::Pose& pose : poses)
+  tbb::parallel_for(std::size_t(0), poses.size(), [&](std::size_t i) {
     for (const core::Part& part : bit.parts)
       for (const core::Vec3& v : part.mesh.vertices) {
-        const core::Vec3 w = pose.apply(v);
-        if (std::sqrt(w.x() * w.x() + w.y() * w.y()) >= reach.max_radius_mm - pad)
-          reach.wall_top_z = std::max(reach.wall_top_z, w.z());
+        const core::Vec3 w = poses[i].apply(v);
+        if (radius(w) >= reach.max_radius_mm - pad) at[i].top_near_radius_z = std::max(at[i].top_near_radius_z, w.z());
       }
+  });
+  reach.wall_top_z = reach.box.min.z();
+  for (const PoseReach& r : at) reach.wall_top_z = std::max(reach.wall_top_z, r.top_near_radius_z);
   reach.wall_top_z += pad;
   reach.box.min -= core::Vec3::Constant(pad);
   reach.box.max += core::Vec3::Constant(pad);
