@@ -13,6 +13,9 @@ SliverReport find_slivers(const Grid& rock, const Carving& carving, const VoxelF
   SliverReport report;
   auto acc = rock.getConstAccessor();
   for (const VoxelChange& change : carving.changes) {
+    // The rock there is now at least this carving's value (other carvings only raise it): a
+    // voxel it turned to air is no sliver, and needs no read.
+    if (change.phi_new >= 0) continue;
     const Coord& c = change.ijk;
     const double phi = acc.getValue(c);
     if (!(phi < 0 && -2 * phi < max_thickness_mm)) continue;

@@ -163,26 +163,28 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
     if (cut.removed_volume_mm3 > 0 && cut.depth_mm < 2 * m.frame.h)
       add_flag(out, part, "thin_chip", span, carvings[i].box, cut.depth_mm);
   }
-  // Slivers, once every carving of the step is in the rock (read-only: in parallel).
-  std::vector<SliverReport> slivers(m.cutters.size());
-  tbb::parallel_for(std::size_t(0), m.cutters.size(), [&](std::size_t i) {
-    slivers[i] = find_slivers(*m.rock, carvings[i], m.frame, 2 * m.frame.h);
-  });
-  for (std::size_t i = 0; i < m.cutters.size(); ++i)
-    if (slivers[i].found)
-      add_flag(out, m.cutters[i].part, "rock_sliver", span, slivers[i].box, slivers[i].thickness_mm);
-
   // Exact pruning (uniform nodes only), not pruneLevelSet: see fill_rock in rock_builder.cpp.
   if (++m.steps_done % prune_every_steps == 0) openvdb::tools::prune(m.rock->tree());
   m.work.sweep_s += seconds_since(phase);
 
-  // Contact parts against the rock at the end of the step.
+  // Then the rock is only read: the slivers the carvings left and the contact parts against
+  // the rock at the end of the step, all in one parallel loop (one wait for the slowest task
+  // rather than two).
   phase = Clock::now();
+  std::vector<SliverReport> slivers(m.cutters.size());
   std::vector<ContactMeasure> measures(m.contacts.size());
-  tbb::parallel_for(std::size_t(0), m.contacts.size(), [&](std::size_t i) {
-    measures[i] = measure_contact(*m.rock, m.air, m.contacts[i].surface, span.poses.back(), m.frame,
-                                  m.contacts[i].memory);
+  tbb::parallel_for(std::size_t(0), m.contacts.size() + m.cutters.size(), [&](std::size_t n) {
+    if (n < m.contacts.size()) {
+      measures[n] = measure_contact(*m.rock, m.air, m.contacts[n].surface, span.poses.back(), m.frame,
+                                    m.contacts[n].memory);
+    } else {
+      const std::size_t i = n - m.contacts.size();
+      slivers[i] = find_slivers(*m.rock, carvings[i], m.frame, 2 * m.frame.h);
+    }
   });
+  for (std::size_t i = 0; i < m.cutters.size(); ++i)
+    if (slivers[i].found)
+      add_flag(out, m.cutters[i].part, "rock_sliver", span, slivers[i].box, slivers[i].thickness_mm);
   for (std::size_t i = 0; i < m.contacts.size(); ++i) {
     const int part = m.contacts[i].part;
     const ContactMeasure& c = measures[i];

@@ -14,15 +14,20 @@ constexpr double h = 0.25;
 VoxelFrame frame() { return test_frame(h); }
 
 // The rock slab |x| <= half_thickness (wide in y and z), and a carving that changed every voxel
-// of the block |x|, |y|, |z| <= 2 mm, as if a cutter had just cut the slab's two faces.
+// of the block |x|, |y|, |z| <= 2 mm to the rock's value there, as if a cutter had just cut the
+// slab's two faces.
 SliverReport slab_slivers(double half_thickness) {
   const auto transform = openvdb::math::Transform::createLinearTransform(h);
   const Grid::Ptr rock = openvdb::tools::createLevelSetBox<Grid>(
       openvdb::BBoxd({-half_thickness, -10, -10}, {half_thickness, 10, 10}), *transform, 3.0);
+  const auto acc = rock->getConstAccessor();
   Carving carving;
   for (int i = -8; i <= 8; ++i)
     for (int j = -8; j <= 8; ++j)
-      for (int k = -8; k <= 8; ++k) carving.changes.push_back({Coord(i, j, k), 0.f, 0.f, 0});
+      for (int k = -8; k <= 8; ++k) {
+        const Coord ijk(i, j, k);
+        carving.changes.push_back({ijk, -3 * static_cast<float>(h), acc.getValue(ijk), 0});
+      }
   return find_slivers(*rock, carving, frame(), 2 * h);
 }
 
