@@ -260,6 +260,7 @@ public:
         eps_(frame.eps()), voxel_volume_(frame.h * frame.h * frame.h), tolerance_(0.002 * frame.h),
         cube_voxels_(make_cube_voxels(frame.h)), work_(work), out_(out) {
     out_.changes.clear();  // keeps its capacity for the next step's changes
+    out_.leaves.clear();
     out_.cut = core::CutRecord{};
     out_.box = core::Box{};
     out_.voxels_tested = out_.table_evaluations = 0;
@@ -321,8 +322,11 @@ private:
     found_near(centre, cubes, 1);
     // Read straight from the leaf's buffer; no leaf: a tile of rock (run() skips air tiles).
     const float* buffer = leaf ? leaf->buffer().data() : nullptr;
+    const auto first_change = static_cast<std::uint32_t>(out_.changes.size());
     for (std::size_t f = 0; f < work_.found[1].size(); ++f)
       visit_voxels(buffer, children[work_.found[1][f]], work_.found_phi[1][f]);
+    const auto end_change = static_cast<std::uint32_t>(out_.changes.size());
+    if (end_change > first_change) out_.leaves.push_back({origin, first_change, end_change});
   }
 
   // The voxels of a smallest cube whose centre is `phi_cube` from the sweep, in the leaf whose
@@ -547,29 +551,6 @@ private:
 void carve(const Grid& rock, const TableSweep& sweep, const VoxelFrame& frame, Carving& out) {
   thread_local Workspace work;
   Carver(rock, sweep, frame, work, out).run();
-}
-
-void apply(Grid& rock, Carving& carving, const VoxelFrame& frame) {
-  auto acc = rock.getAccessor();
-  const double eps = frame.eps();
-  const double voxel_volume = frame.h * frame.h * frame.h;
-  for (const VoxelChange& c : carving.changes) {
-    const float current = acc.getValue(c.ijk);
-    float phi = c.phi_new;
-    if (current != c.phi_old) {
-      // Another cutter's sweep of this step already went through this voxel (neighbouring
-      // kerfs overlap in the band): the rock is the larger value, and the volume that cutter
-      // removed first is not this one's.
-      phi = std::max(current, c.phi_new);
-      const double credited = inside_fraction(c.phi_old, eps) - inside_fraction(c.phi_new, eps);
-      const double removed_here = inside_fraction(current, eps) - inside_fraction(phi, eps);
-      const double correction = (std::max(0.0, removed_here) - std::max(0.0, credited)) * voxel_volume;
-      carving.cut.removed_volume_mm3 += correction;
-      carving.cut.region_volume_mm3[c.region] += correction;
-    }
-    if (phi >= frame.background) acc.setValueOff(c.ijk, frame.background);
-    else acc.setValueOn(c.ijk, phi);
-  }
 }
 
 }  // namespace bitsim::voxel

@@ -27,9 +27,16 @@ struct VoxelChange {
   std::uint8_t region = 0;  ///< core::CutterRegion of the table surface that removed it
 };
 
+/// Changes [begin, end) of a carving, all in the leaf at `origin`.
+struct LeafRun {
+  Coord origin;
+  std::uint32_t begin = 0, end = 0;
+};
+
 /// What a cutter did over one step: the changes to apply and the measures of the chip.
 struct Carving {
-  std::vector<VoxelChange> changes;
+  std::vector<VoxelChange> changes;  ///< leaf by leaf
+  std::vector<LeafRun> leaves;       ///< the leaves of `changes`, in order
   core::CutRecord cut;          ///< volume, region split, depth, normal, centroid (velocity and section: the stepping loop)
   core::Box box;                ///< world box of the changed voxels
   std::size_t voxels_tested = 0;       ///< voxels whose sweep distance was computed
@@ -57,10 +64,11 @@ struct TableSweep {
 /// threads on one grid while nothing writes to it.
 void carve(const Grid& rock, const TableSweep& sweep, const VoxelFrame& frame, Carving& out);
 
-/// Writes the changes into `rock`, keeping the band tidy: a voxel pushed beyond the band goes
-/// inactive at the background value. Carvings of one step are computed against the same rock and
-/// applied one after the other: where an earlier one already changed a voxel, the rock takes
-/// the larger value and this carving's volumes give back what the earlier one removed first.
-void apply(Grid& rock, Carving& carving, const VoxelFrame& frame);
+/// Writes the changes of a step's carvings (computed against the same rock) into `rock`, as if
+/// one after the other in order, keeping the band tidy: a voxel pushed beyond the band goes
+/// inactive at the background value. Where an earlier carving already changed a voxel, the rock
+/// takes the larger value and the later carving's volumes give back what the earlier one
+/// removed first. Leaf by leaf in parallel (apply.cpp).
+void apply(Grid& rock, std::vector<Carving>& carvings, const VoxelFrame& frame);
 
 }  // namespace bitsim::voxel

@@ -135,7 +135,8 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
   out.parts.resize(m.bit->parts.size());
   Clock::time_point phase = Clock::now();
 
-  // Cutters: carve in parallel against the rock of the step's start, then apply in part order.
+  // Cutters: carve in parallel against the rock of the step's start, then write the carvings as
+  // if in part order.
   std::vector<Carving>& carvings = m.carvings;
   carvings.resize(m.cutters.size());
   tbb::parallel_for(std::size_t(0), m.cutters.size(), [&](std::size_t i) {
@@ -150,10 +151,10 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
     }
     carve(*m.rock, sweep, m.frame, carvings[i]);
   });
+  const Clock::time_point write_start = Clock::now();
+  apply(*m.rock, carvings, m.frame);
+  m.work.write_s += seconds_since(write_start);
   for (std::size_t i = 0; i < m.cutters.size(); ++i) {
-    const Clock::time_point write_start = Clock::now();
-    apply(*m.rock, carvings[i], m.frame);
-    m.work.write_s += seconds_since(write_start);
     m.work.cells_changed += carvings[i].changes.size();
     m.work.cells_tested += carvings[i].voxels_tested;
     m.work.distance_evaluations += carvings[i].table_evaluations;
