@@ -292,7 +292,13 @@ public:
           cubes.add(cube_centre(origin, dim) - box_centre, leaf_stop);
         }
     found_near(box_centre, cubes, 0);
-    for (const std::size_t n : work_.found[0]) visit_leaf(leaves[n], origins[n]);
+    // Each leaf's values are asked for one leaf ahead, to arrive while the previous leaf's
+    // cubes are swept.
+    const std::vector<std::size_t>& near = work_.found[0];
+    for (std::size_t f = 0; f < near.size(); ++f) {
+      if (f + 1 < near.size() && leaves[near[f + 1]]) prefetch_values(leaves[near[f + 1]]->buffer().data());
+      visit_leaf(leaves[near[f]], origins[near[f]]);
+    }
     finish();
   }
 
@@ -336,25 +342,24 @@ private:
     const Index cube_offset = buffer ? Leaf::coordToOffset(origin) : 0;
     // The cube's distance bounds each voxel's (1-Lipschitz): the voxel needs testing only if
     // phi_cube - tolerance - |offset| < -phi_old, and only if it is not air beyond the band.
-    // Gathered without a branch per voxel (which of them are open is close to random).
+    // Which voxels are open is close to random: their bits are set first, without a branch or a
+    // dependence from one voxel to the next, then the open ones are listed.
+    static_assert(cube_voxel_count == 64, "one bit per voxel of a cube");
     const double open_below = tolerance_ - phi_cube;
-    int open_voxel[cube_voxel_count];
-    float open_phi[cube_voxel_count];
-    int count = 0;
+    std::uint64_t open_bits = 0;
     for (int n = 0; n < cube_voxel_count; ++n) {
       const CubeVoxel& v = cube_voxels_[n];
       const float phi_old = buffer ? buffer[cube_offset + v.buffer_offset] : -bg_;
-      open_voxel[count] = n;
-      open_phi[count] = phi_old;
-      count += static_cast<int>((phi_old < bg_) & (phi_old < v.distance + open_below));
+      const bool is_open = (phi_old < bg_) & (phi_old < v.distance + open_below);
+      open_bits |= static_cast<std::uint64_t>(is_open) << n;
     }
-    if (count == 0) return;
+    if (open_bits == 0) return;
     Workspace::Points& open = work_.points[2];
     open.clear();
     work_.open_ijk.clear();
-    for (int i = 0; i < count; ++i) {
-      const CubeVoxel& v = cube_voxels_[open_voxel[i]];
-      open.add(v.offset, -open_phi[i]);
+    for (; open_bits != 0; open_bits &= open_bits - 1) {
+      const CubeVoxel& v = cube_voxels_[__builtin_ctzll(open_bits)];
+      open.add(v.offset, buffer ? -buffer[cube_offset + v.buffer_offset] : bg_);
       work_.open_ijk.push_back(origin.offsetBy(v.di, v.dj, v.dk));
     }
     out_.voxels_tested += open.size();
@@ -471,7 +476,17 @@ private:
     // Region and normal of the table surface nearest this voxel, at the nearest pose.
     const core::CutterRegion region = sweep_.sdf->region(sp.segment);
     const core::Vec3 outward = -(sweep_.table_to_world[sp.interval].rotation * sp.gradient);
-    out_.changes.push_back({ijk, phi_old, phi_new, static_cast<std::uint8_t>(region)});
+    // The changes' buffer was last written a step ago and is out of the cache by now: its lines
+    // are asked for a few ahead of the writes, which would otherwise wait for each in turn. The
+    // fields are written in place: a change built aside and copied in is read back before its
+    // parts reach the cache, and waits for them.
+    constexpr std::size_t write_ahead = 32;
+    __builtin_prefetch(out_.changes.data() + out_.changes.size() + write_ahead, 1);
+    VoxelChange& change = out_.changes.emplace_back();
+    change.ijk = ijk;
+    change.phi_old = phi_old;
+    change.phi_new = phi_new;
+    change.region = static_cast<std::uint8_t>(region);
     const SmoothedIndicator after = smoothed_indicator(phi_new, eps_);
     const double dv = (inside_fraction(phi_old, eps_) - after.inside) * voxel_volume_;
     if (dv > 0) {

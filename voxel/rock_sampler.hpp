@@ -85,6 +85,7 @@ private:
       const Leaf* leaf = accessor_.probeConstLeaf(origin);
       cell.data = leaf ? leaf->buffer().data() : nullptr;
       cell.tile = leaf ? 0.0f : accessor_.getValue(origin);
+      if (cell.data) prefetch_values(cell.data);  // the next reads are mostly in this leaf
     }
     return cell;
   }
