@@ -91,11 +91,11 @@ SweepPoint sweep_distance(const CutterSdf& sdf, const std::vector<ChordEnd>& end
 // Where one chord a -> b per voxel (a step of a single substep) settles the voxel from its
 // ends alone, as chord_minimum's first tests do, for a whole batch at once: the minimum at an
 // end (rising from a, or falling into b), or the first cutting-plane lower bound already
-// >= stop. Written without branches so that it vectorises (AVX2 where the CPU has it; same bits
-// either way); single precision, as the ends are.
+// >= stop. Written without branches so that it vectorises (AVX-512 or AVX2 where the CPU has
+// it; same bits either way); single precision, as the ends are.
 enum ChordVerdict : int { unchanged = 0, minimum_at_start = 1, minimum_at_end = 2, to_search = 3 };
 
-__attribute__((target_clones("avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default")))
 void screen_chords(std::size_t count, const float* __restrict stop, const float* __restrict ax,
                    const float* __restrict ay, const float* __restrict az, const float* __restrict aphi,
                    const float* __restrict agx, const float* __restrict agy, const float* __restrict agz,
@@ -140,7 +140,7 @@ struct ChordSearch {
   }
 };
 
-__attribute__((target_clones("avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default")))
 void search_chord_loop(const TableSection<float>& section, float floor, float tolerance, std::size_t count,
                        const float* __restrict ax, const float* __restrict ay, const float* __restrict az,
                        const float* __restrict dx, const float* __restrict dy, const float* __restrict dz,

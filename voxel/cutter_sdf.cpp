@@ -4,12 +4,12 @@ namespace bitsim::voxel {
 
 namespace {
 
-// Two builds of one loop, picked at load time by the CPU: AVX2 does eight points per
-// instruction, the baseline (SSE2) four. Both run the same IEEE operations in the same order,
-// so they give the same bits. This file is compiled with -fno-trapping-math (see
+// Three builds of one loop, picked at load time by the CPU: AVX-512 does sixteen points per
+// instruction, AVX2 eight, the baseline (SSE2) four. All run the same IEEE operations in the
+// same order, so they give the same bits. This file is compiled with -fno-trapping-math (see
 // voxel/CMakeLists.txt): without it GCC keeps the selects of table_distance as branches and
 // does not vectorise. Every array a restrict parameter: GCC proves no aliasing only so.
-__attribute__((target_clones("avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default")))
 void distance_loop(const TableSection<float>& section, const float (&rotation)[9], const float (&origin)[3],
                    std::size_t count, const float* __restrict dx, const float* __restrict dy,
                    const float* __restrict dz, float* __restrict lx, float* __restrict ly, float* __restrict lz,
