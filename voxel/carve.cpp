@@ -296,7 +296,7 @@ public:
     // cubes are swept.
     const std::vector<std::size_t>& near = work_.found[0];
     for (std::size_t f = 0; f < near.size(); ++f) {
-      if (f + 1 < near.size() && leaves[near[f + 1]]) prefetch_values(leaves[near[f + 1]]->buffer().data());
+      if (f + 1 < near.size() && leaves[near[f + 1]]) prefetch_values(leaf_values(*leaves[near[f + 1]]));
       visit_leaf(leaves[near[f]], origins[near[f]]);
     }
     finish();
@@ -327,7 +327,7 @@ private:
     }
     found_near(centre, cubes, 1);
     // Read straight from the leaf's buffer; no leaf: a tile of rock (run() skips air tiles).
-    const float* buffer = leaf ? leaf->buffer().data() : nullptr;
+    const float* buffer = leaf ? leaf_values(*leaf) : nullptr;
     const auto first_change = static_cast<std::uint32_t>(out_.changes.size());
     for (std::size_t f = 0; f < work_.found[1].size(); ++f)
       visit_voxels(buffer, children[work_.found[1][f]], work_.found_phi[1][f]);

@@ -20,6 +20,11 @@ using Grid = openvdb::FloatGrid;
 using Leaf = Grid::TreeType::LeafNodeType;
 using openvdb::Coord;
 
+/// A leaf's values, x-major: Leaf::buffer().data() without its out-of-line call (which would
+/// load a buffer kept out of core, or allocate an empty one, neither of which the rock's leaves
+/// ever are), too dear for the loops that reach a new leaf every few reads.
+inline const float* leaf_values(const Leaf& leaf) { return &leaf.getValue(0); }
+
 /// Asks for a leaf's values (its buffer's data) ahead of their reads. Reads that reach a leaf
 /// the cache has not seen this step find its 32 cache lines one miss after another; fetched at
 /// once, the lines arrive together (measured on the default case's gauge pads: 59 -> 28 ns per

@@ -83,7 +83,7 @@ private:
     if (cell.origin != origin) {
       cell.origin = origin;
       const Leaf* leaf = accessor_.probeConstLeaf(origin);
-      cell.data = leaf ? leaf->buffer().data() : nullptr;
+      cell.data = leaf ? leaf_values(*leaf) : nullptr;
       cell.tile = leaf ? 0.0f : accessor_.getValue(origin);
       if (cell.data) prefetch_values(cell.data);  // the next reads are mostly in this leaf
     }
