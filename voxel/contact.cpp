@@ -17,9 +17,10 @@ constexpr double deepest_march_mm = 50;    // a buried surface point deeper than
 // and the samples of those that may touch are measured one by one.
 class ContactMeter {
 public:
-  ContactMeter(const Grid& rock, const AirClearance& air, const PartSurface& surface, const core::Pose& pose,
-               const VoxelFrame& frame, ClearanceMemory& memory)
-      : surface_(surface), frame_(frame), air_(air), memory_(memory), rock_phi_(rock, frame), rotation_(pose.matrix()),
+  ContactMeter(const ContactRock& rock, const PartSurface& surface, const core::Pose& pose, const VoxelFrame& frame,
+               ClearanceMemory& memory)
+      : surface_(surface), frame_(frame), air_(rock.air), leaves_(rock.leaves), memory_(memory),
+        rock_phi_(rock.grid, frame), rotation_(pose.matrix()),
         translation_(pose.translation), h_(frame.h), bg_(frame.background), floor_mm_(resolution_floor * frame.h),
         clamped_reach_(bg_ - 0.5 * std::sqrt(3.0) * h_ - floor_mm_) {}
 
@@ -92,8 +93,12 @@ private:
     for (int x = lo.x() & ~(dim - 1); x <= hi.x(); x += dim)
       for (int y = lo.y() & ~(dim - 1); y <= hi.y(); y += dim)
         for (int z = lo.z() & ~(dim - 1); z <= hi.z(); z += dim)
-          if (acc.probeConstLeaf(Coord(x, y, z))) return true;
+          if (has_leaf(Coord(x, y, z))) return true;
     return acc.getValue(frame_.floor(centre)) < 0;  // no band near: all rock (buried) or all air
+  }
+
+  bool has_leaf(const Coord& origin) const {
+    return leaves_.covers() ? leaves_.has_leaf(origin) : rock_phi_.accessor().probeConstLeaf(origin) != nullptr;
   }
 
   void measure(const SurfaceSample& sample) {
@@ -209,6 +214,7 @@ private:
   const PartSurface& surface_;
   const VoxelFrame& frame_;
   const AirClearance& air_;
+  const LeafMap& leaves_;
   ClearanceMemory& memory_;
   RockSampler rock_phi_;
   const core::Mat3 rotation_;
@@ -268,9 +274,9 @@ int count_patches(const std::vector<Coord>& cells) {
   return patches;
 }
 
-ContactMeasure measure_contact(const Grid& rock, const AirClearance& air, const PartSurface& surface,
-                               const core::Pose& pose, const VoxelFrame& frame, ClearanceMemory& memory) {
-  return ContactMeter(rock, air, surface, pose, frame, memory).run();
+ContactMeasure measure_contact(const ContactRock& rock, const PartSurface& surface, const core::Pose& pose,
+                               const VoxelFrame& frame, ClearanceMemory& memory) {
+  return ContactMeter(rock, surface, pose, frame, memory).run();
 }
 
 }  // namespace bitsim::voxel

@@ -8,6 +8,7 @@
 
 #include "core/interaction.hpp"
 #include "voxel/air_clearance.hpp"
+#include "voxel/leaf_map.hpp"
 #include "voxel/level_set.hpp"
 #include "voxel/part_surface.hpp"
 
@@ -36,11 +37,18 @@ struct ClearanceMemory {
 /// contact patches, from the cells of the samples in contact.
 int count_patches(const std::vector<Coord>& cells);
 
-/// Measures the part whose surface is `surface` at `pose` (B -> W) against `rock`. `air` bounds
-/// the distance to `rock` from below (built from it or from a rock it was carved from; a
-/// default AirClearance is always right, only slower); `memory` belongs to this part and this
-/// rock (start it empty). Reads the rock only: parts can be measured in parallel.
-ContactMeasure measure_contact(const Grid& rock, const AirClearance& air, const PartSurface& surface,
-                               const core::Pose& pose, const VoxelFrame& frame, ClearanceMemory& memory);
+/// The rock as the contact measures read it. Default-constructed helpers are always right,
+/// only slower.
+struct ContactRock {
+  const Grid& grid;
+  const AirClearance& air;  ///< bounds the distance to `grid` from below (built from it or from a rock it was carved from)
+  const LeafMap& leaves;    ///< where `grid`'s leaves are (one that covers nothing: the tree is probed)
+};
+
+/// Measures the part whose surface is `surface` at `pose` (B -> W) against `rock`; `memory`
+/// belongs to this part and this rock (start it empty). Reads the rock only: parts can be
+/// measured in parallel.
+ContactMeasure measure_contact(const ContactRock& rock, const PartSurface& surface, const core::Pose& pose,
+                               const VoxelFrame& frame, ClearanceMemory& memory);
 
 }  // namespace bitsim::voxel

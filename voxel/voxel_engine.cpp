@@ -72,6 +72,7 @@ struct VoxelEngine::Impl {
   Grid::Ptr rock;
   openvdb::CoordBBox rock_extent;  ///< where the initial rock was cut off (rock_builder.hpp)
   AirClearance air;                ///< from the initial rock: holds for every later one
+  LeafMap leaves;                  ///< of `rock`, kept in step with it
   std::vector<CutterState> cutters;
   std::vector<ContactState> contacts;
   std::vector<Carving> carvings;   ///< one per cutter, its buffers reused from step to step
@@ -127,6 +128,7 @@ void VoxelEngine::start(const core::Bit& bit, const core::RockOptions& rock, con
   m.rock = initial.grid;
   m.rock_extent = initial.extent;
   m.air = AirClearance(*m.rock, m.frame);
+  m.leaves = LeafMap(*m.rock);
 }
 
 core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
@@ -153,6 +155,8 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
   });
   const Clock::time_point write_start = Clock::now();
   apply(*m.rock, carvings, m.frame);
+  for (const Carving& carving : carvings)
+    for (const LeafRun& run : carving.leaves) m.leaves.add(run.origin);
   m.work.write_s += seconds_since(write_start);
   for (std::size_t i = 0; i < m.cutters.size(); ++i) {
     m.work.cells_changed += carvings[i].changes.size();
@@ -165,7 +169,10 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
       add_flag(out, part, "thin_chip", span, carvings[i].box, cut.depth_mm);
   }
   // Exact pruning (uniform nodes only), not pruneLevelSet: see fill_rock in rock_builder.cpp.
-  if (++m.steps_done % prune_every_steps == 0) openvdb::tools::prune(m.rock->tree());
+  if (++m.steps_done % prune_every_steps == 0) {
+    openvdb::tools::prune(m.rock->tree());
+    m.leaves.rebuild(*m.rock);
+  }
   m.work.sweep_s += seconds_since(phase);
 
   // Then the rock is only read: the slivers the carvings left and the contact parts against
@@ -176,7 +183,7 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
   std::vector<ContactMeasure> measures(m.contacts.size());
   tbb::parallel_for(std::size_t(0), m.contacts.size() + m.cutters.size(), [&](std::size_t n) {
     if (n < m.contacts.size()) {
-      measures[n] = measure_contact(*m.rock, m.air, m.contacts[n].surface, span.poses.back(), m.frame,
+      measures[n] = measure_contact({*m.rock, m.air, m.leaves}, m.contacts[n].surface, span.poses.back(), m.frame,
                                     m.contacts[n].memory);
     } else {
       const std::size_t i = n - m.contacts.size();

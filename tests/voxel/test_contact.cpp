@@ -44,9 +44,16 @@ const AirClearance& air() {
   return bound;
 }
 
+const LeafMap& leaves() {
+  static const LeafMap map(rock());
+  return map;
+}
+
+ContactRock indexed_rock() { return {rock(), air(), leaves()}; }
+
 ContactMeasure measure(const PartSurface& part) {
   ClearanceMemory memory;
-  return measure_contact(rock(), air(), part, core::Pose{}, frame(), memory);
+  return measure_contact(indexed_rock(), part, core::Pose{}, frame(), memory);
 }
 
 TEST(VoxelContact, PunchWithinTheBand) {
@@ -65,14 +72,16 @@ TEST(VoxelContact, PunchWithinTheBand) {
   EXPECT_FALSE(m.deeper_than_band);
 }
 
-TEST(VoxelContact, TheAirClearanceBoundChangesNothing) {
-  // A tall punch reaches far out of the band, where the bound clears its blocks: the answer is
-  // the one measured without the bound, to the last bit.
+TEST(VoxelContact, TheAirClearanceBoundAndTheLeafMapChangeNothing) {
+  // A tall punch reaches far out of the band, where the bound clears its blocks and the map
+  // answers for the tree: the answer is the one measured with neither, to the last bit.
   const PartSurface tall = make_part_surface(test::box_mesh({-side / 2, -side / 2, -0.5}, {side / 2, side / 2, 40}),
                                              1.5 * h, 8 * h / 3, 3);
   const ContactMeasure with = measure(tall);
   ClearanceMemory memory;
-  const ContactMeasure without = measure_contact(rock(), AirClearance(), tall, core::Pose{}, frame(), memory);
+  const AirClearance no_bound;
+  const LeafMap no_map;
+  const ContactMeasure without = measure_contact({rock(), no_bound, no_map}, tall, core::Pose{}, frame(), memory);
   EXPECT_GT(with.record.area_mm2, side * side);
   EXPECT_EQ(with.record.area_mm2, without.record.area_mm2);
   EXPECT_EQ(with.record.overlap_volume_mm3, without.record.overlap_volume_mm3);
@@ -87,9 +96,9 @@ TEST(VoxelContact, RememberedClearanceDoesNotHideAContactOnceThePartHasMoved) {
   const PartSurface p = punch(-depth);
   ClearanceMemory memory;
   const core::Pose lifted = core::Pose::from(core::Mat3::Identity(), core::Vec3(0, 0, 20 + depth));
-  EXPECT_EQ(measure_contact(rock(), air(), p, lifted, frame(), memory).record.area_mm2, 0.0);
+  EXPECT_EQ(measure_contact(indexed_rock(), p, lifted, frame(), memory).record.area_mm2, 0.0);
   EXPECT_GT(*std::max_element(memory.clearance_mm.begin(), memory.clearance_mm.end()), 10.0f);
-  const ContactMeasure pressed = measure_contact(rock(), air(), p, core::Pose{}, frame(), memory);
+  const ContactMeasure pressed = measure_contact(indexed_rock(), p, core::Pose{}, frame(), memory);
   const ContactMeasure fresh = measure(p);
   EXPECT_NEAR(pressed.record.overlap_volume_mm3, side * side * depth, 0.01 * side * side * depth);
   EXPECT_EQ(pressed.record.overlap_volume_mm3, fresh.record.overlap_volume_mm3);

@@ -1,0 +1,57 @@
+// The map of the rock's leaves answers as the tree does, after leaves are made and after the
+// tree drops some.
+#include "voxel/leaf_map.hpp"
+
+#include <gtest/gtest.h>
+#include <openvdb/tools/LevelSetSphere.h>
+#include <openvdb/tools/Prune.h>
+
+namespace bitsim::voxel {
+namespace {
+
+constexpr int dim = static_cast<int>(Leaf::DIM);
+
+// Every leaf-aligned cell of the grid's box, grown by two leaves: the map and the tree agree.
+void expect_as_the_tree(const LeafMap& map, const Grid& rock) {
+  openvdb::CoordBBox box = rock.evalActiveVoxelBoundingBox();
+  box.expand(2 * dim);
+  int leaves = 0;
+  for (int x = box.min().x() & ~(dim - 1); x <= box.max().x(); x += dim)
+    for (int y = box.min().y() & ~(dim - 1); y <= box.max().y(); y += dim)
+      for (int z = box.min().z() & ~(dim - 1); z <= box.max().z(); z += dim) {
+        const Coord origin(x, y, z);
+        const bool in_tree = rock.tree().probeConstLeaf(origin) != nullptr;
+        ASSERT_EQ(map.has_leaf(origin), in_tree) << origin;
+        leaves += in_tree;
+      }
+  EXPECT_GT(leaves, 0);
+}
+
+TEST(VoxelLeafMap, AnswersAsTheTreeAsLeavesComeAndGo) {
+  // A sphere of rock: a shell of leaves around tiles of rock inside.
+  Grid::Ptr rock = openvdb::tools::createLevelSetSphere<Grid>(6.0f, openvdb::Vec3f(0.3f, -0.2f, 0.1f), 0.25f, 3.0f);
+  LeafMap map(*rock);
+  ASSERT_TRUE(map.covers());
+  expect_as_the_tree(map, *rock);
+
+  // A leaf made in the middle, as writing into a tile of rock does.
+  const Coord middle(0, 0, 0);
+  ASSERT_EQ(rock->tree().probeConstLeaf(middle), nullptr);
+  rock->tree().touchLeaf(middle);
+  map.add(middle);
+  expect_as_the_tree(map, *rock);
+
+  // Pruning folds it back into the tile: rebuilt, the map forgets it.
+  openvdb::tools::prune(rock->tree());
+  ASSERT_EQ(rock->tree().probeConstLeaf(middle), nullptr);
+  map.rebuild(*rock);
+  expect_as_the_tree(map, *rock);
+}
+
+TEST(VoxelLeafMap, DefaultCoversNothing) {
+  EXPECT_FALSE(LeafMap().covers());
+  EXPECT_FALSE(LeafMap(Grid(3.0f)).covers());  // no rock at all
+}
+
+}  // namespace
+}  // namespace bitsim::voxel
