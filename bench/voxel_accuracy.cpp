@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/huge_pages.hpp"
 #include "core/bit_file.hpp"
 #include "core/closed_forms.hpp"
 #include "core/config.hpp"
@@ -117,6 +118,7 @@ Row gauge(double size, double e) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  bitsim::core::restart_with_huge_pages(argv);  // as the bitsim command does
   std::set<std::string> cases{"cut0", "cut20", "cut20s", "single", "steady", "gauge"};
   std::vector<double> sizes;
   for (int i = 1; i < argc; ++i) {

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "core/huge_pages.hpp"
 #include "core/bit_file.hpp"
 #include "core/config.hpp"
 #include "core/results.hpp"
@@ -146,6 +147,7 @@ double median_of(const std::vector<Measured>& runs, Field field) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  bitsim::core::restart_with_huge_pages(argv);  // as the bitsim command does
   int runs = 3;
   std::vector<std::string> cases;
   for (int i = 1; i < argc; ++i) {
