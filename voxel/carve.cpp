@@ -244,7 +244,7 @@ struct Workspace {
   std::vector<float> slope_start, slope_end;  // of its chord at each end (screen_chords)
   ChordSearch searches;               // of the points screen_chords left open
   std::vector<ChordEnd> ends;
-  std::vector<std::pair<core::Vec3, double>> removed;  // voxel centre, removed volume
+  std::vector<Coord> mostly_removed;  // voxels that lost at least half their rock (finish())
 };
 
 // One carve() call. The sweep's box is walked in cubes of three sizes: every leaf-sized cube
@@ -264,7 +264,7 @@ public:
     out_.cut = core::CutRecord{};
     out_.box = core::Box{};
     out_.voxels_tested = out_.table_evaluations = 0;
-    work_.removed.clear();
+    work_.mostly_removed.clear();
   }
 
   void run() {
@@ -347,11 +347,20 @@ private:
     static_assert(cube_voxel_count == 64, "one bit per voxel of a cube");
     const double open_below = tolerance_ - phi_cube;
     std::uint64_t open_bits = 0;
-    for (int n = 0; n < cube_voxel_count; ++n) {
-      const CubeVoxel& v = cube_voxels_[n];
-      const float phi_old = buffer ? buffer[cube_offset + v.buffer_offset] : -bg_;
-      const bool is_open = (phi_old < bg_) & (phi_old < v.distance + open_below);
-      open_bits |= static_cast<std::uint64_t>(is_open) << n;
+    const auto open_bit = [&](float phi_old, int n) {
+      const bool is_open = (phi_old < bg_) & (phi_old < cube_voxels_[n].distance + open_below);
+      return static_cast<std::uint64_t>(is_open) << n;
+    };
+    if (buffer) {
+      // Voxel n = 16 x + 4 y + z of the cube, in rows of 4 along z in the leaf's buffer.
+      const float* first = buffer + cube_offset;
+      constexpr int dx = 1 << (2 * Leaf::LOG2DIM), dy = 1 << Leaf::LOG2DIM;
+      for (int x = 0; x < smallest_cube; ++x)
+        for (int y = 0; y < smallest_cube; ++y)
+          for (int z = 0; z < smallest_cube; ++z)
+            open_bits |= open_bit(first[x * dx + y * dy + z], (x * smallest_cube + y) * smallest_cube + z);
+    } else {
+      for (int n = 0; n < cube_voxel_count; ++n) open_bits |= open_bit(-bg_, n);
     }
     if (open_bits == 0) return;
     Workspace::Points& open = work_.points[2];
@@ -493,7 +502,7 @@ private:
       out_.cut.removed_volume_mm3 += dv;
       out_.cut.region_volume_mm3[static_cast<int>(region)] += dv;
       centroid_sum_ += dv * x;
-      work_.removed.emplace_back(x, dv);
+      if (dv >= 0.5 * voxel_volume_) work_.mostly_removed.push_back(ijk);
     }
     // The new rock surface is the sweep's: its normal, out of the rock, is minus the sweep's
     // gradient.
@@ -540,8 +549,8 @@ private:
       return;
     }
     double lo_n = 1e300, hi_n = -1e300;
-    for (const auto& [x, dv] : work_.removed) {
-      if (dv < 0.5 * voxel_volume_) continue;
+    for (const Coord& ijk : work_.mostly_removed) {
+      const core::Vec3 x = frame_.centre(ijk);
       lo_n = std::min(lo_n, x.dot(cut.rock_normal));
       hi_n = std::max(hi_n, x.dot(cut.rock_normal));
     }
