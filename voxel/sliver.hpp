@@ -20,8 +20,8 @@ struct SliverReport {
   double thickness_mm = 1e300;   ///< thinnest estimate, twice the distance at the sliver's core
 };
 
-/// Looks for slivers thinner than `max_thickness_mm` among the voxels `carving` changed, in
-/// `rock` after the step (every carving of the step applied).
+/// Looks for slivers thinner than `max_thickness_mm` among the voxels `carving` changed (its
+/// leaf runs), in `rock` after the step (every carving of the step applied).
 SliverReport find_slivers(const Grid& rock, const Carving& carving, const VoxelFrame& frame,
                           double max_thickness_mm);
 

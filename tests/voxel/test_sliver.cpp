@@ -21,12 +21,16 @@ SliverReport slab_slivers(double half_thickness) {
   const Grid::Ptr rock = openvdb::tools::createLevelSetBox<Grid>(
       openvdb::BBoxd({-half_thickness, -10, -10}, {half_thickness, 10, 10}), *transform, 3.0);
   const auto acc = rock->getConstAccessor();
+  // Leaf by leaf, with the leaf runs, as the carver lists them.
   Carving carving;
-  for (int i = -8; i <= 8; ++i)
-    for (int j = -8; j <= 8; ++j)
-      for (int k = -8; k <= 8; ++k) {
-        const Coord ijk(i, j, k);
-        carving.changes.push_back({ijk, -3 * static_cast<float>(h), acc.getValue(ijk), 0});
+  const openvdb::CoordBBox block(Coord(-8), Coord(8));
+  for (int x = -8; x <= 8; x += Leaf::DIM)
+    for (int y = -8; y <= 8; y += Leaf::DIM)
+      for (int z = -8; z <= 8; z += Leaf::DIM) {
+        const LeafRun run{Coord(x, y, z), static_cast<std::uint32_t>(carving.changes.size()), 0};
+        for (auto ijk = openvdb::CoordBBox(run.origin, run.origin.offsetBy(Leaf::DIM - 1)).begin(); ijk; ++ijk)
+          if (block.isInside(*ijk)) carving.changes.push_back({*ijk, -3 * static_cast<float>(h), acc.getValue(*ijk), 0});
+        carving.leaves.push_back({run.origin, run.begin, static_cast<std::uint32_t>(carving.changes.size())});
       }
   return find_slivers(*rock, carving, frame(), 2 * h);
 }
