@@ -66,9 +66,11 @@ struct Cutter {
   double substrate_length_mm = 10.5;
   double chamfer_size_mm = 0;  ///< leg of the chamfer along the face, 0 = sharp
   double chamfer_angle_rad = 0.785398163397448;
-  /// True when the diamond table is exactly the chamfered cylinder the fields above describe
-  /// (generated cutters); false for an imported (CAD) table, whose shape only its mesh gives.
+  /// True when the diamond table is exactly the chamfered cylinder the fields above describe:
+  /// generated cutters, and imported (CAD) tables that are such a cylinder up to their faceting
+  /// (core/cutter_fit.hpp); false for other imported tables, whose shape only their mesh gives.
   bool cylindrical = false;
+  std::string shape_note;      ///< for an imported table not taken as a cylinder: why not
   Vec3 face_centre = Vec3::Zero();  ///< centre of the cutting face, B, mm
   Vec3 axis = Vec3::UnitY();        ///< unit cutter axis, pointing out of the face (toward the rock it meets)
   double reach_min_mm = 0;     ///< smallest radial distance any point of the diamond table has

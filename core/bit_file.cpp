@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/bit_generator.hpp"
+#include "core/cutter_fit.hpp"
 #include "core/error.hpp"
 #include "core/mesh_check.hpp"
 #include "core/mesh_io.hpp"
@@ -17,6 +18,11 @@
 
 namespace bitsim::core {
 namespace {
+
+// Vertices of an imported table farther than this from the chamfered cylinder fitted to it make
+// it a general mesh: far below any voxel, above float32 (binary STL) rounding and the rounding
+// of a hand-written axis.
+constexpr double table_fit_tolerance_mm = 0.005;
 
 using nlohmann::json;
 
@@ -208,6 +214,19 @@ private:
     c.table_thickness_mm = front - back;
     c.substrate_length_mm = 0;
     c.chamfer_size_mm = 0;
+    // A table that is a chamfered cylinder about the given axis is taken as exactly that solid,
+    // as a generated one is (the voxel engine sweeps only those).
+    std::string not_cylindrical;
+    if (const auto shape = fit_cylindrical_table(part.mesh, c.face_centre, c.axis, table_fit_tolerance_mm,
+                                                 &not_cylindrical)) {
+      c.cylindrical = true;
+      c.diameter_mm = shape->diameter_mm;
+      c.table_thickness_mm = shape->thickness_mm;
+      c.chamfer_size_mm = shape->chamfer_size_mm;
+      c.chamfer_angle_rad = shape->chamfer_angle_rad;
+    } else {
+      c.shape_note = not_cylindrical;
+    }
     const auto [rmin, rmax] = radial_extent(part.mesh);
     c.reach_min_mm = rmin;
     c.reach_max_mm = rmax;

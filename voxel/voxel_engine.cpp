@@ -102,7 +102,8 @@ void VoxelEngine::start(const core::Bit& bit, const core::RockOptions& rock, con
       const core::Cutter& c = bit.cutters.at(part.cutter);
       if (!c.cylindrical)
         throw core::InputError("voxel engine: cutting part '" + part.name +
-                               "' is not a generated cylindrical cutter; the voxel engine sweeps only those");
+                               "' is not a chamfered cylinder (" + c.shape_note +
+                               "); the voxel engine sweeps only those");
       CutterState s{static_cast<int>(p), CutterSdf(c), table_frame(c), {}};
       const double r = s.sdf.radius(), t = s.sdf.thickness();
       for (double x : {-r, r})

@@ -14,6 +14,23 @@ diff "$WORK/a" "$WORK/b" || fail "imported cutters differ from the generated one
 head -n 1 "$WORK/imported.txt" | grep -q "diameter 215.9 mm, 6 blades, 32 cutters, reach radius 107.95 mm" \
   || fail "imported bit summary: $(head -n 1 "$WORK/imported.txt")"
 
+# The imported cutters are taken as the chamfered cylinders they are: the voxel engine sweeps
+# them and removes what it removes for the generated bit.
+quick=(--quiet --set voxel.size=1 --set run.warmup_revolutions=0 --set run.revolutions=0.1)
+"$BITSIM" simulate "${quick[@]}" --out "$WORK/generated" > /dev/null
+"$BITSIM" simulate "${quick[@]}" --set bit.file="$WORK/bit.json" --out "$WORK/imported" > /dev/null
+volume() { grep -m1 '"removed_volume_mm3"' "$1/summary.json"; }
+[ -n "$(volume "$WORK/generated")" ] || fail "no removed volume in the generated bit's summary"
+[ "$(volume "$WORK/generated")" = "$(volume "$WORK/imported")" ] \
+  || fail "imported bit removed $(volume "$WORK/imported"), generated $(volume "$WORK/generated")"
+# A cutter whose given axis is about 3 degrees off its table's (the first cutter's axis, its
+# x component changed by 0.05) is not a cylinder about it: refused, saying why.
+first_x=$(grep -m1 -A1 '"axis"' "$WORK/bit.json" | tail -n 1 | tr -d ' ,')
+awk -v x="$first_x" 'done == 0 && index($0, x) { sub(x, x - 0.05); done = 1 } { print }' "$WORK/bit.json" > "$WORK/tilted.json"
+cmp -s "$WORK/bit.json" "$WORK/tilted.json" && fail "could not tilt the first cutter's axis"
+expect_exit 2 "cutting part 'cutter_b1_01' is not a chamfered cylinder \(.* mm off .*\); the voxel engine sweeps only those" -- \
+  "$BITSIM" simulate "${quick[@]}" --set bit.file="$WORK/tilted.json" --out "$WORK/tilted"
+
 # A gauge pad with one triangle missing.
 awk 'BEGIN { skip = 0 } /^o gauge_2/ { skip = 1 } skip == 1 && /^f / { skip = 2; next } { print }' "$WORK/bit.obj" > "$WORK/broken.obj"
 sed 's/"bit.obj"/"broken.obj"/' "$WORK/bit.json" > "$WORK/broken.json"
