@@ -7,24 +7,17 @@
 
 #include <gtest/gtest.h>
 
-#include "../core/mesh_shapes.hpp"
 #include "core/cutter_geometry.hpp"
 #include "core/units.hpp"
+#include "test_support.hpp"
+#include "tests/core/mesh_shapes.hpp"
 
 namespace bitsim::core {
 namespace {
 
 constexpr double tolerance = 0.005;
 
-CutterDesign shape(double chamfer_size, double chamfer_angle_deg, int segments) {
-  CutterDesign d;
-  d.diameter_mm = 16;
-  d.table_thickness_mm = 2.5;
-  d.chamfer_size_mm = chamfer_size;
-  d.chamfer_angle_rad = chamfer_angle_deg * deg;
-  d.segments = segments;
-  return d;
-}
+using test::cutter_shape;
 
 // A table of `design`, placed with its face centre at `centre` and its axis along `axis`.
 TriangleMesh placed_table(const CutterDesign& design, const Vec3& centre, const Vec3& axis) {
@@ -35,7 +28,8 @@ TriangleMesh placed_table(const CutterDesign& design, const Vec3& centre, const 
 TEST(CutterFit, FindsTheGeneratorsTablesWhereverTheyArePlaced) {
   const Vec3 centre(52.3, -11.0, -6.4);
   const Vec3 axis = Vec3(0.2, -0.9, -0.35).normalized();
-  for (const CutterDesign& d : {shape(0.4, 45, 72), shape(0, 45, 72), shape(1.0, 30, 24), shape(0.5, 60, 200)}) {
+  for (const CutterDesign& d :
+       {cutter_shape(0.4, 45, 72), cutter_shape(0, 45, 72), cutter_shape(1.0, 30, 24), cutter_shape(0.5, 60, 200)}) {
     std::string why;
     const auto fit = fit_cylindrical_table(placed_table(d, centre, axis), centre, axis, tolerance, &why);
     ASSERT_TRUE(fit) << why;
@@ -55,7 +49,7 @@ TEST(CutterFit, RefusesWhatIsNotOne) {
   EXPECT_FALSE(fit_cylindrical_table(test::box_mesh({-8, -8, -2.5}, {8, 8, 0}), centre, axis, tolerance, &why));
   EXPECT_NE(why.find("volume"), std::string::npos) << why;
   // A table with one vertex of the chamfer's foot pushed in toward the axis by 0.05 mm.
-  TriangleMesh dented = placed_table(shape(0.4, 45, 72), centre, axis);
+  TriangleMesh dented = placed_table(cutter_shape(0.4, 45, 72), centre, axis);
   for (Vec3& v : dented.vertices)
     if (std::abs(v.z() + 0.4) < 1e-9 && v.x() > 7.99) {
       v.x() -= 0.05;
@@ -64,11 +58,12 @@ TEST(CutterFit, RefusesWhatIsNotOne) {
   EXPECT_FALSE(fit_cylindrical_table(dented, centre, axis, tolerance, &why));
   EXPECT_NE(why.find("mm off the chamfered cylinder"), std::string::npos) << why;
   // The right table about a face centre 0.1 mm behind its face.
-  EXPECT_FALSE(fit_cylindrical_table(placed_table(shape(0.4, 45, 72), centre, axis), Vec3(0, 0, -0.1), axis,
+  EXPECT_FALSE(fit_cylindrical_table(placed_table(cutter_shape(0.4, 45, 72), centre, axis), Vec3(0, 0, -0.1), axis,
                                      tolerance, &why));
   EXPECT_NE(why.find("off the face"), std::string::npos) << why;
   // Its vertices all on the cylinder, but 8 facets around hold 90 % of its volume: a prism.
-  EXPECT_FALSE(fit_cylindrical_table(placed_table(shape(0, 45, 8), centre, axis), centre, axis, tolerance, &why));
+  EXPECT_FALSE(
+      fit_cylindrical_table(placed_table(cutter_shape(0, 45, 8), centre, axis), centre, axis, tolerance, &why));
   EXPECT_NE(why.find("volume"), std::string::npos) << why;
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/units.hpp"
+#include "test_support.hpp"
 
 #include <cmath>
 #include <string>
@@ -15,23 +16,14 @@
 namespace bitsim::core {
 namespace {
 
-
-CutterDesign shape(double chamfer_size, double chamfer_angle_deg, int segments) {
-  CutterDesign d;
-  d.diameter_mm = 16;
-  d.table_thickness_mm = 2.5;
-  d.substrate_length_mm = 10.5;
-  d.chamfer_size_mm = chamfer_size;
-  d.chamfer_angle_rad = chamfer_angle_deg * deg;
-  d.segments = segments;
-  return d;
-}
+using test::cutter_shape;
 
 // Area of the regular n-gon inscribed in a circle of radius r.
 double polygon_area(double r, int n) { return 0.5 * n * r * r * std::sin(2 * pi / n); }
 
 TEST(CutterGeometry, MeshesAreClosedAndOutward) {
-  for (const CutterDesign& d : {shape(0.4, 45, 72), shape(0, 45, 72), shape(1.0, 30, 9), shape(0.5, 60, 200)}) {
+  for (const CutterDesign& d :
+       {cutter_shape(0.4, 45, 72), cutter_shape(0, 45, 72), cutter_shape(1.0, 30, 9), cutter_shape(0.5, 60, 200)}) {
     const CutterMeshes m = local_cutter_meshes(d);
     EXPECT_TRUE(check_mesh(m.table).ok()) << check_mesh(m.table).describe();
     EXPECT_TRUE(check_mesh(m.substrate).ok()) << check_mesh(m.substrate).describe();
@@ -40,7 +32,8 @@ TEST(CutterGeometry, MeshesAreClosedAndOutward) {
 }
 
 TEST(CutterGeometry, TableVolumeIsTheCylinderLessTheChamferRing) {
-  for (const CutterDesign& d : {shape(0.4, 45, 72), shape(1.0, 30, 24), shape(0.8, 60, 360), shape(0, 0, 72)}) {
+  for (const CutterDesign& d :
+       {cutter_shape(0.4, 45, 72), cutter_shape(1.0, 30, 24), cutter_shape(0.8, 60, 360), cutter_shape(0, 0, 72)}) {
     const int n = d.segments;
     const double r = d.diameter_mm / 2, t = d.table_thickness_mm;
     const double axial = d.chamfer_size_mm, radial = axial * std::tan(d.chamfer_angle_rad);
@@ -61,7 +54,7 @@ TEST(CutterGeometry, TableVolumeIsTheCylinderLessTheChamferRing) {
 }
 
 TEST(CutterGeometry, SubstrateIsTheFullCylinderBehindTheTable) {
-  const CutterDesign d = shape(0.4, 45, 72);
+  const CutterDesign d = cutter_shape(0.4, 45, 72);
   const CutterMeshes m = local_cutter_meshes(d);
   EXPECT_NEAR(signed_volume(m.substrate), polygon_area(8, 72) * d.substrate_length_mm, 1e-10 * 2000);
   const Box box = bounding_box(m.substrate);
@@ -71,7 +64,7 @@ TEST(CutterGeometry, SubstrateIsTheFullCylinderBehindTheTable) {
 }
 
 TEST(CutterGeometry, RegionsAreTheFaceTheChamferAndTheRest) {
-  const CutterDesign d = shape(0.4, 45, 72);
+  const CutterDesign d = cutter_shape(0.4, 45, 72);
   const CutterMeshes m = local_cutter_meshes(d);
   const double radial = chamfer_radial_leg_mm(d);
   EXPECT_NEAR(radial, 0.4, 1e-15);
@@ -106,13 +99,13 @@ TEST(CutterGeometry, RegionsAreTheFaceTheChamferAndTheRest) {
 }
 
 TEST(CutterGeometry, SharpCutterHasNoChamferTriangles) {
-  const CutterMeshes m = local_cutter_meshes(shape(0, 45, 36));
+  const CutterMeshes m = local_cutter_meshes(cutter_shape(0, 45, 36));
   for (CutterRegion r : m.table_regions) EXPECT_NE(r, CutterRegion::chamfer);
   EXPECT_NEAR(bounding_box(m.table).max.x(), 8, 1e-12);
 }
 
 TEST(CutterGeometry, FirstRimVertexOfTheFaceIsOnPlusX) {
-  const CutterDesign d = shape(0.4, 45, 72);
+  const CutterDesign d = cutter_shape(0.4, 45, 72);
   const CutterMeshes m = local_cutter_meshes(d);
   // Vertex 0 is the face centre; the face rim follows.
   EXPECT_EQ(m.table.vertices[0], Vec3::Zero());
@@ -127,7 +120,7 @@ TEST(CutterGeometry, FrameMapsTheLocalAxesAndKeepsTheShape) {
   const Vec3 x = pose.rotate(Vec3::UnitX());
   EXPECT_NEAR(x.dot(axis), 0, 1e-12);
   EXPECT_NEAR(x.dot((reference - reference.dot(axis) * axis).normalized()), 1, 1e-12);
-  const CutterDesign d = shape(0.4, 45, 72);
+  const CutterDesign d = cutter_shape(0.4, 45, 72);
   const CutterMeshes local = local_cutter_meshes(d);
   const CutterMeshes moved = placed(local, pose);
   EXPECT_NEAR(signed_volume(moved.table), signed_volume(local.table), 1e-9);
@@ -151,20 +144,20 @@ void expect_rejected(const CutterDesign& d, const std::string& field) {
 }
 
 TEST(CutterGeometry, ImpossibleShapesNameTheirField) {
-  EXPECT_NO_THROW(validate_cutter_shape(shape(0.4, 45, 72)));
-  CutterDesign d = shape(0.4, 45, 72);
+  EXPECT_NO_THROW(validate_cutter_shape(cutter_shape(0.4, 45, 72)));
+  CutterDesign d = cutter_shape(0.4, 45, 72);
   d.diameter_mm = 0;
   expect_rejected(d, "bit.cutter.diameter");
-  d = shape(0.4, 45, 72);
+  d = cutter_shape(0.4, 45, 72);
   d.table_thickness_mm = -1;
   expect_rejected(d, "bit.cutter.table_thickness");
-  d = shape(0.4, 45, 72);
+  d = cutter_shape(0.4, 45, 72);
   d.substrate_length_mm = 0;
   expect_rejected(d, "bit.cutter.substrate_length");
-  expect_rejected(shape(2.5, 45, 72), "bit.cutter.chamfer");     // as thick as the table
-  expect_rejected(shape(0.4, 90, 72), "bit.cutter.chamfer_angle");
-  expect_rejected(shape(2.0, 76, 72), "bit.cutter.chamfer");     // radial leg 8 mm: reaches the axis
-  expect_rejected(shape(0.4, 45, 4), "bit.cutter.segments");
+  expect_rejected(cutter_shape(2.5, 45, 72), "bit.cutter.chamfer");     // as thick as the table
+  expect_rejected(cutter_shape(0.4, 90, 72), "bit.cutter.chamfer_angle");
+  expect_rejected(cutter_shape(2.0, 76, 72), "bit.cutter.chamfer");     // radial leg 8 mm: reaches the axis
+  expect_rejected(cutter_shape(0.4, 45, 4), "bit.cutter.segments");
 }
 
 }  // namespace

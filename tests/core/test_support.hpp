@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/bit_design.hpp"
 #include "core/pose.hpp"
 #include "core/units.hpp"
 
@@ -14,6 +15,18 @@ inline void expect_vec_near(const core::Vec3& actual, const core::Vec3& expected
   EXPECT_NEAR(actual.x(), expected.x(), tolerance);
   EXPECT_NEAR(actual.y(), expected.y(), tolerance);
   EXPECT_NEAR(actual.z(), expected.z(), tolerance);
+}
+
+/// The default 16 mm cutter (2.5 mm table, 10.5 mm substrate) with this chamfer and faceting.
+inline core::CutterDesign cutter_shape(double chamfer_size, double chamfer_angle_deg, int segments) {
+  core::CutterDesign d;
+  d.diameter_mm = 16;
+  d.table_thickness_mm = 2.5;
+  d.substrate_length_mm = 10.5;
+  d.chamfer_size_mm = chamfer_size;
+  d.chamfer_angle_rad = chamfer_angle_deg * core::deg;
+  d.segments = segments;
+  return d;
 }
 
 }  // namespace bitsim::test
