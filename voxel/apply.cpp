@@ -1,10 +1,10 @@
 // Writing a step's carvings into the rock (carve.hpp). Each carving's changes come leaf by leaf
 // (the carver visits each leaf once, and lists the runs), so the step's changes split into runs
-// of one carving in one leaf. The leaves are made first, serially (the only change to the tree's structure); then
-// every leaf takes its runs in carving order, the leaves in parallel. What a later carving gives
-// back where an earlier one got to a voxel first is rare: it is gathered per leaf and added to
-// the carvings' records afterwards, in the order the one-by-one writing would add it, so the
-// sums come out the same to the last bit.
+// of one carving in one leaf. The leaves are made first, serially (the only change to the
+// tree's structure); then every leaf takes its runs in carving order, the leaves in parallel.
+// What a later carving gives back where an earlier one got to a voxel first is rare: it is
+// gathered per leaf and added to the carvings' records afterwards, in the order the one-by-one
+// writing would add it, so the sums come out the same to the last bit.
 #include <algorithm>
 
 #include <tbb/parallel_for.h>
