@@ -3,7 +3,9 @@
 // (default 0.5 0.25 0.1 mm) and prints a Markdown table: case, voxel size, value, closed form,
 // error, wall time of the run. Usage: bitsim_voxel_accuracy [--cases a,b,...] [sizes...]
 //   cases: cut0 (straight, no rake, 2 mm), cut20 (raked, 2 mm), cut20s (raked, 1 mm),
-//          single (single-cutter helix), steady (default bit helix), gauge (gauge offset).
+//          single (single-cutter helix, against the annulus form and against the steady removal
+//          with the groove walls' threads counted), steady (default bit helix), gauge (gauge offset).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +19,7 @@
 #include "core/bit_file.hpp"
 #include "core/closed_forms.hpp"
 #include "core/config.hpp"
+#include "core/cutter_geometry.hpp"
 #include "core/simulation.hpp"
 #include "core/units.hpp"
 #include "voxel/voxel_engine.hpp"
@@ -29,6 +32,7 @@ struct Row {
   std::string name;
   double size = 0, value = 0, expected = 0, seconds = 0;
   std::string unit;
+  double wall_cusps_reference = 0;  ///< single-cutter helix: the steady removal with the walls' threads (0: none)
 };
 
 struct Outcome {
@@ -79,17 +83,64 @@ double measured_volume(const core::RunResult& r) {
   return v;
 }
 
+// A lone cutter's steady removal per revolution of a helix of pitch p, counting the rock its
+// groove's walls keep. The closed form pi (rmax^2 - rmin^2) p takes the whole annulus as
+// removed; but near rmin and rmax the table spans less than a pitch in height, so one pass
+// does not meet the next and a thread of rock stays on each wall. At radius r the table spans
+// L(r) (its height range there, on its surface), and the rock removed per revolution is
+// 2 pi \int r min(p, L(r)) dr. L(r) from the exact table (face disc, chamfer cone, rim, back
+// disc) sampled dr / 2 apart, binned dr wide; first order in dr, so two bin widths and
+// Richardson's extrapolation.
+double single_cutter_steady_volume(const core::Cutter& c, double pitch) {
+  const core::Vec3 reference = std::abs(c.axis.z()) < 0.9 ? core::Vec3::UnitZ() : core::Vec3::UnitX();
+  const core::Pose frame = core::cutter_frame(c.face_centre, c.axis, reference);
+  const double radius = c.diameter_mm / 2, t = c.table_thickness_mm, s = c.chamfer_size_mm;
+  const double face_rim = radius - s * std::tan(c.chamfer_angle_rad);
+  const auto volume = [&](double dr) {
+    const double h = dr / 2, r0 = c.reach_min_mm - 0.05;
+    const int bins = static_cast<int>((c.reach_max_mm + 0.05 - r0) / dr) + 1;
+    std::vector<double> lo(bins, 1e300), hi(bins, -1e300);
+    const auto put = [&](double rho, double phi, double z) {
+      const core::Vec3 w = frame.apply(core::Vec3(rho * std::cos(phi), rho * std::sin(phi), z));
+      const int b = static_cast<int>((std::hypot(w.x(), w.y()) - r0) / dr);
+      lo[b] = std::min(lo[b], w.z());
+      hi[b] = std::max(hi[b], w.z());
+    };
+    for (double rho = 0; rho <= radius; rho += h) {  // the discs, ring by ring
+      const int n = std::max(8, static_cast<int>(std::ceil(2 * core::pi * std::max(rho, h) / h)));
+      for (int k = 0; k < n; ++k) {
+        if (rho <= face_rim) put(rho, 2 * core::pi * k / n, 0.0);
+        put(rho, 2 * core::pi * k / n, -t);
+      }
+    }
+    const int n = static_cast<int>(std::ceil(2 * core::pi * radius / h));
+    const double slant = std::hypot(radius - face_rim, s);
+    for (int k = 0; k < n; ++k) {  // the rim and the chamfer, line by line
+      const double phi = 2 * core::pi * k / n;
+      for (double z = -t; z <= -s; z += h) put(radius, phi, z);
+      if (slant > 0)
+        for (double u = 0; u <= 1; u += h / slant) put(face_rim + u * (radius - face_rim), phi, -u * s);
+    }
+    double v = 0;
+    for (int b = 0; b < bins; ++b)
+      if (hi[b] >= lo[b]) v += 2 * core::pi * (r0 + (b + 0.5) * dr) * dr * std::min(pitch, hi[b] - lo[b]);
+    return v;
+  };
+  return 2 * volume(0.0025) - volume(0.005);
+}
+
 Row helix(const char* name, const std::vector<std::string>& overrides, double size) {
   const Outcome o = run(overrides, size);
   const double p = o.config.motion.rop_mm_s * 2 * core::pi / o.config.motion.rpm_rad_s;
-  double area = 0;
+  double area = 0, with_cusps = 0;
   if (o.bit.cutters.size() == 1) {
     const auto& c = o.bit.cutters[0];
     area = core::pi * (c.reach_max_mm * c.reach_max_mm - c.reach_min_mm * c.reach_min_mm);
+    with_cusps = single_cutter_steady_volume(c, p);
   } else {
     area = core::pi * o.bit.reach_radius_mm() * o.bit.reach_radius_mm();
   }
-  return {name, size, measured_volume(o.run) / o.config.run.revolutions, area * p, o.seconds, "mm3/rev"};
+  return {name, size, measured_volume(o.run) / o.config.run.revolutions, area * p, o.seconds, "mm3/rev", with_cusps};
 }
 
 Row gauge(double size, double e) {
@@ -127,28 +178,47 @@ int main(int argc, char** argv) {
       std::stringstream list(argv[++i]);
       for (std::string c; std::getline(list, c, ',');) cases.insert(c);
     } else {
-      sizes.push_back(std::atof(argv[i]));
+      char* end = nullptr;
+      const double size = std::strtod(argv[i], &end);
+      if (end == argv[i] || *end != '\0' || !(size > 0)) {
+        std::fprintf(stderr, "usage: bitsim_voxel_accuracy [--cases a,b,...] [voxel sizes in mm...]; not a size: '%s'\n",
+                     argv[i]);
+        return 2;
+      }
+      sizes.push_back(size);
     }
   }
   if (sizes.empty()) sizes = {0.5, 0.25, 0.1};
-  std::printf("| case | voxel mm | voxel engine | closed form | error | unit | run s |\n|---|---|---|---|---|---|---|\n");
-  for (double h : sizes) {
-    std::vector<Row> rows;
-    if (cases.count("cut0")) rows.push_back(straight_cut("straight cut, rake 0, 2 mm", 0, 2, h));
-    if (cases.count("cut20")) rows.push_back(straight_cut("straight cut, rake 20, 2 mm", 20, 2, h));
-    if (cases.count("cut20s")) rows.push_back(straight_cut("straight cut, rake 20, 1 mm", 20, 1, h));
-    if (cases.count("single")) rows.push_back(helix("single-cutter helix", {"bit.template=single-cutter"}, h));
-    if (cases.count("steady")) rows.push_back(helix("steady helix, pdc-8.5in-6blade", {}, h));
-    if (cases.count("gauge")) rows.push_back(gauge(h, 1.0));
-    for (const Row& r : rows) {
-      // A penetration's target is a fraction of a voxel: its error in mm; the others' relative.
-      char error[32];
-      if (r.unit == "mm") std::snprintf(error, sizeof error, "%+.4f mm", r.value - r.expected);
-      else std::snprintf(error, sizeof error, "%+.2f %%", 100 * (r.value / r.expected - 1));
-      std::printf("| %s | %.2f | %.4f | %.4f | %s | %s | %.1f |\n", r.name.c_str(), r.size, r.value, r.expected, error,
-                  r.unit.c_str(), r.seconds);
-      std::fflush(stdout);
+  try {
+    std::printf("| case | voxel mm | voxel engine | closed form | error | unit | run s |\n"
+                "|---|---|---|---|---|---|---|\n");
+    for (double h : sizes) {
+      std::vector<Row> rows;
+      if (cases.count("cut0")) rows.push_back(straight_cut("straight cut, rake 0, 2 mm", 0, 2, h));
+      if (cases.count("cut20")) rows.push_back(straight_cut("straight cut, rake 20, 2 mm", 20, 2, h));
+      if (cases.count("cut20s")) rows.push_back(straight_cut("straight cut, rake 20, 1 mm", 20, 1, h));
+      if (cases.count("single")) {
+        rows.push_back(helix("single-cutter helix", {"bit.template=single-cutter"}, h));
+        Row threads = rows.back();
+        threads.name = "single-cutter helix, walls' threads kept";
+        threads.expected = threads.wall_cusps_reference;
+        rows.push_back(threads);
+      }
+      if (cases.count("steady")) rows.push_back(helix("steady helix, pdc-8.5in-6blade", {}, h));
+      if (cases.count("gauge")) rows.push_back(gauge(h, 1.0));
+      for (const Row& r : rows) {
+        // A penetration's target is a fraction of a voxel: its error in mm; the others' relative.
+        char error[32];
+        if (r.unit == "mm") std::snprintf(error, sizeof error, "%+.4f mm", r.value - r.expected);
+        else std::snprintf(error, sizeof error, "%+.2f %%", 100 * (r.value / r.expected - 1));
+        std::printf("| %s | %.2f | %.4f | %.4f | %s | %s | %.1f |\n", r.name.c_str(), r.size, r.value, r.expected,
+                    error, r.unit.c_str(), r.seconds);
+        std::fflush(stdout);
+      }
     }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bitsim_voxel_accuracy: %s\n", e.what());
+    return 1;
   }
   return 0;
 }
