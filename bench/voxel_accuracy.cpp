@@ -181,8 +181,8 @@ int main(int argc, char** argv) {
       char* end = nullptr;
       const double size = std::strtod(argv[i], &end);
       if (end == argv[i] || *end != '\0' || !(size > 0)) {
-        std::fprintf(stderr, "usage: bitsim_voxel_accuracy [--cases a,b,...] [voxel sizes in mm...]; not a size: '%s'\n",
-                     argv[i]);
+        std::fprintf(stderr, "usage: bitsim_voxel_accuracy [--cases a,b,...] [voxel sizes in mm...]; "
+                     "not a size: '%s'\n", argv[i]);
         return 2;
       }
       sizes.push_back(size);
