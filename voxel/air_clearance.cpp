@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "voxel/rock_cells.hpp"
+
 namespace bitsim::voxel {
 namespace {
 
@@ -41,11 +43,6 @@ void distance_transform_line(std::vector<double>& f, std::vector<int>& v, std::v
   f.swap(out);
 }
 
-Coord cell_of_voxel(const Coord& ijk) {
-  // Arithmetic shifts: floor division by the leaf size, negative indices included.
-  return Coord(ijk.x() >> log2_cell, ijk.y() >> log2_cell, ijk.z() >> log2_cell);
-}
-
 }  // namespace
 
 AirClearance::AirClearance(const Grid& rock, const VoxelFrame& frame)
@@ -53,24 +50,12 @@ AirClearance::AirClearance(const Grid& rock, const VoxelFrame& frame)
       // The rock's interpolated distance can be <= 0 only within a voxel of a voxel that holds
       // rock, so a cell's rock lies in a cube of cell_voxels + 1 voxels a side about its centre.
       reach_mm_(0.5 * std::sqrt(3.0) * (cell_voxels + 1) * frame.h), h_(frame.h) {
-  std::vector<Coord> cells;
-  for (auto leaf = rock.tree().cbeginLeaf(); leaf; ++leaf) cells.push_back(cell_of_voxel(leaf->origin()));
-  std::vector<openvdb::CoordBBox> rock_tiles;
-  auto tile = rock.tree().cbeginValueAll();
-  tile.setMaxDepth(Grid::TreeType::ValueAllCIter::LEAF_DEPTH - 1);  // tiles only, not leaf voxels
-  for (; tile; ++tile)
-    if (*tile < 0) rock_tiles.push_back(tile.getBoundingBox());
-  if (cells.empty() && rock_tiles.empty()) {
+  const RockCells rock_at = rock_cells(rock);
+  if (rock_at.box.empty()) {
     no_rock_ = true;
     return;
   }
-
-  openvdb::CoordBBox box;
-  for (const Coord& c : cells) box.expand(c);
-  for (const openvdb::CoordBBox& t : rock_tiles) {
-    box.expand(cell_of_voxel(t.min()));
-    box.expand(cell_of_voxel(t.max()));
-  }
+  openvdb::CoordBBox box = rock_at.box;
   // Every rock point lies in the box of the rock's cells, grown by the voxel of reach.
   for (int axis = 0; axis < 3; ++axis) {
     rock_lo_[axis] = (box.min()[axis] * cell_voxels - 1) * h_;
@@ -93,9 +78,9 @@ AirClearance::AirClearance(const Grid& rock, const VoxelFrame& frame)
   const auto index = [&](std::size_t x, std::size_t y, std::size_t z) { return (x * ny + y) * nz + z; };
   std::vector<double> squared(nx * ny * nz, unreached);
   const auto mark = [&](const Coord& c) { squared[index(c.x() - lo_.x(), c.y() - lo_.y(), c.z() - lo_.z())] = 0; };
-  for (const Coord& c : cells) mark(c);
-  for (const openvdb::CoordBBox& t : rock_tiles) {
-    const openvdb::CoordBBox tile_cells(cell_of_voxel(t.min()), cell_of_voxel(t.max()));
+  for (const Coord& c : rock_at.leaves) mark(c);
+  for (const openvdb::CoordBBox& t : rock_at.rock_tiles) {
+    const openvdb::CoordBBox tile_cells(leaf_cell(t.min()), leaf_cell(t.max()));
     for (auto c = tile_cells.begin(); c; ++c) mark(*c);
   }
 

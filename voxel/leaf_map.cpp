@@ -3,29 +3,17 @@
 #include <algorithm>
 
 #include "core/error.hpp"
+#include "voxel/rock_cells.hpp"
 
 namespace bitsim::voxel {
 namespace {
 
 constexpr double max_cells = 256e6;
 
-Coord cell_of(const Coord& ijk) {
-  // Arithmetic shifts: floor division by the leaf size, negative indices included.
-  return Coord(ijk.x() >> Leaf::LOG2DIM, ijk.y() >> Leaf::LOG2DIM, ijk.z() >> Leaf::LOG2DIM);
-}
-
 }  // namespace
 
 LeafMap::LeafMap(const Grid& rock) {
-  openvdb::CoordBBox box;
-  for (auto leaf = rock.tree().cbeginLeaf(); leaf; ++leaf) box.expand(cell_of(leaf->origin()));
-  auto tile = rock.tree().cbeginValueAll();
-  tile.setMaxDepth(Grid::TreeType::ValueAllCIter::LEAF_DEPTH - 1);  // tiles only, not leaf voxels
-  for (; tile; ++tile)
-    if (*tile < 0) {
-      box.expand(cell_of(tile.getBoundingBox().min()));
-      box.expand(cell_of(tile.getBoundingBox().max()));
-    }
+  const openvdb::CoordBBox box = rock_cells(rock).box;
   if (box.empty()) return;
   const Coord dims = box.dim();
   const double cells = static_cast<double>(dims.x()) * dims.y() * dims.z();
@@ -38,7 +26,7 @@ LeafMap::LeafMap(const Grid& rock) {
 
 void LeafMap::add(const Coord& origin) {
   if (!covers()) return;
-  const Coord c = cell_of(origin);
+  const Coord c = leaf_cell(origin);
   if (!box_.isInside(c))
     throw core::RunError("voxel engine: a leaf was made outside the rock's initial box (internal error)");
   const std::size_t i = index(c);

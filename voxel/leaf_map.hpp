@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "voxel/level_set.hpp"
+#include "voxel/rock_cells.hpp"
 
 namespace bitsim::voxel {
 
@@ -26,7 +27,7 @@ public:
   bool covers() const { return !bits_.empty(); }
   /// Whether the rock has a leaf at the leaf-aligned `origin` (covers() only).
   bool has_leaf(const Coord& origin) const {
-    const Coord c(origin.x() >> Leaf::LOG2DIM, origin.y() >> Leaf::LOG2DIM, origin.z() >> Leaf::LOG2DIM);
+    const Coord c = leaf_cell(origin);
     if (!box_.isInside(c)) return false;
     const std::size_t i = index(c);
     return (bits_[i >> 6] >> (i & 63)) & 1u;
