@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#include "core/huge_pages.hpp"
 #include "core/bit_file.hpp"
 #include "core/closed_forms.hpp"
 #include "core/config.hpp"
 #include "core/cutter_geometry.hpp"
+#include "core/huge_pages.hpp"
 #include "core/simulation.hpp"
 #include "core/units.hpp"
 #include "voxel/voxel_engine.hpp"

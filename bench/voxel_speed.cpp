@@ -21,9 +21,9 @@
 #include <string>
 #include <vector>
 
-#include "core/huge_pages.hpp"
 #include "core/bit_file.hpp"
 #include "core/config.hpp"
+#include "core/huge_pages.hpp"
 #include "core/results.hpp"
 #include "core/simulation.hpp"
 #include "core/units.hpp"
