@@ -92,8 +92,7 @@ double measured_volume(const core::RunResult& r) {
 // disc) sampled dr / 2 apart, binned dr wide; first order in dr, so two bin widths and
 // Richardson's extrapolation.
 double single_cutter_steady_volume(const core::Cutter& c, double pitch) {
-  const core::Vec3 reference = std::abs(c.axis.z()) < 0.9 ? core::Vec3::UnitZ() : core::Vec3::UnitX();
-  const core::Pose frame = core::cutter_frame(c.face_centre, c.axis, reference);
+  const core::Pose frame = core::revolution_frame(c.face_centre, c.axis);
   const double radius = c.diameter_mm / 2, t = c.table_thickness_mm, s = c.chamfer_size_mm;
   const double face_rim = radius - s * std::tan(c.chamfer_angle_rad);
   const auto volume = [&](double dr) {

@@ -136,6 +136,11 @@ Pose cutter_frame(const Vec3& face_centre, const Vec3& axis, const Vec3& referen
   return Pose::from(r, face_centre);
 }
 
+Pose revolution_frame(const Vec3& face_centre, const Vec3& axis) {
+  const Vec3 reference = std::abs(axis.normalized().z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();
+  return cutter_frame(face_centre, axis, reference);
+}
+
 CutterMeshes placed(const CutterMeshes& local, const Pose& local_to_b) {
   CutterMeshes out;
   out.table = transformed(local.table, local_to_b);

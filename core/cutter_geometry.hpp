@@ -45,6 +45,10 @@ CutterMeshes local_cutter_meshes(const CutterDesign& design);
 /// parallel to it).
 Pose cutter_frame(const Vec3& face_centre, const Vec3& axis, const Vec3& reference);
 
+/// A local cutter frame for a table placed at `face_centre` along `axis`, with some reference
+/// not along the axis: enough for whatever depends only on the table as a solid of revolution.
+Pose revolution_frame(const Vec3& face_centre, const Vec3& axis);
+
 /// `local` with both meshes mapped through `local_to_b`; regions carried over.
 CutterMeshes placed(const CutterMeshes& local, const Pose& local_to_b);
 

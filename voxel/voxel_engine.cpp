@@ -44,13 +44,6 @@ constexpr double sample_spacing_voxels = 1.5;
 constexpr double sample_sub_block_voxels = 8.0 / 3;
 constexpr int sub_blocks_per_side = 3;
 
-// The generator's local cutter frame (origin at the face centre, +z' the axis). The table is a
-// solid of revolution, so any reference not along the axis gives the same solid.
-core::Pose table_frame(const core::Cutter& c) {
-  const core::Vec3 reference = std::abs(c.axis.normalized().z()) < 0.9 ? core::Vec3::UnitZ() : core::Vec3::UnitX();
-  return core::cutter_frame(c.face_centre, c.axis, reference);
-}
-
 void add_flag(core::StepInteractions& out, int part, const char* reason, const core::StepSpan& span,
               const core::Box& box, double value) {
   core::Flag f;
@@ -104,7 +97,7 @@ void VoxelEngine::start(const core::Bit& bit, const core::RockOptions& rock, con
         throw core::InputError("voxel engine: cutting part '" + part.name +
                                "' is not a chamfered cylinder (" + c.shape_note +
                                "); the voxel engine sweeps only those");
-      CutterState s{static_cast<int>(p), CutterSdf(c), table_frame(c), {}};
+      CutterState s{static_cast<int>(p), CutterSdf(c), core::revolution_frame(c.face_centre, c.axis), {}};
       const double r = s.sdf.radius(), t = s.sdf.thickness();
       for (double x : {-r, r})
         for (double y : {-r, r})

@@ -21,8 +21,7 @@ using test::cutter_shape;
 
 // A table of `design`, placed with its face centre at `centre` and its axis along `axis`.
 TriangleMesh placed_table(const CutterDesign& design, const Vec3& centre, const Vec3& axis) {
-  const Vec3 reference = std::abs(axis.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();  // any not along the axis
-  return placed(local_cutter_meshes(design), cutter_frame(centre, axis, reference)).table;
+  return placed(local_cutter_meshes(design), revolution_frame(centre, axis)).table;
 }
 
 TEST(CutterFit, FindsTheGeneratorsTablesWhereverTheyArePlaced) {
