@@ -3,13 +3,16 @@
 // (default 0.5 0.25 0.1 mm) and prints a Markdown table: case, voxel size, value, closed form,
 // error, wall time of the run. Usage: bitsim_voxel_accuracy [--cases a,b,...] [sizes...]
 //   cases: cut0 (straight, no rake, 2 mm), cut20 (raked, 2 mm), cut20s (raked, 1 mm),
-//          single (single-cutter helix, against the annulus form and against the steady removal
-//          with the groove walls' threads counted), steady (default bit helix), gauge (gauge offset).
+//          square (a square table, swept as a mesh: rake 20, 2 mm), ridged (a ridged table, two
+//          convex pieces: no rake, 2 mm), single (single-cutter helix, against the annulus form and
+//          against the steady removal with the groove walls' threads counted), steady (default
+//          bit helix), gauge (gauge offset).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -22,6 +25,7 @@
 #include "core/huge_pages.hpp"
 #include "core/simulation.hpp"
 #include "core/units.hpp"
+#include "tests/voxel/box_tables.hpp"
 #include "voxel/voxel_engine.hpp"
 
 namespace {
@@ -42,11 +46,13 @@ struct Outcome {
   double seconds = 0;
 };
 
-Outcome run(std::vector<std::string> overrides, double size) {
+// The case the overrides make at this voxel size, its bit first changed by `edit` when given.
+Outcome run(std::vector<std::string> overrides, double size, const std::function<void(core::Bit&)>& edit = nullptr) {
   overrides.push_back("voxel.size=" + std::to_string(size));
   Outcome o;
   o.config = core::resolve_config(nlohmann::json::object(), "bench", overrides);
   o.bit = core::load_bit(o.config.bit);
+  if (edit) edit(o.bit);
   const auto motion = core::make_motion(o.config.motion, o.bit);
   voxel::VoxelEngine engine(o.config.voxel);
   const auto t0 = std::chrono::steady_clock::now();
@@ -55,13 +61,17 @@ Outcome run(std::vector<std::string> overrides, double size) {
   return o;
 }
 
-Row straight_cut(const char* name, double rake_deg, double depth, double size) {
+// The mean section of a straight cut's fully engaged steps, by the single-cutter template's
+// cutter (chamfer 0) or the table `table` puts in its place.
+double straight_cut_section(double rake_deg, double depth, double size, double& seconds,
+                            const std::function<void(core::Bit&)>& table = nullptr) {
   // Step length a fraction of the voxel: the section is a volume per travelled length.
   const Outcome o = run({"bit.template=single-cutter", "bit.cutter.chamfer=0",
                          "bit.cutter.back_rake=" + std::to_string(rake_deg), "motion.type=linear",
                          "motion.depth=" + std::to_string(depth), "motion.length=30", "rock.initial=flat",
                          "run.step_mm=0.5"},
-                        size);
+                        size, table);
+  seconds = o.seconds;
   double v_max = 0;
   for (const auto& s : o.run.steps) v_max = std::max(v_max, s.interactions.parts[0].cut.removed_volume_mm3);
   double sum = 0;
@@ -72,7 +82,22 @@ Row straight_cut(const char* name, double rake_deg, double depth, double size) {
     sum += cut.section_mm2;
     ++n;
   }
-  return {name, size, n ? sum / n : 0, core::straight_cut_section(8.0, depth, rake_deg * core::deg), o.seconds, "mm2"};
+  return n ? sum / n : 0;
+}
+
+Row straight_cut(const char* name, double rake_deg, double depth, double size) {
+  Row row{name, size, 0, core::straight_cut_section(8.0, depth, rake_deg * core::deg), 0, "mm2"};
+  row.value = straight_cut_section(rake_deg, depth, size, row.seconds);
+  return row;
+}
+
+// The same cut by a table that is a general mesh (tests/voxel/box_tables.hpp).
+Row mesh_table_cut(const char* name, const test::TableBoxes& boxes, double rake_deg, double depth, double expected,
+                   double size) {
+  Row row{name, size, 0, expected, 0, "mm2"};
+  row.value = straight_cut_section(rake_deg, depth, size, row.seconds,
+                                   [&](core::Bit& bit) { test::set_table(bit, boxes); });
+  return row;
 }
 
 double measured_volume(const core::RunResult& r) {
@@ -169,7 +194,7 @@ Row gauge(double size, double e) {
 
 int main(int argc, char** argv) {
   bitsim::core::restart_with_huge_pages(argv);  // as the bitsim command does
-  std::set<std::string> cases{"cut0", "cut20", "cut20s", "single", "steady", "gauge"};
+  std::set<std::string> cases{"cut0", "cut20", "cut20s", "square", "ridged", "single", "steady", "gauge"};
   std::vector<double> sizes;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--cases") == 0 && i + 1 < argc) {
@@ -196,6 +221,12 @@ int main(int argc, char** argv) {
       if (cases.count("cut0")) rows.push_back(straight_cut("straight cut, rake 0, 2 mm", 0, 2, h));
       if (cases.count("cut20")) rows.push_back(straight_cut("straight cut, rake 20, 2 mm", 20, 2, h));
       if (cases.count("cut20s")) rows.push_back(straight_cut("straight cut, rake 20, 1 mm", 20, 1, h));
+      if (cases.count("square"))
+        rows.push_back(mesh_table_cut("square table (mesh), rake 20, 2 mm", test::square_table(), 20, 2,
+                                      test::square_table_section(2), h));
+      if (cases.count("ridged"))
+        rows.push_back(mesh_table_cut("ridged table (2 convex pieces), rake 0, 2 mm", test::ridged_table(), 0, 2,
+                                      test::ridged_table_section(2), h));
       if (cases.count("single")) {
         rows.push_back(helix("single-cutter helix", {"bit.template=single-cutter"}, h));
         Row threads = rows.back();

@@ -6,7 +6,9 @@
 // voxel once. Usage:
 //   bitsim_voxel_speed [--runs N] [CASE...]
 //   CASE: overrides separated by spaces, e.g. "voxel.size=0.1" or "bit.cutter.diameter=11";
-//         "" (the default) is the embedded default case.
+//         "" (the default) is the embedded default case. The word "tables=mesh" among them
+//         sweeps every diamond table as the convex mesh it is generated as (72 facets around)
+//         instead of as the analytic cylinder: the cost of a bit of shaped or imported cutters.
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -52,10 +54,23 @@ std::vector<std::string> split_words(const std::string& text) {
   return words;
 }
 
-Measured run_case(const std::vector<std::string>& overrides) {
+// Every cutter's table swept as its mesh, a convex piece, rather than as the analytic cylinder.
+void tables_as_meshes(core::Bit& bit) {
+  for (core::Part& part : bit.parts)
+    if (core::removes_rock(part.role)) {
+      part.convex_pieces = {part.mesh};
+      bit.cutters.at(part.cutter).cylindrical = false;
+    }
+}
+
+Measured run_case(std::vector<std::string> overrides) {
   const Clock::time_point begin = Clock::now();
+  const auto mesh_word = std::find(overrides.begin(), overrides.end(), "tables=mesh");
+  const bool mesh_tables = mesh_word != overrides.end();
+  if (mesh_tables) overrides.erase(mesh_word);
   const core::Config config = core::resolve_config(nlohmann::json::object(), "bench", overrides);
-  const core::Bit bit = core::load_bit(config.bit);
+  core::Bit bit = core::load_bit(config.bit);
+  if (mesh_tables) tables_as_meshes(bit);
   const auto motion = core::make_motion(config.motion, bit);
   voxel::VoxelEngine engine(config.voxel);
   const core::RunResult run =

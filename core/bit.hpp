@@ -44,8 +44,9 @@ struct Part {
   /// For cutter parts: per-triangle region (CutterRegion), same length as mesh.triangles;
   /// empty when the part carries no region labels (e.g. a CAD cutter).
   std::vector<CutterRegion> triangle_regions;
-  /// Convex pieces whose union is the part, for engines that need convexity; empty when the part
-  /// itself is convex (or its convexity is unknown and engines must decompose it themselves).
+  /// Convex pieces whose union is the part, frame B, for engines that sweep only convex solids:
+  /// for an imported table that is not a chamfered cylinder, its closed shells when each is
+  /// convex (core/convex_pieces.hpp); empty otherwise, and for generated parts.
   std::vector<TriangleMesh> convex_pieces;
 };
 
@@ -68,9 +69,12 @@ struct Cutter {
   double chamfer_angle_rad = 0.785398163397448;
   /// True when the diamond table is exactly the chamfered cylinder the fields above describe:
   /// generated cutters, and imported (CAD) tables that are such a cylinder up to their faceting
-  /// (core/cutter_fit.hpp); false for other imported tables, whose shape only their mesh gives.
+  /// (core/cutter_fit.hpp); false for other imported tables, whose shape only their mesh gives
+  /// (as convex pieces, Part::convex_pieces, where it is a union of convex shells).
   bool cylindrical = false;
-  std::string shape_note;      ///< for an imported table not taken as a cylinder: why not
+  /// For an imported table not taken as a cylinder: why not, and, when it is not a union of
+  /// convex shells either, why not that.
+  std::string shape_note;
   Vec3 face_centre = Vec3::Zero();  ///< centre of the cutting face, B, mm
   Vec3 axis = Vec3::UnitY();        ///< unit cutter axis, pointing out of the face (toward the rock it meets)
   double reach_min_mm = 0;     ///< smallest radial distance any point of the diamond table has

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/bit_generator.hpp"
+#include "core/convex_pieces.hpp"
 #include "core/cutter_fit.hpp"
 #include "core/error.hpp"
 #include "core/mesh_check.hpp"
@@ -20,7 +21,8 @@ namespace bitsim::core {
 namespace {
 
 // Vertices of an imported table farther than this from the chamfered cylinder fitted to it make
-// it a general mesh: far below any voxel, above float32 (binary STL) rounding and the rounding
+// it a general mesh, and farther than this in front of one of its shell's face planes make that
+// shell not convex: far below any voxel, above float32 (binary STL) rounding and the rounding
 // of a hand-written axis.
 constexpr double table_fit_tolerance_mm = 0.005;
 
@@ -94,6 +96,7 @@ public:
         part.cutter = static_cast<int>(bit.cutters.size());
         cutter_of_name[part.name] = part.cutter;
         bit.cutters.push_back(cutter_record(entry, where, part, static_cast<int>(bit.cutters.size()) + 1));
+        if (!bit.cutters.back().cylindrical) take_convex_pieces(part, bit.cutters.back());
       } else if (part.role == PartRole::substrate && entry.contains("cutter")) {
         substrates.emplace_back(bit.parts.size(), text_field(entry, "cutter", where + ".cutter"));
       }
@@ -231,6 +234,14 @@ private:
     c.reach_min_mm = rmin;
     c.reach_max_mm = rmax;
     return c;
+  }
+
+  // A table that is not a chamfered cylinder is swept as the union of its closed shells, when
+  // each is convex; otherwise the cutter's shape note says why not.
+  static void take_convex_pieces(Part& part, Cutter& c) {
+    std::string not_convex;
+    part.convex_pieces = convex_shells(part.mesh, table_fit_tolerance_mm, &not_convex);
+    if (part.convex_pieces.empty()) c.shape_note += "; nor a union of convex closed shells: " + not_convex;
   }
 
   std::string path_;

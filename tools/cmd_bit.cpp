@@ -19,6 +19,16 @@ namespace {
 // Rounding residue such as -1e-17 would print as "-0.0".
 double tidy(double v) { return std::abs(v) < 5e-7 ? 0.0 : v; }
 
+// How the voxel engine takes a cutter's diamond table: the analytic chamfered cylinder, the
+// convex pieces of its mesh, or neither (it then refuses the bit, saying why).
+std::string table_shape(const core::Bit& bit, std::size_t cutter) {
+  if (bit.cutters[cutter].cylindrical) return "cylinder";
+  const int part = bit.cutter_part(static_cast<int>(cutter));
+  const std::size_t pieces = part < 0 ? 0 : bit.parts[part].convex_pieces.size();
+  if (pieces == 0) return "not convex";
+  return "mesh, " + std::to_string(pieces) + (pieces == 1 ? " piece" : " pieces");
+}
+
 void print_bit(const core::Bit& bit, std::ostream& out) {
   std::map<std::string, int> roles;
   for (const auto& part : bit.parts) ++roles[core::to_string(part.role)];
@@ -28,16 +38,18 @@ void print_bit(const core::Bit& bit, std::ostream& out) {
   for (const auto& [role, count] : roles) out << " " << count << " " << role;
   out << "\n\n";
   char line[256];
-  std::snprintf(line, sizeof line, "%4s %5s %6s %9s %9s %8s %8s %8s %8s %17s\n", "id", "blade", "row", "radius",
-                "height", "profile", "b.rake", "s.rake", "expo.", "reach");
+  std::snprintf(line, sizeof line, "%4s %5s %6s %9s %9s %8s %8s %8s %8s %17s  %s\n", "id", "blade", "row", "radius",
+                "height", "profile", "b.rake", "s.rake", "expo.", "reach", "table");
   out << line;
   std::snprintf(line, sizeof line, "%4s %5s %6s %9s %9s %8s %8s %8s %8s %17s\n", "", "", "", "mm", "mm", "deg",
                 "deg", "deg", "mm", "mm");
   out << line;
-  for (const auto& c : bit.cutters) {
-    std::snprintf(line, sizeof line, "%4d %5d %6s %9.2f %9.2f %8.1f %8.1f %8.1f %8.2f %8.2f-%8.2f\n", c.id, c.blade,
+  for (std::size_t i = 0; i < bit.cutters.size(); ++i) {
+    const core::Cutter& c = bit.cutters[i];
+    std::snprintf(line, sizeof line, "%4d %5d %6s %9.2f %9.2f %8.1f %8.1f %8.1f %8.2f %8.2f-%8.2f  %s\n", c.id, c.blade,
                   c.backup ? "backup" : "main", c.radius_mm, c.height_mm, tidy(c.profile_angle_rad / core::deg),
-                  tidy(c.back_rake_rad / core::deg), tidy(c.side_rake_rad / core::deg), c.exposure_mm, c.reach_min_mm, c.reach_max_mm);
+                  tidy(c.back_rake_rad / core::deg), tidy(c.side_rake_rad / core::deg), c.exposure_mm, c.reach_min_mm,
+                  c.reach_max_mm, table_shape(bit, i).c_str());
     out << line;
   }
 }

@@ -6,7 +6,7 @@ find_package(TBB REQUIRED)
 file(GLOB BITSIM_VOXEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(bitsim_voxel STATIC ${BITSIM_VOXEL_SOURCES})
 target_link_libraries(bitsim_voxel PUBLIC bitsim_core PRIVATE OpenVDB::openvdb TBB::tbb)
-# The sweep's vectorised loops (cutter_sdf.cpp, carve.cpp): GCC if-converts floating-point
+# The sweep's vectorised loops (cylinder_sdf.cpp, polytope_sdf.cpp, carve.cpp): GCC if-converts floating-point
 # selects only when it may assume they do not trap, and calls sqrt through errno unless told
 # not to. Neither changes a result.
-set_source_files_properties(cutter_sdf.cpp carve.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
+set_source_files_properties(cylinder_sdf.cpp polytope_sdf.cpp carve.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "voxel/chord_search.hpp"
+
 namespace bitsim::voxel {
 namespace {
 
@@ -36,7 +38,7 @@ struct ChordEnd {
 // the minimum, meet at a point whose value bounds the minimum from below, and the distance
 // there, the next point to try, bounds it from above (Kelley's cutting planes, in one dimension).
 // `best` gets the least value found with its parameter, gradient and segment.
-double chord_minimum(const CutterSdf& sdf, const ChordEnd& a, const ChordEnd& b, double stop, double floor,
+double chord_minimum(const TableSdf& sdf, const ChordEnd& a, const ChordEnd& b, double stop, double floor,
                      double tolerance, SweepPoint& best, std::size_t& evaluations) {
   const core::Vec3 d = b.local - a.local;
   double lo = 0, flo = a.phi, glo = a.gradient.dot(d);
@@ -72,7 +74,7 @@ double chord_minimum(const CutterSdf& sdf, const ChordEnd& a, const ChordEnd& b,
 // Distance to the swept table over all the step's chords, from the table's distances at the
 // substep poses, with the exits of chord_minimum. A result >= stop proves only that the
 // distance is no less; below it, the distance is known to within `tolerance` from above.
-SweepPoint sweep_distance(const CutterSdf& sdf, const std::vector<ChordEnd>& ends, double stop, double floor,
+SweepPoint sweep_distance(const TableSdf& sdf, const std::vector<ChordEnd>& ends, double stop, double floor,
                           double tolerance, std::size_t& evaluations) {
   SweepPoint best;
   for (std::size_t i = 0; i + 1 < ends.size() && best.phi > floor; ++i) {
@@ -118,100 +120,6 @@ void screen_chords(std::size_t count, const float* __restrict stop, const float*
                                  : (bphi[n] < stop[n] ? minimum_at_end : unchanged);
     verdict[n] = at_start | at_end ? settled : (lower >= stop[n] ? unchanged : to_search);
   }
-}
-
-// The cutting-plane search of chord_minimum for the chords screen_chords left open, all at
-// once and for a fixed number of rounds, in single precision: each chord ends `unchanged` (its
-// minimum proven >= its stop), `found` (the minimum below the stop, to within the tolerance,
-// at parameter s: at an end, or inside with its gradient and segment), or `unfinished` after
-// the rounds (searched again one by one). The rounds are unrolled inside the loop over chords,
-// which GCC then vectorises like distance_loop (cutter_sdf.cpp).
-enum SearchState : int { search_unchanged = 0, search_found = 1, search_unfinished = 2 };
-enum SearchBest : int { best_at_start = 0, best_at_end = 1, best_inside = 2 };
-
-struct ChordSearch {
-  std::vector<std::uint32_t> lanes;                                // points of the batch searched
-  std::vector<float> ax, ay, az, dx, dy, dz, flo, glo, fhi, ghi, stop;  // chord: start, b - a, ends
-  std::vector<float> phi, s, gx, gy, gz;                           // the least distance found
-  std::vector<int> where, segment, state, evaluations;
-  void resize(std::size_t n) {
-    for (auto* v : {&ax, &ay, &az, &dx, &dy, &dz, &flo, &glo, &fhi, &ghi, &stop, &phi, &s, &gx, &gy, &gz}) v->resize(n);
-    for (auto* v : {&where, &segment, &state, &evaluations}) v->resize(n);
-  }
-};
-
-__attribute__((target_clones("avx512f", "avx2", "default")))
-void search_chord_loop(const TableSection<float>& section, float floor, float tolerance, std::size_t count,
-                       const float* __restrict ax, const float* __restrict ay, const float* __restrict az,
-                       const float* __restrict dx, const float* __restrict dy, const float* __restrict dz,
-                       const float* __restrict flo_in, const float* __restrict glo_in,
-                       const float* __restrict fhi_in, const float* __restrict ghi_in, const float* __restrict stop,
-                       float* __restrict best_phi, float* __restrict best_s, float* __restrict best_gx,
-                       float* __restrict best_gy, float* __restrict best_gz, int* __restrict best_where,
-                       int* __restrict best_segment, int* __restrict state_out, int* __restrict evaluations) {
-  constexpr int rounds = 6;
-  const TableSection<float> local = section;  // a local: its reads are safe to hoist
-  for (std::size_t n = 0; n < count; ++n) {
-    float lo = 0, flo = flo_in[n], glo = glo_in[n], hi = 1, fhi = fhi_in[n], ghi = ghi_in[n];
-    const int from_start = flo <= fhi;
-    float best = from_start ? flo : fhi, bs = from_start ? 0.0f : 1.0f, bgx = 0, bgy = 0, bgz = 0;
-    int where = from_start ? best_at_start : best_at_end, bseg = 0, state = search_unfinished, evaluated = 0;
-    // Masks as 32-bit ints, the width of the floats: GCC does not vectorise mixed-width ones.
-    int active = 1;
-#pragma GCC unroll 6
-    for (int round = 0; round < rounds; ++round) {
-      const float s = std::min(hi, std::max(lo, (fhi - flo + glo * lo - ghi * hi) / (glo - ghi)));
-      const float lower = flo + glo * (s - lo);
-      const int proven = lower >= stop[n];
-      // One comparison of one float: GCC does not vectorise a select between two comparisons.
-      const int converged = std::min(best - lower - tolerance, best - floor) <= 0;
-      // One two-way select per statement: GCC if-converts no more.
-      const int settled = best < stop[n] ? search_found : search_unchanged;
-      state = active & proven ? search_unchanged : state;
-      state = active & !proven & converged ? settled : state;
-      const int go = active & !proven & !converged;
-      float phi, gx, gy, gz;
-      int segment;
-      table_distance(local, ax[n] + s * dx[n], ay[n] + s * dy[n], az[n] + s * dz[n], phi, gx, gy, gz, segment);
-      evaluated += go;
-      const int better = go & (phi < best);
-      best = better ? phi : best;
-      bs = better ? s : bs;
-      bgx = better ? gx : bgx;
-      bgy = better ? gy : bgy;
-      bgz = better ? gz : bgz;
-      bseg = better ? segment : bseg;
-      where = better ? best_inside : where;
-      const float g = gx * dx[n] + gy * dy[n] + gz * dz[n];
-      const int falling = go & (g < 0), rising = go & (g > 0);
-      lo = falling ? s : lo;
-      flo = falling ? phi : flo;
-      glo = falling ? g : glo;
-      hi = rising ? s : hi;
-      fhi = rising ? phi : fhi;
-      ghi = rising ? g : ghi;
-      // Level: s is the minimum.
-      const int level = best < stop[n] ? search_found : search_unchanged;
-      state = go & !falling & !rising ? level : state;
-      active = go & (falling | rising);
-    }
-    best_phi[n] = best;
-    best_s[n] = bs;
-    best_gx[n] = bgx;
-    best_gy[n] = bgy;
-    best_gz[n] = bgz;
-    best_where[n] = where;
-    best_segment[n] = bseg;
-    state_out[n] = state;
-    evaluations[n] = evaluated;
-  }
-}
-
-void search_chords(const TableSection<float>& section, float floor, float tolerance, ChordSearch& c) {
-  search_chord_loop(section, floor, tolerance, c.lanes.size(), c.ax.data(), c.ay.data(), c.az.data(), c.dx.data(),
-                    c.dy.data(), c.dz.data(), c.flo.data(), c.glo.data(), c.fhi.data(), c.ghi.data(), c.stop.data(),
-                    c.phi.data(), c.s.data(), c.gx.data(), c.gy.data(), c.gz.data(), c.where.data(),
-                    c.segment.data(), c.state.data(), c.evaluations.data());
 }
 
 // The buffers one carve() call works in, kept per thread from call to call so that the sweep
@@ -262,6 +170,7 @@ public:
     out_.changes.clear();  // keeps its capacity for the next step's changes
     out_.leaves.clear();
     out_.cut = core::CutRecord{};
+    out_.centroid_weight = out_.normal_weight = 0;
     out_.box = core::Box{};
     out_.voxels_tested = out_.table_evaluations = 0;
     work_.mostly_removed.clear();
@@ -447,7 +356,7 @@ private:
       c.ghi[l] = work_.slope_end[n];
       c.stop[l] = points.stop[n];
     }
-    search_chords(sweep_.sdf->single_precision(), -bg_, static_cast<float>(tolerance_), c);
+    sweep_.sdf->search_chords(-bg_, static_cast<float>(tolerance_), c);
     for (std::size_t l = 0; l < c.lanes.size(); ++l) {
       const std::size_t n = c.lanes[l];
       out_.table_evaluations += c.evaluations[l];
@@ -541,6 +450,8 @@ private:
     core::CutRecord& cut = out_.cut;
     if (cut.removed_volume_mm3 <= 0) return;
     cut.centroid = centroid_sum_ / cut.removed_volume_mm3;
+    out_.centroid_weight = cut.removed_volume_mm3;
+    out_.normal_weight = normal_sum_.norm();
     if (normal_sum_.norm() > 0) cut.rock_normal = normal_sum_.normalized();
     // Depth of cut: the old and new surfaces' separation where the band reaches; a chip deeper
     // than the band is measured by its extent along the rock normal instead.

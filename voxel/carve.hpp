@@ -1,7 +1,8 @@
 #pragma once
 /// @file carve.hpp
-/// @brief Internal to bitsim::voxel: removal of the rock a cutter's diamond table sweeps over
-/// one step, and the measures of the removed chip (DESIGN.md, "Voxel engine").
+/// @brief Internal to bitsim::voxel: removal of the rock a convex piece of a cutter's diamond
+/// table (table_sdf.hpp) sweeps over one step, and the measures of the removed chip (DESIGN.md,
+/// "Voxel engine").
 ///
 /// Between consecutive substep poses each point of the rock moves, in the cutter's frame, along
 /// a straight chord (the substeps bound how far that is from the true arc). The distance to the
@@ -14,8 +15,8 @@
 #include <vector>
 
 #include "core/interaction.hpp"
-#include "voxel/cutter_sdf.hpp"
 #include "voxel/level_set.hpp"
+#include "voxel/table_sdf.hpp"
 
 namespace bitsim::voxel {
 
@@ -38,6 +39,8 @@ struct Carving {
   std::vector<VoxelChange> changes;  ///< leaf by leaf
   std::vector<LeafRun> leaves;       ///< the leaves of `changes`, in order
   core::CutRecord cut;          ///< volume, region split, depth, normal, centroid (velocity and section: the stepping loop)
+  double centroid_weight = 0;   ///< the volume the centroid averages over (before apply() gives any back)
+  double normal_weight = 0;     ///< the length of the summed normal the rock normal is the direction of
   core::Box box;                ///< world box of the changed voxels
   std::size_t voxels_tested = 0;       ///< voxels whose sweep distance was computed
   std::size_t table_evaluations = 0;   ///< table distance evaluations, all levels
@@ -51,9 +54,9 @@ struct RigidMap {
   core::Vec3 apply(const core::Vec3& p) const { return rotation * p + translation; }
 };
 
-/// A cutter's table at the substep poses of one step.
+/// A convex piece of a cutter's table at the substep poses of one step.
 struct TableSweep {
-  const CutterSdf* sdf = nullptr;
+  const TableSdf* sdf = nullptr;
   std::vector<RigidMap> world_to_table;  ///< one per substep boundary
   std::vector<RigidMap> table_to_world;
   core::Box world_box;                   ///< of the table over the step

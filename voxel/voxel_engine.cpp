@@ -12,6 +12,8 @@
 #include "core/wall_clock.hpp"
 #include "voxel/carve.hpp"
 #include "voxel/contact.hpp"
+#include "voxel/cylinder_sdf.hpp"
+#include "voxel/polytope_sdf.hpp"
 #include "voxel/rock_builder.hpp"
 #include "voxel/sliver.hpp"
 
@@ -23,12 +25,62 @@ using core::seconds_since;
 
 constexpr int prune_every_steps = 32;  // collapses band leaves the cutters pushed into air
 
+// A cutter's diamond table is swept as one or more convex pieces, each carved on its own
+// against the rock of the step's start; apply() counts the rock two pieces both reach once.
 struct CutterState {
   int part = -1;
-  CutterSdf sdf;
   core::Pose table_in_b;            ///< local cutter frame -> B
-  std::vector<core::Vec3> corners;  ///< of the table's local bounding box
+  std::size_t first_piece = 0, end_piece = 0;  ///< its pieces in Impl::pieces
 };
+
+struct PieceState {
+  std::unique_ptr<TableSdf> sdf;
+  std::size_t cutter = 0;           ///< in Impl::cutters
+  std::vector<core::Vec3> corners;  ///< of the piece's local bounding box
+};
+
+// The table's pieces in its local frame: the analytic chamfered cylinder, or the convex
+// pieces of an imported mesh.
+std::vector<std::unique_ptr<TableSdf>> table_pieces(const core::Part& part, const core::Cutter& c,
+                                                    const core::Pose& table_in_b) {
+  std::vector<std::unique_ptr<TableSdf>> pieces;
+  if (c.cylindrical) {
+    pieces.push_back(std::make_unique<CylinderSdf>(c));
+    return pieces;
+  }
+  if (part.convex_pieces.empty())
+    throw core::InputError("voxel engine: cutting part '" + part.name + "' is not a chamfered cylinder (" +
+                           c.shape_note + "); the voxel engine sweeps only convex pieces");
+  const core::Pose b_to_local = table_in_b.inverse();
+  for (const core::TriangleMesh& piece : part.convex_pieces) {
+    core::TriangleMesh local = piece;
+    for (core::Vec3& v : local.vertices) v = b_to_local.apply(v);
+    pieces.push_back(std::make_unique<PolytopeSdf>(local));
+  }
+  return pieces;
+}
+
+// The record of a cutter whose table is several pieces, from theirs: volumes added (apply()
+// already took from a later piece what an earlier one removed first), centroid and normal
+// weighted as within one carving, the depth the largest. One piece: its record as it is.
+core::CutRecord cutter_cut(const std::vector<Carving>& carvings, std::size_t first, std::size_t end) {
+  if (end - first == 1) return carvings[first].cut;
+  core::CutRecord cut;
+  core::Vec3 centroid_sum = core::Vec3::Zero(), normal_sum = core::Vec3::Zero();
+  double centroid_weight = 0;
+  for (std::size_t i = first; i < end; ++i) {
+    const Carving& c = carvings[i];
+    cut.removed_volume_mm3 += c.cut.removed_volume_mm3;
+    for (int r = 0; r < core::cutter_region_count; ++r) cut.region_volume_mm3[r] += c.cut.region_volume_mm3[r];
+    cut.depth_mm = std::max(cut.depth_mm, c.cut.depth_mm);
+    centroid_sum += c.centroid_weight * c.cut.centroid;
+    centroid_weight += c.centroid_weight;
+    normal_sum += c.normal_weight * c.cut.rock_normal;
+  }
+  if (centroid_weight > 0) cut.centroid = centroid_sum / centroid_weight;
+  if (normal_sum.norm() > 0) cut.rock_normal = normal_sum.normalized();
+  return cut;
+}
 
 struct ContactState {
   int part = -1;
@@ -67,8 +119,9 @@ struct VoxelEngine::Impl {
   AirClearance air;                ///< from the initial rock: holds for every later one
   LeafMap leaves;                  ///< of `rock`, kept in step with it
   std::vector<CutterState> cutters;
+  std::vector<PieceState> pieces;  ///< of all cutters, cutter by cutter
   std::vector<ContactState> contacts;
-  std::vector<Carving> carvings;   ///< one per cutter, its buffers reused from step to step
+  std::vector<Carving> carvings;   ///< one per piece, its buffers reused from step to step
   std::size_t steps_done = 0;
   core::EngineWork work;
 };
@@ -93,16 +146,17 @@ void VoxelEngine::start(const core::Bit& bit, const core::RockOptions& rock, con
     const core::Part& part = bit.parts[p];
     if (core::removes_rock(part.role)) {
       const core::Cutter& c = bit.cutters.at(part.cutter);
-      if (!c.cylindrical)
-        throw core::InputError("voxel engine: cutting part '" + part.name +
-                               "' is not a chamfered cylinder (" + c.shape_note +
-                               "); the voxel engine sweeps only those");
-      CutterState s{static_cast<int>(p), CutterSdf(c), core::revolution_frame(c.face_centre, c.axis), {}};
-      const double r = s.sdf.radius(), t = s.sdf.thickness();
-      for (double x : {-r, r})
-        for (double y : {-r, r})
-          for (double z : {-t, 0.0}) s.corners.emplace_back(x, y, z);
-      m.cutters.push_back(std::move(s));
+      CutterState s{static_cast<int>(p), core::revolution_frame(c.face_centre, c.axis), m.pieces.size(), 0};
+      for (std::unique_ptr<TableSdf>& sdf : table_pieces(part, c, s.table_in_b)) {
+        const core::Box box = sdf->local_box();
+        PieceState piece{std::move(sdf), m.cutters.size(), {}};
+        for (int corner = 0; corner < 8; ++corner)
+          piece.corners.emplace_back(corner & 1 ? box.max.x() : box.min.x(), corner & 2 ? box.max.y() : box.min.y(),
+                                     corner & 4 ? box.max.z() : box.min.z());
+        m.pieces.push_back(std::move(piece));
+      }
+      s.end_piece = m.pieces.size();
+      m.cutters.push_back(s);
     } else {
       m.contacts.push_back({static_cast<int>(p), {}, {}});
     }
@@ -131,19 +185,19 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
   out.parts.resize(m.bit->parts.size());
   Clock::time_point phase = Clock::now();
 
-  // Cutters: carve in parallel against the rock of the step's start, then write the carvings as
-  // if in part order.
+  // Cutters' pieces: carve in parallel against the rock of the step's start, then write the
+  // carvings as if in part order.
   std::vector<Carving>& carvings = m.carvings;
-  carvings.resize(m.cutters.size());
-  tbb::parallel_for(std::size_t(0), m.cutters.size(), [&](std::size_t i) {
-    const CutterState& c = m.cutters[i];
+  carvings.resize(m.pieces.size());
+  tbb::parallel_for(std::size_t(0), m.pieces.size(), [&](std::size_t i) {
+    const PieceState& piece = m.pieces[i];
     TableSweep sweep;
-    sweep.sdf = &c.sdf;
+    sweep.sdf = piece.sdf.get();
     for (const core::Pose& pose : span.poses) {
-      const core::Pose to_world = pose * c.table_in_b;
+      const core::Pose to_world = pose * m.cutters[piece.cutter].table_in_b;
       sweep.table_to_world.emplace_back(to_world);
       sweep.world_to_table.emplace_back(to_world.inverse());
-      for (const core::Vec3& corner : c.corners) sweep.world_box.extend(to_world.apply(corner));
+      for (const core::Vec3& corner : piece.corners) sweep.world_box.extend(to_world.apply(corner));
     }
     carve(*m.rock, sweep, m.frame, carvings[i]);
   });
@@ -152,15 +206,19 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
   for (const Carving& carving : carvings)
     for (const LeafRun& run : carving.leaves) m.leaves.add(run.origin);
   m.work.write_s += seconds_since(write_start);
-  for (std::size_t i = 0; i < m.cutters.size(); ++i) {
-    m.work.cells_changed += carvings[i].changes.size();
-    m.work.cells_tested += carvings[i].voxels_tested;
-    m.work.distance_evaluations += carvings[i].table_evaluations;
-    const int part = m.cutters[i].part;
-    out.parts[part].cut = carvings[i].cut;
-    const core::CutRecord& cut = carvings[i].cut;
-    if (cut.removed_volume_mm3 > 0 && cut.depth_mm < 2 * m.frame.h)
-      add_flag(out, part, "thin_chip", span, carvings[i].box, cut.depth_mm);
+  for (const Carving& carving : carvings) {
+    m.work.cells_changed += carving.changes.size();
+    m.work.cells_tested += carving.voxels_tested;
+    m.work.distance_evaluations += carving.table_evaluations;
+  }
+  for (const CutterState& c : m.cutters) {
+    const core::CutRecord cut = cutter_cut(carvings, c.first_piece, c.end_piece);
+    out.parts[c.part].cut = cut;
+    if (cut.removed_volume_mm3 > 0 && cut.depth_mm < 2 * m.frame.h) {
+      core::Box box;
+      for (std::size_t i = c.first_piece; i < c.end_piece; ++i) box.extend(carvings[i].box);
+      add_flag(out, c.part, "thin_chip", span, box, cut.depth_mm);
+    }
   }
   // Exact pruning (uniform nodes only), not pruneLevelSet: see fill_rock in rock_builder.cpp.
   if (++m.steps_done % prune_every_steps == 0) {
@@ -173,9 +231,9 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
   // the rock at the end of the step, all in one parallel loop (one wait for the slowest task
   // rather than two).
   phase = Clock::now();
-  std::vector<SliverReport> slivers(m.cutters.size());
+  std::vector<SliverReport> slivers(m.pieces.size());
   std::vector<ContactMeasure> measures(m.contacts.size());
-  tbb::parallel_for(std::size_t(0), m.contacts.size() + m.cutters.size(), [&](std::size_t n) {
+  tbb::parallel_for(std::size_t(0), m.contacts.size() + m.pieces.size(), [&](std::size_t n) {
     if (n < m.contacts.size()) {
       measures[n] = measure_contact({*m.rock, m.air, m.leaves}, m.contacts[n].surface, span.poses.back(), m.frame,
                                     m.contacts[n].memory);
@@ -184,9 +242,9 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
       slivers[i] = find_slivers(*m.rock, carvings[i], m.frame, 2 * m.frame.h);
     }
   });
-  for (std::size_t i = 0; i < m.cutters.size(); ++i)
+  for (std::size_t i = 0; i < m.pieces.size(); ++i)
     if (slivers[i].found)
-      add_flag(out, m.cutters[i].part, "rock_sliver", span, slivers[i].box, slivers[i].thickness_mm);
+      add_flag(out, m.cutters[m.pieces[i].cutter].part, "rock_sliver", span, slivers[i].box, slivers[i].thickness_mm);
   for (std::size_t i = 0; i < m.contacts.size(); ++i) {
     const int part = m.contacts[i].part;
     const ContactMeasure& c = measures[i];

@@ -24,12 +24,25 @@ volume() { grep -m1 '"removed_volume_mm3"' "$1/summary.json"; }
 [ "$(volume "$WORK/generated")" = "$(volume "$WORK/imported")" ] \
   || fail "imported bit removed $(volume "$WORK/imported"), generated $(volume "$WORK/generated")"
 # A cutter whose given axis is about 3 degrees off its table's (the first cutter's axis, its
-# x component changed by 0.05) is not a cylinder about it: refused, saying why.
+# x component changed by 0.05) is not a cylinder about it: its table is swept as the convex
+# mesh it is, and the bit removes what it removes with the table taken as a cylinder, but for
+# the faceting of that one table (72 facets around: 0.13 % of its section) and the voxels.
 first_x=$(grep -m1 -A1 '"axis"' "$WORK/bit.json" | tail -n 1 | tr -d ' ,')
 awk -v x="$first_x" 'done == 0 && index($0, x) { sub(x, x - 0.05); done = 1 } { print }' "$WORK/bit.json" > "$WORK/tilted.json"
 cmp -s "$WORK/bit.json" "$WORK/tilted.json" && fail "could not tilt the first cutter's axis"
-expect_exit 2 "cutting part 'cutter_b1_01' is not a chamfered cylinder \(.* mm off .*\); the voxel engine sweeps only those" -- \
-  "$BITSIM" simulate "${quick[@]}" --set bit.file="$WORK/tilted.json" --out "$WORK/tilted"
+"$BITSIM" simulate "${quick[@]}" --set bit.file="$WORK/tilted.json" --out "$WORK/tilted" > /dev/null
+number() { volume "$1" | tr -dc '0-9.\n'; }
+awk -v a="$(number "$WORK/tilted")" -v b="$(number "$WORK/imported")" 'BEGIN { exit !(a > 0 && (a - b) / b < 0.002 && (b - a) / b < 0.002) }' \
+  || fail "tilted-axis bit removed $(number "$WORK/tilted") mm3, the imported one $(number "$WORK/imported")"
+# The same cutter's face centre pushed 0.5 mm into its table: a dent, so neither a cylinder nor
+# convex: refused, saying where.
+read -r ax ay az <<< "$(grep -m1 -A3 '"axis"' "$WORK/bit.json" | tail -n 3 | tr -d ' ,' | tr '\n' ' ')"
+awk -v ax="$ax" -v ay="$ay" -v az="$az" '/^o / { table = ($2 == "cutter_b1_01") }
+  table && /^v / && !done { $2 -= 0.5 * ax; $3 -= 0.5 * ay; $4 -= 0.5 * az; done = 1 } { print }' \
+  "$WORK/bit.obj" > "$WORK/dented.obj"
+sed 's/"bit.obj"/"dented.obj"/' "$WORK/bit.json" > "$WORK/dented.json"
+expect_exit 2 "cutting part 'cutter_b1_01' is not a chamfered cylinder \(.* mm off .*; nor a union of convex closed shells: the mesh is not convex: vertex .* lies .* mm in front of the plane of the triangle at .*\); the voxel engine sweeps only convex pieces" -- \
+  "$BITSIM" simulate "${quick[@]}" --set bit.file="$WORK/dented.json" --out "$WORK/dented"
 
 # A gauge pad with one triangle missing.
 awk 'BEGIN { skip = 0 } /^o gauge_2/ { skip = 1 } skip == 1 && /^f / { skip = 2; next } { print }' "$WORK/bit.obj" > "$WORK/broken.obj"

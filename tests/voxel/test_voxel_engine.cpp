@@ -3,6 +3,7 @@
 #include "voxel/voxel_engine.hpp"
 
 #include <cmath>
+#include <functional>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include "core/simulation.hpp"
 #include "core/mesh_check.hpp"
 #include "core/units.hpp"
+#include "tests/voxel/box_tables.hpp"
 
 namespace bitsim::voxel {
 namespace {
@@ -27,10 +29,13 @@ struct SimulatedCase {
   double measured_time = 0;
 };
 
-SimulatedCase simulate(const std::vector<std::string>& overrides) {
+// The case the overrides make, its bit first changed by `edit` when given.
+SimulatedCase simulate(const std::vector<std::string>& overrides,
+                       const std::function<void(core::Bit&)>& edit = nullptr) {
   SimulatedCase r;
   r.config = core::resolve_config(nlohmann::json::object(), "test", overrides);
   r.bit = core::load_bit(r.config.bit);
+  if (edit) edit(r.bit);
   r.motion = core::make_motion(r.config.motion, r.bit);
   VoxelEngine engine(r.config.voxel);
   core::SimulationInputs in{&r.bit, r.motion.get(), &r.config.rock, r.config.run, 0};
@@ -73,6 +78,49 @@ TEST(VoxelEngine, StraightCutSection) {
                 100 * (got / expected - 1));
     EXPECT_NEAR(got, expected, 0.05 * expected);
   }
+}
+
+// Tables that are general meshes (tests/voxel/box_tables.hpp): a square slab, convex, at two
+// back rakes, and a ridged one, two overlapping convex pieces whose common rock counts once.
+TEST(VoxelEngine, StraightCutSectionOfASquareTable) {
+  for (const auto& [rake, depth] : std::vector<std::pair<double, double>>{{0, 2}, {20, 1}}) {
+    const SimulatedCase r = simulate(
+        {"bit.template=single-cutter", "bit.cutter.back_rake=" + std::to_string(rake), "motion.type=linear",
+         "motion.depth=" + std::to_string(depth), "motion.length=20", "rock.initial=flat", "voxel.size=0.2",
+         "run.step_mm=0.5"},
+        [](core::Bit& bit) { test::set_table(bit, test::square_table()); });
+    const double expected = test::square_table_section(depth);
+    const double got = engaged_section(r);
+    std::printf("square table, rake %g depth %g: section %.4f expected %.4f (%.2f %%)\n", rake, depth, got,
+                expected, 100 * (got / expected - 1));
+    EXPECT_NEAR(got, expected, 0.02 * expected);
+  }
+}
+
+TEST(VoxelEngine, StraightCutSectionOfATableMadeOfTwoConvexPieces) {
+  const SimulatedCase r = simulate({"bit.template=single-cutter", "bit.cutter.back_rake=0", "motion.type=linear",
+                                    "motion.depth=2", "motion.length=20", "rock.initial=flat", "voxel.size=0.2",
+                                    "run.step_mm=0.5"},
+                                   [](core::Bit& bit) { test::set_table(bit, test::ridged_table()); });
+  const double expected = test::ridged_table_section(2);
+  const double got = engaged_section(r);
+  std::printf("ridged table: section %.4f expected %.4f (%.2f %%)\n", got, expected, 100 * (got / expected - 1));
+  EXPECT_NEAR(got, expected, 0.02 * expected);
+}
+
+// The generator's own table mesh (72 facets) swept as a convex mesh removes what the analytic
+// cylinder removes, but for the faceting (the inscribed polygon has 0.13 % less area).
+TEST(VoxelEngine, AFacetedTableSweptAsAMeshRemovesWhatTheCylinderDoes) {
+  const std::vector<std::string> overrides = {"bit.template=single-cutter", "voxel.size=0.4", "run.step_deg=3"};
+  const SimulatedCase cylinder = simulate(overrides);
+  const SimulatedCase mesh = simulate(overrides, [](core::Bit& bit) {
+    core::Part& part = bit.parts.at(bit.cutter_part(0));
+    part.convex_pieces = {part.mesh};
+    bit.cutters.at(0).cylindrical = false;
+  });
+  std::printf("single cutter: %.1f mm3 as a mesh, %.1f as a cylinder (%.3f %%)\n", mesh.measured_volume,
+              cylinder.measured_volume, 100 * (mesh.measured_volume / cylinder.measured_volume - 1));
+  EXPECT_NEAR(mesh.measured_volume, cylinder.measured_volume, 0.003 * cylinder.measured_volume);
 }
 
 TEST(VoxelEngine, SingleCutterHelixConservesVolume) {

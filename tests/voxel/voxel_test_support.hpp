@@ -1,10 +1,12 @@
 #pragma once
 /// @file voxel_test_support.hpp
-/// @brief What the voxel engine's internal tests share: OpenVDB initialised once, and a voxel
-/// frame with the default band (3 voxels).
+/// @brief What the voxel engine's internal tests share: OpenVDB initialised once, a voxel frame
+/// with the default band (3 voxels), a chamfered cylindrical table.
 
 #include <openvdb/openvdb.h>
 
+#include "core/bit.hpp"
+#include "core/units.hpp"
 #include "voxel/level_set.hpp"
 
 namespace bitsim::voxel {
@@ -16,6 +18,18 @@ inline VoxelFrame test_frame(double h) {
   f.h = h;
   f.background = static_cast<float>(3 * h);
   return f;
+}
+
+/// A cylindrical table: r = 8, t = 2.5, a 45° chamfer 0.5 mm high, so the face reaches out to
+/// rf = 7.5.
+inline core::Cutter chamfered_cutter() {
+  core::Cutter c;
+  c.diameter_mm = 16;
+  c.table_thickness_mm = 2.5;
+  c.chamfer_size_mm = 0.5;
+  c.chamfer_angle_rad = core::pi / 4;
+  c.cylindrical = true;
+  return c;
 }
 
 }  // namespace bitsim::voxel

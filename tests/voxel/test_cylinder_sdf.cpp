@@ -1,30 +1,21 @@
 // The diamond table's distance against closed forms, and the vectorised single-precision batch
 // against the double-precision evaluation it stands in for in the sweep.
-#include "voxel/cutter_sdf.hpp"
-
-#include "core/units.hpp"
+#include "voxel/cylinder_sdf.hpp"
 
 #include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include "voxel_test_support.hpp"
+
 namespace bitsim::voxel {
 namespace {
 
-// r = 8, t = 2.5, a 45° chamfer 0.5 mm high: the face reaches out to rf = 7.5.
-CutterSdf table() {
-  core::Cutter c;
-  c.diameter_mm = 16;
-  c.table_thickness_mm = 2.5;
-  c.chamfer_size_mm = 0.5;
-  c.chamfer_angle_rad = core::pi / 4;
-  c.cylindrical = true;
-  return CutterSdf(c);
-}
+CylinderSdf table() { return CylinderSdf(chamfered_cutter()); }
 
-TEST(VoxelCutterSdf, DistancesToEachSurfaceOfTheTable) {
-  const CutterSdf sdf = table();
+TEST(VoxelCylinderSdf, DistancesToEachSurfaceOfTheTable) {
+  const CylinderSdf sdf = table();
   const auto check = [&](const core::Vec3& p, double phi, int segment, const core::Vec3& gradient) {
     const CutterDistance d = sdf.evaluate(p);
     EXPECT_NEAR(d.phi, phi, 1e-12) << p.transpose();
@@ -41,8 +32,8 @@ TEST(VoxelCutterSdf, DistancesToEachSurfaceOfTheTable) {
   EXPECT_EQ(sdf.region(2), core::CutterRegion::side);
 }
 
-TEST(VoxelCutterSdf, TheSinglePrecisionBatchAgreesWithTheDoubleEvaluation) {
-  const CutterSdf sdf = table();
+TEST(VoxelCylinderSdf, TheSinglePrecisionBatchAgreesWithTheDoubleEvaluation) {
+  const CylinderSdf sdf = table();
   const core::Mat3 rotation = Eigen::AngleAxisd(0.7, core::Vec3(1, 2, 3).normalized()).toRotationMatrix();
   const core::Vec3 origin_local(1.5, -2.0, -0.7);  // the batch's centre, table frame
   std::mt19937 random(3);

@@ -1,8 +1,8 @@
 #pragma once
-/// @file cutter_sdf.hpp
-/// @brief Internal to bitsim::voxel: the exact signed distance of a generated cutter's diamond
-/// table (a chamfered cylinder, core::Cutter with cylindrical = true), with the region of the
-/// nearest surface and the gradient, in the cutter's local frame.
+/// @file cylinder_sdf.hpp
+/// @brief Internal to bitsim::voxel: the exact signed distance of a PDC diamond table that is a
+/// chamfered cylinder (core::Cutter with cylindrical = true), with the region of the nearest
+/// surface and the gradient, in the cutter's local frame (table_sdf.hpp).
 ///
 /// Local frame (as core/cutter_geometry.hpp builds the meshes): the face in z' = 0 centred at
 /// the origin, +z' the axis out of the face, the table in -t <= z' <= 0. The table is a solid of
@@ -18,27 +18,9 @@
 #include <vector>
 
 #include "core/bit.hpp"
+#include "voxel/table_sdf.hpp"
 
 namespace bitsim::voxel {
-
-struct CutterDistance {
-  double phi = 0;                  ///< signed distance, mm (negative inside the table)
-  core::CutterRegion region = core::CutterRegion::face;  ///< of the nearest surface
-  core::Vec3 gradient = core::Vec3::UnitZ();  ///< unit gradient of phi, local frame
-  int segment = 0;                 ///< nearest section segment: 0 face, 1 chamfer, 2 side, 3 back
-};
-
-/// Distances of many points at once, as evaluate_batch leaves them: point n's local position,
-/// distance, gradient (local frame) and nearest section segment (0 face, 1 chamfer, 2 side,
-/// 3 back). Single precision: the sweep needs its distances to a few hundredths of a voxel.
-struct TableBatch {
-  std::vector<float> x, y, z, phi, gx, gy, gz;
-  std::vector<int> segment;
-  void resize(std::size_t n) {
-    for (auto* v : {&x, &y, &z, &phi, &gx, &gy, &gz}) v->resize(n);
-    segment.resize(n);
-  }
-};
 
 /// The section polygon in the meridian half-plane, in the precision of one evaluation.
 template <class T>
@@ -93,9 +75,9 @@ inline void table_distance(const TableSection<T>& s, T x, T y, T z, T& phi, T& g
   segment = best;
 }
 
-class CutterSdf {
+class CylinderSdf final : public TableSdf {
 public:
-  explicit CutterSdf(const core::Cutter& c) {
+  explicit CylinderSdf(const core::Cutter& c) {
     const double r = 0.5 * c.diameter_mm, t = c.table_thickness_mm, ch = c.chamfer_size_mm;
     const double rf = r - ch * std::tan(c.chamfer_angle_rad);
     // Section corners, in boundary order; segment i joins corner i and i + 1.
@@ -120,32 +102,27 @@ public:
     fast_ = convert<float>(exact_);
   }
 
-  double radius() const { return exact_.r; }
-  double thickness() const { return exact_.t; }
+  core::Box local_box() const override {
+    core::Box box;
+    box.extend(core::Vec3(-exact_.r, -exact_.r, -exact_.t));
+    box.extend(core::Vec3(exact_.r, exact_.r, 0));
+    return box;
+  }
 
-  /// Signed distance, region of the nearest surface and unit gradient, in double precision (the
-  /// distance of a convex solid is convex along any line, and the gradient's tangent lines
-  /// bound it from below).
-  CutterDistance evaluate(const core::Vec3& p) const {
+  CutterDistance evaluate(const core::Vec3& p) const override {
     double phi, gx, gy, gz;
     int segment;
     table_distance(exact_, p.x(), p.y(), p.z(), phi, gx, gy, gz, segment);
     return {phi, region(segment), core::Vec3(gx, gy, gz), segment};
   }
 
-  /// evaluate() in single precision for `count` points given by their world offsets (dx, dy,
-  /// dz) from a point whose table-frame position is `origin_local`; `rotation` maps world
-  /// directions into the table frame. Offsets keep single precision exact enough far from the
-  /// world origin. The sweep's inner loop: built vectorised for the machine it runs on
-  /// (cutter_sdf.cpp).
+  /// The sweep's inner loops, built vectorised for the machine they run on (cylinder_sdf.cpp).
   void evaluate_batch(const core::Mat3& rotation, const core::Vec3& origin_local, std::size_t count,
-                      const float* dx, const float* dy, const float* dz, TableBatch& out) const;
+                      const float* dx, const float* dy, const float* dz, TableBatch& out) const override;
+  void search_chords(float floor, float tolerance, ChordSearch& search) const override;
 
-  /// The section in single precision, for vectorised loops elsewhere (carve.cpp).
-  const TableSection<float>& single_precision() const { return fast_; }
-
-  /// The region a section segment belongs to.
-  core::CutterRegion region(int segment) const {
+  /// Segments 0 face, 1 chamfer, 2 side, 3 back (the back counts as side).
+  core::CutterRegion region(int segment) const override {
     return segment == 0 ? core::CutterRegion::face
            : segment == 1 ? (exact_.c > 0 ? core::CutterRegion::chamfer : core::CutterRegion::face)
                           : core::CutterRegion::side;
