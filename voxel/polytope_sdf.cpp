@@ -197,7 +197,9 @@ PolytopeSdf::PolytopeSdf(const core::TriangleMesh& local, std::vector<core::Cutt
   std::vector<core::Vec3> normals;
   for (const auto& tri : local.triangles) {
     const core::Vec3 c[3] = {local.vertices[tri[0]], local.vertices[tri[1]], local.vertices[tri[2]]};
-    const core::Vec3 normal = (c[1] - c[0]).cross(c[2] - c[0]).normalized();
+    const core::Vec3 cross = (c[1] - c[0]).cross(c[2] - c[0]);
+    if (!(cross.norm() > 0)) throw core::InputError("convex piece: a triangle of zero area");
+    const core::Vec3 normal = cross.normalized();
     const int face = static_cast<int>(faces_.size());
     exact_faces_.push_back(make_face<double>(c, normal));
     faces_.push_back(make_face<float>(c, normal));
