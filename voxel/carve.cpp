@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "voxel/chord_search.hpp"
 
@@ -71,29 +72,9 @@ double chord_minimum(const TableSdf& sdf, const ChordEnd& a, const ChordEnd& b, 
   return best.phi;
 }
 
-// Distance to the swept table over all the step's chords, from the table's distances at the
-// substep poses, with the exits of chord_minimum. A result >= stop proves only that the
-// distance is no less; below it, the distance is known to within `tolerance` from above.
-SweepPoint sweep_distance(const TableSdf& sdf, const std::vector<ChordEnd>& ends, double stop, double floor,
-                          double tolerance, std::size_t& evaluations) {
-  SweepPoint best;
-  for (std::size_t i = 0; i + 1 < ends.size() && best.phi > floor; ++i) {
-    SweepPoint chord;
-    chord.interval = static_cast<int>(i);
-    const double phi = chord_minimum(sdf, ends[i], ends[i + 1], std::min(stop, best.phi), floor, tolerance, chord,
-                                     evaluations);
-    if (phi < best.phi) {
-      best = chord;
-      best.phi = phi;
-    }
-  }
-  return best;
-}
-
-// Where one chord a -> b per voxel (a step of a single substep) settles the voxel from its
-// ends alone, as chord_minimum's first tests do, for a whole batch at once: the minimum at an
-// end (rising from a, or falling into b), or the first cutting-plane lower bound already
-// >= stop. Written without branches so that it vectorises (AVX-512 or AVX2 where the CPU has
+// Where one chord a -> b per voxel (one substep interval) settles the voxel from its ends
+// alone, as chord_minimum's first tests do, for a whole batch at once: the minimum at an end
+// (rising from a, or falling into b), or the first cutting-plane lower bound already >= stop. Written without branches so that it vectorises (AVX-512 or AVX2 where the CPU has
 // it; same bits either way); single precision, as the ends are.
 enum ChordVerdict : int { unchanged = 0, minimum_at_start = 1, minimum_at_end = 2, to_search = 3 };
 
@@ -151,7 +132,8 @@ struct Workspace {
   std::vector<int> verdicts;          // ChordVerdict of each point of a batch
   std::vector<float> slope_start, slope_end;  // of its chord at each end (screen_chords)
   ChordSearch searches;               // of the points screen_chords left open
-  std::vector<ChordEnd> ends;
+  std::vector<SweepPoint> least;      // of each point over a step's substep intervals
+  std::vector<float> interval_stop;   // each point's stop for the next interval
   std::vector<Coord> mostly_removed;  // voxels that lost at least half their rock (finish())
 };
 
@@ -298,15 +280,13 @@ private:
   }
 
   // The sweep distance at every point of `points` (offsets from `centre`) that is below the
-  // point's stop, to found(point, distance). The table's distances at the substep poses come in one
-  // vectorised batch per pose; with a single chord the ends settle most points in another
-  // (screen_chords); the rest are searched one by one.
+  // point's stop, to found(point, distance). The table's distances at the substep poses come in
+  // one vectorised batch per pose, then the chords between them interval by interval.
   template <class Found>
   void sweep_batch(const core::Vec3& centre, const Workspace::Points& points, const Found& found) {
     const std::size_t count = points.size(), poses = sweep_.world_to_table.size();
     if (count == 0) return;
     std::vector<TableBatch>& batches = work_.batches;
-    std::vector<int>& verdicts = work_.verdicts;
     batches.resize(poses);
     for (std::size_t i = 0; i < poses; ++i) {
       const RigidMap& to_table = sweep_.world_to_table[i];
@@ -314,18 +294,45 @@ private:
                                  points.dy.data(), points.dz.data(), batches[i]);
     }
     out_.table_evaluations += poses * count;
-    if (poses != 2) {
-      for (std::size_t n = 0; n < count; ++n) search(n, points.stop[n], found);
+    if (poses == 2) {
+      sweep_interval(0, count, points.stop.data(), found);
       return;
     }
-    const TableBatch& a = batches[0];
-    const TableBatch& b = batches[1];
+    // Several substeps: each interval's chords in turn, each point's stop lowered to the least
+    // distance found so far (or below everything once that is at the floor the caller clamps
+    // at), and the least reported once all are done.
+    std::vector<SweepPoint>& least = work_.least;
+    std::vector<float>& stop = work_.interval_stop;
+    least.assign(count, SweepPoint{});
+    stop.resize(count);
+    for (std::size_t i = 0; i + 1 < poses; ++i) {
+      for (std::size_t n = 0; n < count; ++n)
+        stop[n] = least[n].phi <= -bg_ ? -std::numeric_limits<float>::max()
+                                       : static_cast<float>(std::min<double>(points.stop[n], least[n].phi));
+      sweep_interval(i, count, stop.data(), [&](std::size_t n, const SweepPoint& sp) {
+        if (sp.phi < least[n].phi) least[n] = sp;
+      });
+    }
+    for (std::size_t n = 0; n < count; ++n)
+      if (least[n].phi < points.stop[n]) found(n, least[n]);
+  }
+
+  // The chords of substep interval i (poses i and i + 1) of the batch's points: to found(point,
+  // distance) where the least distance along the chord is below the point's stop. The ends
+  // settle most chords (screen_chords); the rest are searched together (TableSdf::search_chords),
+  // and those still open after its rounds one by one.
+  template <class Found>
+  void sweep_interval(std::size_t i, std::size_t count, const float* stop, const Found& found) {
+    const TableBatch& a = work_.batches[i];
+    const TableBatch& b = work_.batches[i + 1];
+    const int interval = static_cast<int>(i);
+    std::vector<int>& verdicts = work_.verdicts;
     verdicts.resize(count);
     work_.slope_start.resize(count);
     work_.slope_end.resize(count);
-    screen_chords(count, points.stop.data(), a.x.data(), a.y.data(), a.z.data(), a.phi.data(), a.gx.data(),
-                  a.gy.data(), a.gz.data(), b.x.data(), b.y.data(), b.z.data(), b.phi.data(), b.gx.data(),
-                  b.gy.data(), b.gz.data(), verdicts.data(), work_.slope_start.data(), work_.slope_end.data());
+    screen_chords(count, stop, a.x.data(), a.y.data(), a.z.data(), a.phi.data(), a.gx.data(), a.gy.data(),
+                  a.gz.data(), b.x.data(), b.y.data(), b.z.data(), b.phi.data(), b.gx.data(), b.gy.data(),
+                  b.gz.data(), verdicts.data(), work_.slope_start.data(), work_.slope_end.data());
     ChordSearch& c = work_.searches;
     c.lanes.clear();
     for (std::size_t n = 0; n < count; ++n) {
@@ -336,7 +343,7 @@ private:
       }
       const bool start = verdicts[n] == minimum_at_start;
       const TableBatch& end = start ? a : b;
-      found(n, SweepPoint{end.phi[n], 0, start ? 0.0 : 1.0, core::Vec3(end.gx[n], end.gy[n], end.gz[n]),
+      found(n, SweepPoint{end.phi[n], interval, start ? 0.0 : 1.0, core::Vec3(end.gx[n], end.gy[n], end.gz[n]),
                           end.segment[n]});
     }
     if (c.lanes.empty()) return;
@@ -354,36 +361,29 @@ private:
       c.glo[l] = work_.slope_start[n];
       c.fhi[l] = b.phi[n];
       c.ghi[l] = work_.slope_end[n];
-      c.stop[l] = points.stop[n];
+      c.stop[l] = stop[n];
     }
     sweep_.sdf->search_chords(-bg_, static_cast<float>(tolerance_), c);
     for (std::size_t l = 0; l < c.lanes.size(); ++l) {
       const std::size_t n = c.lanes[l];
       out_.table_evaluations += c.evaluations[l];
       if (c.state[l] == search_unfinished) {
-        search(n, points.stop[n], found);
+        const auto end_of = [&](const TableBatch& e) {
+          return ChordEnd{core::Vec3(e.x[n], e.y[n], e.z[n]), e.phi[n], core::Vec3(e.gx[n], e.gy[n], e.gz[n]),
+                          e.segment[n]};
+        };
+        SweepPoint sp;
+        sp.interval = interval;
+        sp.phi = chord_minimum(*sweep_.sdf, end_of(a), end_of(b), stop[n], -bg_, tolerance_, sp,
+                               out_.table_evaluations);
+        if (sp.phi < stop[n]) found(n, sp);
       } else if (c.state[l] == search_found) {
         const TableBatch* end = c.where[l] == best_at_start ? &a : c.where[l] == best_at_end ? &b : nullptr;
-        found(n, end ? SweepPoint{c.phi[l], 0, c.s[l], core::Vec3(end->gx[n], end->gy[n], end->gz[n]),
+        found(n, end ? SweepPoint{c.phi[l], interval, c.s[l], core::Vec3(end->gx[n], end->gy[n], end->gz[n]),
                                   end->segment[n]}
-                     : SweepPoint{c.phi[l], 0, c.s[l], core::Vec3(c.gx[l], c.gy[l], c.gz[l]), c.segment[l]});
+                     : SweepPoint{c.phi[l], interval, c.s[l], core::Vec3(c.gx[l], c.gy[l], c.gz[l]), c.segment[l]});
       }
     }
-  }
-
-  // Point n of the batch, by the chords' cutting planes from its ends in the batches.
-  template <class Found>
-  void search(std::size_t n, double stop, const Found& found) {
-    const std::size_t poses = sweep_.world_to_table.size();
-    std::vector<ChordEnd>& ends = work_.ends;
-    ends.resize(poses);
-    for (std::size_t i = 0; i < poses; ++i) {
-      const TableBatch& batch = work_.batches[i];
-      ends[i] = {core::Vec3(batch.x[n], batch.y[n], batch.z[n]), batch.phi[n],
-                 core::Vec3(batch.gx[n], batch.gy[n], batch.gz[n]), batch.segment[n]};
-    }
-    const SweepPoint sp = sweep_distance(*sweep_.sdf, ends, stop, -bg_, tolerance_, out_.table_evaluations);
-    if (sp.phi < stop) found(n, sp);
   }
 
   // A voxel the sweep changes: its new value and what it adds to the chip's measures.
