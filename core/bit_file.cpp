@@ -21,8 +21,7 @@ namespace bitsim::core {
 namespace {
 
 // Vertices of an imported table farther than this from the chamfered cylinder fitted to it make
-// it a general mesh, and farther than this in front of one of its shell's face planes make that
-// shell not convex: far below any voxel, above float32 (binary STL) rounding and the rounding
+// it a general mesh: far below any voxel, above float32 (binary STL) rounding and the rounding
 // of a hand-written axis.
 constexpr double table_fit_tolerance_mm = 0.005;
 
@@ -240,7 +239,7 @@ private:
   // each is convex; otherwise the cutter's shape note says why not.
   static void take_convex_pieces(Part& part, Cutter& c) {
     std::string not_convex;
-    part.convex_pieces = convex_shells(part.mesh, table_fit_tolerance_mm, &not_convex);
+    part.convex_pieces = convex_shells(part.mesh, convexity_tolerance_mm, &not_convex);
     if (part.convex_pieces.empty()) c.shape_note += "; nor a union of convex closed shells: " + not_convex;
   }
 

@@ -20,12 +20,12 @@ namespace {
 double tidy(double v) { return std::abs(v) < 5e-7 ? 0.0 : v; }
 
 // How the voxel engine takes a cutter's diamond table: the analytic chamfered cylinder, the
-// convex pieces of its mesh, or neither (it then refuses the bit, saying why).
+// convex pieces of its mesh, or neither ("unsweepable": the engine refuses the bit, saying why).
 std::string table_shape(const core::Bit& bit, std::size_t cutter) {
   if (bit.cutters[cutter].cylindrical) return "cylinder";
   const int part = bit.cutter_part(static_cast<int>(cutter));
   const std::size_t pieces = part < 0 ? 0 : bit.parts[part].convex_pieces.size();
-  if (pieces == 0) return "not convex";
+  if (pieces == 0) return "unsweepable";
   return "mesh, " + std::to_string(pieces) + (pieces == 1 ? " piece" : " pieces");
 }
 

@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
+#include "core/convex_pieces.hpp"
 #include "core/cutter_geometry.hpp"
 #include "core/error.hpp"
 #include "core/wall_clock.hpp"
@@ -51,6 +52,11 @@ std::vector<std::unique_ptr<TableSdf>> table_pieces(const core::Part& part, cons
   if (part.convex_pieces.empty())
     throw core::InputError("voxel engine: cutting part '" + part.name + "' is not a chamfered cylinder (" +
                            c.shape_note + "); the voxel engine sweeps only convex pieces");
+  // The union is swept as the least of the pieces' distances, which is right inside it only
+  // where one piece holds all the table around a point: pieces that abut would leave the rock
+  // along their common face part removed.
+  if (const auto abutting = core::abutting_pieces(part.convex_pieces, core::convexity_tolerance_mm))
+    throw core::InputError("voxel engine: cutting part '" + part.name + "': its convex " + core::describe(*abutting));
   const core::Pose b_to_local = table_in_b.inverse();
   for (const core::TriangleMesh& piece : part.convex_pieces) {
     core::TriangleMesh local = piece;

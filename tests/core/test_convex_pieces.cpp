@@ -68,6 +68,21 @@ TEST(ConvexPieces, ConvexityIsToldFromADent) {
   EXPECT_NE(why.find("shell 2 of 2 is not convex"), std::string::npos) << why;
 }
 
+// Pieces that overlap, or only meet at an edge, or stand apart, are a union the voxel engine can
+// sweep; pieces glued face to face are not.
+TEST(ConvexPieces, PiecesThatAbutAreTold) {
+  const TriangleMesh square = test::box_mesh({-8, -8, -2.5}, {8, 8, 0});
+  EXPECT_FALSE(abutting_pieces({square, test::box_mesh({-2, 0, -2.5}, {2, 9, 0})}, 0.005));  // overlapping
+  EXPECT_FALSE(abutting_pieces({square, test::box_mesh({8, 8, -2.5}, {9, 9, 0})}, 0.005));   // an edge
+  EXPECT_FALSE(abutting_pieces({square, test::box_mesh({9, -2, -2.5}, {10, 2, 0})}, 0.005)); // apart
+  const auto abutting = abutting_pieces({square, test::box_mesh({-2, 8, -2.5}, {2, 9, 0})}, 0.005);
+  ASSERT_TRUE(abutting);
+  EXPECT_EQ(abutting->first, 0u);
+  EXPECT_EQ(abutting->second, 1u);
+  EXPECT_NEAR(abutting->where.y(), 8, 1e-9);
+  EXPECT_NE(describe(*abutting).find("shells 1 and 2 abut"), std::string::npos) << describe(*abutting);
+}
+
 // A bit file whose one cutter's table is a ridged square (two overlapping boxes in one group)
 // reads as two convex pieces; a dented cylinder as none, its shape note saying why.
 TEST(ConvexPieces, ABitFilesTableIsTakenAsItsConvexShells) {

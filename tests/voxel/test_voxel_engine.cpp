@@ -10,6 +10,7 @@
 #include "core/bit_file.hpp"
 #include "core/closed_forms.hpp"
 #include "core/config.hpp"
+#include "core/error.hpp"
 #include "core/simulation.hpp"
 #include "core/mesh_check.hpp"
 #include "core/units.hpp"
@@ -106,6 +107,24 @@ TEST(VoxelEngine, StraightCutSectionOfATableMadeOfTwoConvexPieces) {
   const double got = engaged_section(r);
   std::printf("ridged table: section %.4f expected %.4f (%.2f %%)\n", got, expected, 100 * (got / expected - 1));
   EXPECT_NEAR(got, expected, 0.02 * expected);
+}
+
+// The same ridge only standing on the square, face to face: the union taken as the least of the
+// pieces' distances would leave the inside along their common face part removed (-2 % of the
+// section, measured): refused, saying why.
+TEST(VoxelEngine, TablePiecesThatAbutAreRefused) {
+  const core::Config config = core::resolve_config(nlohmann::json::object(), "test",
+                                                   {"bit.template=single-cutter", "motion.type=linear"});
+  core::Bit bit = core::load_bit(config.bit);
+  test::set_table(bit, {{{-8, -8, -2.5}, {8, 8, 0}}, {{-2, 8, -2.5}, {2, 9, 0}}});
+  const auto motion = core::make_motion(config.motion, bit);
+  VoxelEngine engine(config.voxel);
+  try {
+    engine.start(bit, config.rock, *motion, 1.0);
+    FAIL() << "abutting pieces were swept";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("its convex shells 1 and 2 abut"), std::string::npos) << e.what();
+  }
 }
 
 // The generator's own table mesh (72 facets) swept as a convex mesh removes what the analytic
