@@ -34,6 +34,7 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(voxel)
+add_subdirectory(brep)
 add_subdirectory(tools)
 if(BITSIM_BUILD_TESTS)
   enable_testing()

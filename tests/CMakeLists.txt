@@ -25,3 +25,9 @@ file(GLOB BITSIM_VOXEL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/voxel
 add_executable(bitsim_voxel_tests ${BITSIM_VOXEL_TESTS})
 target_link_libraries(bitsim_voxel_tests PRIVATE bitsim_voxel bitsim_core GTest::gtest GTest::gtest_main)
 gtest_discover_tests(bitsim_voxel_tests DISCOVERY_TIMEOUT 60)
+
+# The exact engine's geometry (CGAL) against closed forms.
+file(GLOB BITSIM_BREP_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/brep/test_*.cpp)
+add_executable(bitsim_brep_tests ${BITSIM_BREP_TESTS})
+target_link_libraries(bitsim_brep_tests PRIVATE bitsim_brep bitsim_core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(bitsim_brep_tests DISCOVERY_TIMEOUT 60)

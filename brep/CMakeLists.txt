@@ -1,0 +1,8 @@
+# bitsim::brep — the exact engine's geometry on CGAL (exact constructions). CGAL stays in this
+# folder, in few translation units: one including corefinement takes about a minute and some
+# gigabytes of memory to compile. exact_mesh.hpp is internal; other folders see only headers
+# without CGAL.
+find_package(CGAL REQUIRED)
+file(GLOB BITSIM_BREP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(bitsim_brep STATIC ${BITSIM_BREP_SOURCES})
+target_link_libraries(bitsim_brep PUBLIC bitsim_core PRIVATE CGAL::CGAL)

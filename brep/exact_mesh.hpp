@@ -1,0 +1,25 @@
+#pragma once
+/// @file exact_mesh.hpp
+/// @brief Internal to bitsim::brep: the CGAL types behind ExactSolid, for the few translation
+/// units that build or read exact meshes.
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include "brep/exact_solid.hpp"
+
+namespace bitsim::brep {
+
+using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+using ExactPoint = Kernel::Point_3;
+using ExactMesh = CGAL::Surface_mesh<ExactPoint>;
+
+struct ExactSolid::Impl {
+  ExactMesh mesh;
+  bool kept_exact = false;
+};
+
+/// An ExactSolid of `mesh`, after the checks of ExactSolid::from_mesh (exact_solid.cpp).
+ExactSolid solid_of(ExactMesh mesh, const std::string& what);
+
+}  // namespace bitsim::brep

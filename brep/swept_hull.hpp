@@ -1,0 +1,23 @@
+#pragma once
+/// @file swept_hull.hpp
+/// @brief bitsim::brep: the solid a convex part sweeps between poses, as the convex hull of the
+/// part at those poses: exact for a translation, a superset otherwise by the sagitta of the
+/// rotation between them (the substeps bound it).
+
+#include <string>
+#include <vector>
+
+#include "brep/exact_solid.hpp"
+#include "core/mesh.hpp"
+#include "core/pose.hpp"
+
+namespace bitsim::brep {
+
+/// The convex hull of the vertices of `part` (a convex mesh in its own frame) placed at every
+/// pose of `poses` (each mapping the part's frame into the world).
+/// @throw core::InputError "<what>: ..." when the hull is flat (fewer than four points off a
+/// plane).
+ExactSolid hull_at_poses(const core::TriangleMesh& part, const std::vector<core::Pose>& poses,
+                         const std::string& what);
+
+}  // namespace bitsim::brep
