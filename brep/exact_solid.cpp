@@ -118,7 +118,8 @@ core::TriangleMesh ExactSolid::mesh() const {
   for (const auto f : m.faces()) {
     std::vector<std::uint32_t> corners;
     for (const auto v : CGAL::vertices_around_face(m.halfedge(f), m)) corners.push_back(index[v.idx()]);
-    if (corners.size() != 3) throw core::RunError("exact solid: a face with " + std::to_string(corners.size()) + " corners");
+    if (corners.size() != 3)
+      throw core::RunError("exact solid: a face with " + std::to_string(corners.size()) + " corners");
     out.triangles.push_back({corners[0], corners[1], corners[2]});
   }
   return out;

@@ -74,8 +74,9 @@ double chord_minimum(const TableSdf& sdf, const ChordEnd& a, const ChordEnd& b, 
 
 // Where one chord a -> b per voxel (one substep interval) settles the voxel from its ends
 // alone, as chord_minimum's first tests do, for a whole batch at once: the minimum at an end
-// (rising from a, or falling into b), or the first cutting-plane lower bound already >= stop. Written without branches so that it vectorises (AVX-512 or AVX2 where the CPU has
-// it; same bits either way); single precision, as the ends are.
+// (rising from a, or falling into b), or the first cutting-plane lower bound already >= stop.
+// Written without branches so that it vectorises (AVX-512 or AVX2 where the CPU has it; same
+// bits either way); single precision, as the ends are.
 enum ChordVerdict : int { unchanged = 0, minimum_at_start = 1, minimum_at_end = 2, to_search = 3 };
 
 __attribute__((target_clones("avx512f", "avx2", "default")))

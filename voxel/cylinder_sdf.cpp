@@ -40,8 +40,8 @@ void CylinderSdf::evaluate_batch(const core::Mat3& rotation, const core::Vec3& o
                                  const float* dx, const float* dy, const float* dz, TableBatch& out) const {
   out.resize(count);
   const SingleMap map(rotation, origin_local);
-  distance_loop(fast_, map.rotation, map.origin, count, dx, dy, dz, out.x.data(), out.y.data(), out.z.data(), out.phi.data(),
-                out.gx.data(), out.gy.data(), out.gz.data(), out.segment.data());
+  distance_loop(fast_, map.rotation, map.origin, count, dx, dy, dz, out.x.data(), out.y.data(), out.z.data(),
+                out.phi.data(), out.gx.data(), out.gy.data(), out.gz.data(), out.segment.data());
 }
 
 namespace {

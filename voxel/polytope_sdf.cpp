@@ -302,8 +302,8 @@ void PolytopeSdf::evaluate_points(std::size_t count, TableBatch& out) const {
     }
   }
   const float o[3] = {0.5f * (lo[0] + hi[0]), 0.5f * (lo[1] + hi[1]), 0.5f * (lo[2] + hi[2])};
-  const float diagonal =
-      std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const float diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
 
   // Every feature's distance at o; the candidates are those within |phi(o)| + 2R of it.
   const std::size_t face_count = faces_.size(), edge_count = edges_.size();
