@@ -5,10 +5,12 @@
 #include <string>
 #include <vector>
 
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include "brep/exact_mesh.hpp"
 #include "core/error.hpp"
@@ -27,6 +29,45 @@ std::string defect(const ExactMesh& mesh) {
   if (!PMP::does_bound_a_volume(mesh)) return "does not bound a volume";
   if (!PMP::is_outward_oriented(mesh)) return "is inside out";
   return "";
+}
+
+// Whether every face around `v` lies in one plane and faces one way: `v` is inside a flat
+// region, not on its rim.
+bool inside_flat_region(const ExactMesh& mesh, ExactMesh::Vertex_index v) {
+  Kernel::Vector_3 first(0, 0, 0);
+  for (const auto f : CGAL::faces_around_target(mesh.halfedge(v), mesh)) {
+    if (f == ExactMesh::null_face()) return false;
+    const auto h = mesh.halfedge(f);
+    const ExactPoint &a = mesh.point(mesh.source(h)), &b = mesh.point(mesh.target(h)),
+                     &c = mesh.point(mesh.target(mesh.next(h)));
+    const Kernel::Vector_3 normal = CGAL::cross_product(b - a, c - a);
+    if (first == CGAL::NULL_VECTOR) {
+      first = normal;
+      continue;
+    }
+    if (CGAL::cross_product(first, normal) != CGAL::NULL_VECTOR || first * normal <= 0) return false;
+  }
+  return true;
+}
+
+// The same solid, exactly, without the vertices inside its flat regions: each removed, the
+// polygon it leaves triangulated again in its plane. Corefinement splits both operands' faces
+// where they cross; on the flat walls that a chain of windows cuts again and again, those splits
+// would otherwise pile up. Left as it was when any step fails or the result is not a valid solid.
+void merge_flat_regions(ExactMesh& mesh) {
+  ExactMesh merged = mesh;
+  std::vector<ExactMesh::Vertex_index> flat;
+  for (const auto v : merged.vertices())
+    if (inside_flat_region(merged, v)) flat.push_back(v);
+  if (flat.empty()) return;
+  for (const auto v : flat) {
+    // A neighbour's removal leaves the faces around v in the same plane, but check again.
+    if (merged.is_removed(v) || !inside_flat_region(merged, v)) continue;
+    const auto h = CGAL::Euler::remove_center_vertex(merged.halfedge(v), merged);
+    if (!PMP::triangulate_face(merged.face(h), merged)) return;
+  }
+  merged.collect_garbage();
+  if (defect(merged).empty()) mesh = std::move(merged);
 }
 
 // Rounds the coordinates to double where that leaves a valid solid; says whether it did.
@@ -90,6 +131,7 @@ double ExactSolid::subtract(const ExactSolid& tool, const std::string& what) {
   ExactMesh out = boolean(impl_->mesh, tool.impl_->mesh, Boolean::difference, what);
   // Measured before the rounding: exact.
   const double removed = CGAL::to_double(exact_volume(impl_->mesh) - exact_volume(out));
+  merge_flat_regions(out);
   impl_->kept_exact = !round_coordinates(out);
   impl_->mesh = std::move(out);
   return removed;

@@ -106,8 +106,9 @@ TEST(ExactSolid, AStraightCutRemovesThePolygonsSectionTimesTheLength) {
 // The same pass in 6 windows, one hull and one boolean each, chained on one rock: the same
 // volume to the last digits, the rock valid after every window (each boolean's result is
 // checked). Its faces are printed, not bounded: consecutive hulls share the groove's side
-// planes, corefinement splits those faces, and after the first window rounding to double is
-// refused (it would break the solid), so faces and exact numbers grow with the windows.
+// planes and corefinement splits those faces; the vertices left inside flat regions are merged
+// away, those on the straight creases are not, and after the first window rounding to double
+// is refused (it would break the solid), so faces and exact numbers still grow with the windows.
 TEST(ExactSolid, ChainedWindowsRemoveWhatOnePassDoes) {
   const StraightCut cut;
   const double expected = cut.section() * cut.length;
