@@ -8,7 +8,8 @@
 //   CASE: overrides separated by spaces, e.g. "voxel.size=0.1" or "bit.cutter.diameter=11";
 //         "" (the default) is the embedded default case. The word "tables=mesh" among them
 //         sweeps every diamond table as the convex mesh it is generated as (72 facets around)
-//         instead of as the analytic cylinder: the cost of a bit of shaped or imported cutters.
+//         instead of as the analytic cylinder: the cost of a bit of shaped or imported cutters;
+//         "tables=mesh:N" as a mesh of N facets around (a finely tessellated CAD table).
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,6 +26,7 @@
 
 #include "core/bit_file.hpp"
 #include "core/config.hpp"
+#include "core/cutter_geometry.hpp"
 #include "core/huge_pages.hpp"
 #include "core/results.hpp"
 #include "core/simulation.hpp"
@@ -54,23 +56,36 @@ std::vector<std::string> split_words(const std::string& text) {
   return words;
 }
 
-// Every cutter's table swept as its mesh, a convex piece, rather than as the analytic cylinder.
-void tables_as_meshes(core::Bit& bit) {
-  for (core::Part& part : bit.parts)
-    if (core::removes_rock(part.role)) {
-      part.convex_pieces = {part.mesh};
-      bit.cutters.at(part.cutter).cylindrical = false;
+// Every cutter's table swept as a mesh, a convex piece, rather than as the analytic cylinder:
+// its own (facets 0) or one of `facets` facets around.
+void tables_as_meshes(core::Bit& bit, int facets) {
+  for (core::Part& part : bit.parts) {
+    if (!core::removes_rock(part.role)) continue;
+    core::Cutter& c = bit.cutters.at(part.cutter);
+    if (facets > 0) {
+      core::CutterDesign design;
+      design.diameter_mm = c.diameter_mm;
+      design.table_thickness_mm = c.table_thickness_mm;
+      design.chamfer_size_mm = c.chamfer_size_mm;
+      design.chamfer_angle_rad = c.chamfer_angle_rad;
+      design.segments = facets;
+      part.mesh = core::placed(core::local_cutter_meshes(design), core::revolution_frame(c.face_centre, c.axis)).table;
     }
+    part.convex_pieces = {part.mesh};
+    c.cylindrical = false;
+  }
 }
 
 Measured run_case(std::vector<std::string> overrides) {
   const Clock::time_point begin = Clock::now();
-  const auto mesh_word = std::find(overrides.begin(), overrides.end(), "tables=mesh");
+  const auto mesh_word = std::find_if(overrides.begin(), overrides.end(),
+                                      [](const std::string& w) { return w.rfind("tables=mesh", 0) == 0; });
   const bool mesh_tables = mesh_word != overrides.end();
+  const int facets = mesh_tables && mesh_word->size() > 12 ? std::atoi(mesh_word->c_str() + 12) : 0;
   if (mesh_tables) overrides.erase(mesh_word);
   const core::Config config = core::resolve_config(nlohmann::json::object(), "bench", overrides);
   core::Bit bit = core::load_bit(config.bit);
-  if (mesh_tables) tables_as_meshes(bit);
+  if (mesh_tables) tables_as_meshes(bit, facets);
   const auto motion = core::make_motion(config.motion, bit);
   voxel::VoxelEngine engine(config.voxel);
   const core::RunResult run =
