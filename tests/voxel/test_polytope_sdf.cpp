@@ -31,8 +31,10 @@ double box_distance(const Vec3& p) {
   return q.cwiseMax(0.0).norm() + std::min(0.0, q.maxCoeff());
 }
 
-// The generator's mesh of that table, 72 facets around, with its regions.
-core::CutterMeshes faceted_table() { return core::local_cutter_meshes(test::cutter_shape(0.5, 45, 72)); }
+// The generator's mesh of that table, 72 facets around (or `facets`), with its regions.
+core::CutterMeshes faceted_table(int facets = 72) {
+  return core::local_cutter_meshes(test::cutter_shape(0.5, 45, facets));
+}
 
 TEST(VoxelPolytopeSdf, DistanceToABoxIsItsClosedForm) {
   const PolytopeSdf sdf(test::box_mesh(box_min, box_max));
@@ -80,9 +82,10 @@ TEST(VoxelPolytopeSdf, AFacetedTableIsTheAnalyticTableToItsSagitta) {
 
 // Batches as the sweep makes them: clusters a few voxels across, anywhere near the table, and
 // one spread over the table's whole box. The candidates a batch keeps must give the distance
-// every triangle gives.
-TEST(VoxelPolytopeSdf, BatchesAgreeWithTheFullEvaluation) {
-  const PolytopeSdf sdf(faceted_table().table);
+// every triangle gives: for the 72-facet table and a finely tessellated one (360 facets, 2160
+// triangles, as a CAD export may be).
+void check_batches(int facets) {
+  const PolytopeSdf sdf(faceted_table(facets).table);
   const core::Mat3 rotation = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
   std::mt19937 random(11);
   std::uniform_real_distribution<double> centre(-10, 10), offset(-1, 1);
@@ -108,12 +111,21 @@ TEST(VoxelPolytopeSdf, BatchesAgreeWithTheFullEvaluation) {
         continue;
       }
       // The gradient is (p - q) / |phi|: single-precision positions (~1e-6 mm here) carry over
-      // as 1e-6 / |phi| near the surface.
-      EXPECT_LT((Vec3(batch.gx[i], batch.gy[i], batch.gz[i]) - d.gradient).norm(), 1e-3 + 1e-6 / std::abs(d.phi))
+      // as 1e-6 / |phi| near the surface; and where two features of one triangle are within
+      // that of a tie (fine facets: near a vertex), their nearest points can be sqrt(2 |phi|
+      // 1e-6) apart, turning the gradient by that over |phi|.
+      const double phi = std::abs(d.phi);
+      EXPECT_LT((Vec3(batch.gx[i], batch.gy[i], batch.gz[i]) - d.gradient).norm(),
+                1e-3 + 1e-6 / phi + std::sqrt(2e-6 / phi))
           << local.transpose() << " phi " << d.phi;
     }
   }
   EXPECT_LT(other_segment, points / 5);
+}
+
+TEST(VoxelPolytopeSdf, BatchesAgreeWithTheFullEvaluation) {
+  check_batches(72);
+  check_batches(360);
 }
 
 // The batched cutting-plane search of each shape against the least distance along its chords,
