@@ -124,7 +124,8 @@ ExactSolid ExactSolid::from_mesh(const core::TriangleMesh& mesh, const std::stri
 ExactSolid::ExactSolid(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 ExactSolid::ExactSolid(ExactSolid&&) noexcept = default;
 ExactSolid& ExactSolid::operator=(ExactSolid&&) noexcept = default;
-ExactSolid::ExactSolid(const ExactSolid& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+ExactSolid::ExactSolid(const ExactSolid& other)
+    : impl_(other.impl_ ? std::make_unique<Impl>(*other.impl_) : nullptr) {}
 ExactSolid::~ExactSolid() = default;
 
 double ExactSolid::subtract(const ExactSolid& tool, const std::string& what) {
@@ -138,8 +139,10 @@ double ExactSolid::subtract(const ExactSolid& tool, const std::string& what) {
 }
 
 ExactSolid ExactSolid::intersection(const ExactSolid& other, const std::string& what) const {
+  // A fresh solid, to be measured: its coordinates stay exact.
   auto impl = std::make_unique<Impl>();
   impl->mesh = boolean(impl_->mesh, other.impl_->mesh, Boolean::intersection, what);
+  impl->kept_exact = true;
   return ExactSolid(std::move(impl));
 }
 

@@ -36,15 +36,15 @@ public:
   /// solid free of self-intersections; the solid is then unchanged.
   double subtract(const ExactSolid& tool, const std::string& what);
 
-  /// The common part of this solid and `other` (both unchanged).
+  /// The common part of this solid and `other` (both unchanged), with exact coordinates.
   /// @throw core::RunError "<what>: ..." as subtract().
   ExactSolid intersection(const ExactSolid& other, const std::string& what) const;
 
   /// Enclosed volume, exact then rounded, mm^3.
   double volume() const;
   std::size_t face_count() const;
-  /// Whether the last operation's result kept exact coordinates because rounding them to
-  /// double would have broken it.
+  /// Whether the solid has exact coordinates: the last difference's result because rounding
+  /// them to double would have broken it, or an intersection's (never rounded).
   bool kept_exact() const;
   /// The surface with coordinates rounded to double.
   core::TriangleMesh mesh() const;

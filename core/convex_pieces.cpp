@@ -29,10 +29,18 @@ struct HalfSpaces {
       offsets.push_back(normals.back().dot(a));
     }
   }
-  double height(const Vec3& p) const {
+  // The height above the highest plane, and which plane.
+  std::pair<double, std::size_t> highest(const Vec3& p) const {
     double h = -1e300;
-    for (std::size_t k = 0; k < normals.size(); ++k) h = std::max(h, normals[k].dot(p) - offsets[k]);
-    return h;
+    std::size_t plane = 0;
+    for (std::size_t k = 0; k < normals.size(); ++k) {
+      const double hk = normals[k].dot(p) - offsets[k];
+      if (hk > h) {
+        h = hk;
+        plane = k;
+      }
+    }
+    return {h, plane};
   }
 };
 
@@ -105,45 +113,58 @@ std::vector<TriangleMesh> convex_shells(const TriangleMesh& mesh, double toleran
                                       " is not convex: " + where;
     return {};
   }
-  if (const auto abutting = abutting_pieces(shells, tolerance_mm)) {
-    if (why) *why = describe(*abutting);
+  if (const auto contact = shallow_contact(shells, tolerance_mm, 0.0)) {
+    if (why) *why = describe(*contact);
     return {};
   }
   return shells;
 }
 
-std::optional<AbuttingPieces> abutting_pieces(const std::vector<TriangleMesh>& pieces, double tolerance_mm) {
+std::optional<ShallowContact> shallow_contact(const std::vector<TriangleMesh>& pieces, double tolerance_mm,
+                                              double min_depth_mm) {
   if (pieces.size() < 2) return std::nullopt;
   std::vector<HalfSpaces> solids;
   for (const TriangleMesh& piece : pieces) solids.emplace_back(piece);
-  // A point on a face of piece i abuts piece j when it lies on j's surface and a step of twice
-  // the tolerance out of i's face is inside j.
   const double step = 2 * tolerance_mm;
+  constexpr int split = 4;  // each triangle cut into 4 x 4 similar ones; a point in each upright one
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     const TriangleMesh& piece = pieces[i];
     for (const auto& t : piece.triangles) {
       const Vec3 corner[3] = {piece.vertices[t[0]], piece.vertices[t[1]], piece.vertices[t[2]]};
       const Vec3 normal = (corner[1] - corner[0]).cross(corner[2] - corner[0]);
       if (normal.norm() == 0) continue;
-      const Vec3 out = step * normal.normalized();
-      const Vec3 centroid = (corner[0] + corner[1] + corner[2]) / 3;
-      const Vec3 samples[4] = {centroid, 0.5 * (centroid + corner[0]), 0.5 * (centroid + corner[1]),
-                               0.5 * (centroid + corner[2])};
-      for (std::size_t j = 0; j < pieces.size(); ++j) {
-        if (j == i) continue;
-        for (const Vec3& p : samples)
-          if (std::abs(solids[j].height(p)) <= tolerance_mm && solids[j].height(p + out) < -0.5 * step)
-            return AbuttingPieces{std::min(i, j), std::max(i, j), p};
-      }
+      const Vec3 n = normal.normalized();
+      for (int u = 0; u < split; ++u)
+        for (int v = 0; u + v < split; ++v) {
+          const double a = (u + 1.0 / 3) / split, b = (v + 1.0 / 3) / split;
+          const Vec3 p = corner[0] + a * (corner[1] - corner[0]) + b * (corner[2] - corner[0]);
+          for (std::size_t j = 0; j < pieces.size(); ++j) {
+            if (j == i) continue;
+            const auto [h, plane] = solids[j].highest(p);
+            // Face to face: p on j's surface, j just beyond i's face.
+            if (std::abs(h) <= tolerance_mm && solids[j].highest(p + step * n).first < -0.5 * step)
+              return ShallowContact{std::min(i, j), std::max(i, j), p, 0.0};
+            // A shallow overlap: p inside j by less than asked, and the face of j nearest p runs
+            // inside i there (so the union's inside is that shallow in both).
+            if (h < -tolerance_mm && -h < min_depth_mm &&
+                solids[i].highest(p - h * solids[j].normals[plane]).first < -tolerance_mm)
+              return ShallowContact{std::min(i, j), std::max(i, j), p, -h};
+          }
+        }
     }
   }
   return std::nullopt;
 }
 
-std::string describe(const AbuttingPieces& abutting) {
-  return "shells " + std::to_string(abutting.first + 1) + " and " + std::to_string(abutting.second + 1) +
-         " abut (a face of one lies on a face of the other, near " + point_text(abutting.where) +
-         ") rather than overlap: convex pieces must reach into each other";
+std::string describe(const ShallowContact& contact) {
+  const std::string pieces = "shells " + std::to_string(contact.first + 1) + " and " + std::to_string(contact.second + 1);
+  if (contact.depth_mm <= 0)
+    return pieces + " abut (a face of one lies on a face of the other, near " + point_text(contact.where) +
+           ") rather than overlap: convex pieces must reach into each other";
+  char depth[32];
+  std::snprintf(depth, sizeof depth, "%.3g", contact.depth_mm);
+  return pieces + " overlap only " + depth + " mm deep near " + point_text(contact.where) +
+         ": convex pieces must reach into each other by more than the voxel engine's band";
 }
 
 }  // namespace bitsim::core

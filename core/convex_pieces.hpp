@@ -26,24 +26,31 @@ std::vector<TriangleMesh> connected_shells(const TriangleMesh& mesh);
 /// vertex and how far in front of which triangle's plane it lies.
 bool is_convex(const TriangleMesh& mesh, double tolerance_mm, std::string* why = nullptr);
 
-/// The shells of `mesh` when every one is convex and no two abut (below); otherwise none, and
-/// `why` (if not null) says which shell is not convex, or which two abut, and where.
+/// The shells of `mesh` when every one is convex and no two abut (shallow_contact below, at no
+/// depth); otherwise none, and `why` (if not null) says which shell is not convex, or which two
+/// abut, and where.
 std::vector<TriangleMesh> convex_shells(const TriangleMesh& mesh, double tolerance_mm, std::string* why = nullptr);
 
-/// Two convex pieces that meet face to face, neither reaching into the other.
-struct AbuttingPieces {
+/// Two convex pieces that meet face to face (depth 0), or overlap where one's surface runs
+/// inside the other less deep than asked.
+struct ShallowContact {
   std::size_t first = 0, second = 0;  ///< indices into the pieces
-  Vec3 where = Vec3::Zero();          ///< a point of the face they share
+  Vec3 where = Vec3::Zero();          ///< a point of a face of one of them there
+  double depth_mm = 0;                ///< how far that point is inside the other
 };
 
-/// Whether two of `pieces` (closed, outward, convex) abut: a point of a face of one lies on a
-/// face of another (within `tolerance_mm`), with the other just beyond it. An engine that takes
-/// a union of pieces as the least of their distances (the voxel engine) is right inside the
-/// union only where one piece holds all the solid around a point, so pieces must overlap, not
-/// abut. Checked at each triangle's centroid and halfway from it to each corner.
-std::optional<AbuttingPieces> abutting_pieces(const std::vector<TriangleMesh>& pieces, double tolerance_mm);
+/// Whether two of `pieces` (closed, outward, convex) meet too shallowly for an engine that
+/// takes their union as the least of their distances (the voxel engine): that least is right
+/// inside the union only where one piece holds all the solid around a point to the depth that
+/// matters (the voxel engine's band), so two pieces must not abut (a point of a face of one on
+/// a face of the other, the other just beyond it, within `tolerance_mm`), nor overlap by less
+/// than `min_depth_mm` where a face of one runs inside the other (a point of a face of i inside
+/// j less deep than that, the nearest face of j there inside i). Checked at ten points spread
+/// over each triangle.
+std::optional<ShallowContact> shallow_contact(const std::vector<TriangleMesh>& pieces, double tolerance_mm,
+                                              double min_depth_mm);
 
-/// A sentence naming two abutting pieces and where, for an error message.
-std::string describe(const AbuttingPieces& abutting);
+/// A sentence naming the two pieces, how they meet and where, for an error message.
+std::string describe(const ShallowContact& contact);
 
 }  // namespace bitsim::core

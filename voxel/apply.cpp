@@ -88,9 +88,10 @@ void apply(Grid& rock, std::vector<Carving>& carvings, const VoxelFrame& frame) 
     return a.carving != b.carving ? a.carving < b.carving : a.change < b.change;
   });
   for (const Giveback& g : all) {
-    core::CutRecord& cut = carvings[g.carving].cut;
-    cut.removed_volume_mm3 += g.volume_mm3;
-    cut.region_volume_mm3[g.region] += g.volume_mm3;
+    Carving& carving = carvings[g.carving];
+    carving.cut.removed_volume_mm3 += g.volume_mm3;
+    carving.cut.region_volume_mm3[g.region] += g.volume_mm3;
+    carving.giveback_moment += g.volume_mm3 * frame.centre(carving.changes[g.change].ijk);
   }
 }
 

@@ -154,6 +154,7 @@ public:
     out_.leaves.clear();
     out_.cut = core::CutRecord{};
     out_.centroid_weight = out_.normal_weight = 0;
+    out_.giveback_moment = core::Vec3::Zero();
     out_.box = core::Box{};
     out_.voxels_tested = out_.table_evaluations = 0;
     work_.mostly_removed.clear();

@@ -40,6 +40,7 @@ struct Carving {
   std::vector<LeafRun> leaves;       ///< the leaves of `changes`, in order
   core::CutRecord cut;          ///< volume, region split, depth, normal, centroid (velocity and section: the stepping loop)
   double centroid_weight = 0;   ///< the volume the centroid averages over (before apply() gives any back)
+  core::Vec3 giveback_moment = core::Vec3::Zero();  ///< sum of volume x position apply() gave back
   double normal_weight = 0;     ///< the length of the summed normal the rock normal is the direction of
   core::Box box;                ///< world box of the changed voxels
   std::size_t voxels_tested = 0;       ///< voxels whose sweep distance was computed

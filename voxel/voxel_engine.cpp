@@ -43,7 +43,7 @@ struct PieceState {
 // The table's pieces in its local frame: the analytic chamfered cylinder, or the convex
 // pieces of an imported mesh.
 std::vector<std::unique_ptr<TableSdf>> table_pieces(const core::Part& part, const core::Cutter& c,
-                                                    const core::Pose& table_in_b) {
+                                                    const core::Pose& table_in_b, double band_mm) {
   std::vector<std::unique_ptr<TableSdf>> pieces;
   if (c.cylindrical) {
     pieces.push_back(std::make_unique<CylinderSdf>(c));
@@ -53,10 +53,10 @@ std::vector<std::unique_ptr<TableSdf>> table_pieces(const core::Part& part, cons
     throw core::InputError("voxel engine: cutting part '" + part.name + "' is not a chamfered cylinder (" +
                            c.shape_note + "); the voxel engine sweeps only convex pieces");
   // The union is swept as the least of the pieces' distances, which is right inside it only
-  // where one piece holds all the table around a point: pieces that abut would leave the rock
-  // along their common face part removed.
-  if (const auto abutting = core::abutting_pieces(part.convex_pieces, core::convexity_tolerance_mm))
-    throw core::InputError("voxel engine: cutting part '" + part.name + "': its convex " + core::describe(*abutting));
+  // where one piece holds all the table around a point, as deep as the band: pieces that abut,
+  // or overlap less deep, would leave rock along their common part uncounted.
+  if (const auto contact = core::shallow_contact(part.convex_pieces, core::convexity_tolerance_mm, band_mm))
+    throw core::InputError("voxel engine: cutting part '" + part.name + "': its convex " + core::describe(*contact));
   const core::Pose b_to_local = table_in_b.inverse();
   for (const core::TriangleMesh& piece : part.convex_pieces) {
     core::TriangleMesh local = piece;
@@ -67,23 +67,23 @@ std::vector<std::unique_ptr<TableSdf>> table_pieces(const core::Part& part, cons
 }
 
 // The record of a cutter whose table is several pieces, from theirs: volumes added (apply()
-// already took from a later piece what an earlier one removed first), centroid and normal
-// weighted as within one carving, the depth the largest. One piece: its record as it is.
+// already took from a later piece what an earlier one removed first), the centroid of what the
+// pieces removed less what they gave back (the rock two pieces both reach counted once), the
+// normal weighted as within one carving (where pieces overlap, both count: a lean toward the
+// overlap), the depth the largest. One piece: its record as it is.
 core::CutRecord cutter_cut(const std::vector<Carving>& carvings, std::size_t first, std::size_t end) {
   if (end - first == 1) return carvings[first].cut;
   core::CutRecord cut;
-  core::Vec3 centroid_sum = core::Vec3::Zero(), normal_sum = core::Vec3::Zero();
-  double centroid_weight = 0;
+  core::Vec3 moment = core::Vec3::Zero(), normal_sum = core::Vec3::Zero();
   for (std::size_t i = first; i < end; ++i) {
     const Carving& c = carvings[i];
     cut.removed_volume_mm3 += c.cut.removed_volume_mm3;
     for (int r = 0; r < core::cutter_region_count; ++r) cut.region_volume_mm3[r] += c.cut.region_volume_mm3[r];
     cut.depth_mm = std::max(cut.depth_mm, c.cut.depth_mm);
-    centroid_sum += c.centroid_weight * c.cut.centroid;
-    centroid_weight += c.centroid_weight;
+    moment += c.centroid_weight * c.cut.centroid + c.giveback_moment;
     normal_sum += c.normal_weight * c.cut.rock_normal;
   }
-  if (centroid_weight > 0) cut.centroid = centroid_sum / centroid_weight;
+  if (cut.removed_volume_mm3 > 0) cut.centroid = moment / cut.removed_volume_mm3;
   if (normal_sum.norm() > 0) cut.rock_normal = normal_sum.normalized();
   return cut;
 }
@@ -153,7 +153,7 @@ void VoxelEngine::start(const core::Bit& bit, const core::RockOptions& rock, con
     if (core::removes_rock(part.role)) {
       const core::Cutter& c = bit.cutters.at(part.cutter);
       CutterState s{static_cast<int>(p), core::revolution_frame(c.face_centre, c.axis), m.pieces.size(), 0};
-      for (std::unique_ptr<TableSdf>& sdf : table_pieces(part, c, s.table_in_b)) {
+      for (std::unique_ptr<TableSdf>& sdf : table_pieces(part, c, s.table_in_b, m.frame.background)) {
         const core::Box box = sdf->local_box();
         PieceState piece{std::move(sdf), m.cutters.size(), {}};
         for (int corner = 0; corner < 8; ++corner)
@@ -248,9 +248,17 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
       slivers[i] = find_slivers(*m.rock, carvings[i], m.frame, 2 * m.frame.h);
     }
   });
-  for (std::size_t i = 0; i < m.pieces.size(); ++i)
-    if (slivers[i].found)
-      add_flag(out, m.cutters[m.pieces[i].cutter].part, "rock_sliver", span, slivers[i].box, slivers[i].thickness_mm);
+  // One sliver flag per cutter: the box of its pieces' slivers, the thinnest.
+  for (const CutterState& c : m.cutters) {
+    SliverReport cutter;
+    for (std::size_t i = c.first_piece; i < c.end_piece; ++i) {
+      if (!slivers[i].found) continue;
+      cutter.found = true;
+      cutter.box.extend(slivers[i].box);
+      cutter.thickness_mm = std::min(cutter.thickness_mm, slivers[i].thickness_mm);
+    }
+    if (cutter.found) add_flag(out, c.part, "rock_sliver", span, cutter.box, cutter.thickness_mm);
+  }
   for (std::size_t i = 0; i < m.contacts.size(); ++i) {
     const int part = m.contacts[i].part;
     const ContactMeasure& c = measures[i];

@@ -68,19 +68,28 @@ TEST(ConvexPieces, ConvexityIsToldFromADent) {
   EXPECT_NE(why.find("shell 2 of 2 is not convex"), std::string::npos) << why;
 }
 
-// Pieces that overlap, or only meet at an edge, or stand apart, are a union the voxel engine can
-// sweep; pieces glued face to face are not.
-TEST(ConvexPieces, PiecesThatAbutAreTold) {
+// Pieces that overlap deeply enough, or only meet at an edge, or stand apart, are a union the
+// voxel engine can sweep; pieces glued face to face, or overlapping by a thin slab, are not.
+TEST(ConvexPieces, ShallowContactsAreTold) {
   const TriangleMesh square = test::box_mesh({-8, -8, -2.5}, {8, 8, 0});
-  EXPECT_FALSE(abutting_pieces({square, test::box_mesh({-2, 0, -2.5}, {2, 9, 0})}, 0.005));  // overlapping
-  EXPECT_FALSE(abutting_pieces({square, test::box_mesh({8, 8, -2.5}, {9, 9, 0})}, 0.005));   // an edge
-  EXPECT_FALSE(abutting_pieces({square, test::box_mesh({9, -2, -2.5}, {10, 2, 0})}, 0.005)); // apart
-  const auto abutting = abutting_pieces({square, test::box_mesh({-2, 8, -2.5}, {2, 9, 0})}, 0.005);
+  const double band = 0.75;
+  EXPECT_FALSE(shallow_contact({square, test::box_mesh({-2, 0, -2.5}, {2, 9, 0})}, 0.005, band));  // 8 mm deep
+  EXPECT_FALSE(shallow_contact({square, test::box_mesh({8, 8, -2.5}, {9, 9, 0})}, 0.005, band));   // an edge
+  EXPECT_FALSE(shallow_contact({square, test::box_mesh({9, -2, -2.5}, {10, 2, 0})}, 0.005, band)); // apart
+  const auto abutting = shallow_contact({square, test::box_mesh({-2, 8, -2.5}, {2, 9, 0})}, 0.005, band);
   ASSERT_TRUE(abutting);
   EXPECT_EQ(abutting->first, 0u);
   EXPECT_EQ(abutting->second, 1u);
   EXPECT_NEAR(abutting->where.y(), 8, 1e-9);
+  EXPECT_EQ(abutting->depth_mm, 0);
   EXPECT_NE(describe(*abutting).find("shells 1 and 2 abut"), std::string::npos) << describe(*abutting);
+  // The ridge reaching 0.02 mm into the square: too shallow for a 0.75 mm band, deep enough for none.
+  const std::vector<TriangleMesh> thin = {square, test::box_mesh({-2, 7.98, -2.5}, {2, 9, 0})};
+  const auto shallow = shallow_contact(thin, 0.005, band);
+  ASSERT_TRUE(shallow);
+  EXPECT_NEAR(shallow->depth_mm, 0.02, 1e-9);
+  EXPECT_NE(describe(*shallow).find("overlap only 0.02 mm deep"), std::string::npos) << describe(*shallow);
+  EXPECT_FALSE(shallow_contact(thin, 0.005, 0.0));
 }
 
 // A bit file whose one cutter's table is a ridged square (two overlapping boxes in one group)

@@ -107,23 +107,40 @@ TEST(VoxelEngine, StraightCutSectionOfATableMadeOfTwoConvexPieces) {
   const double got = engaged_section(r);
   std::printf("ridged table: section %.4f expected %.4f (%.2f %%)\n", got, expected, 100 * (got / expected - 1));
   EXPECT_NEAR(got, expected, 0.02 * expected);
+  // The chip's centroid is the section's, below the rock top: (16 x 1 at 0.5 + 4 x 1 at 1.5) / 20
+  // = 0.7 mm deep, the 4 mm2 both pieces sweep counted once (counted twice: 0.667).
+  double depth = 0;
+  int n = 0;
+  const double full_step = 0.97 * got * 0.5;  // a fully engaged step's volume (steps of 0.5 mm)
+  for (const auto& s : r.result.steps) {
+    const auto& cut = s.interactions.parts[0].cut;
+    if (cut.removed_volume_mm3 < full_step) continue;
+    depth -= cut.centroid.z();
+    ++n;
+  }
+  ASSERT_GT(n, 0);
+  std::printf("ridged table: chip centroid %.4f mm deep, expected 0.7\n", depth / n);
+  EXPECT_NEAR(depth / n, 0.7, 0.01);
 }
 
-// The same ridge only standing on the square, face to face: the union taken as the least of the
-// pieces' distances would leave the inside along their common face part removed (-2 % of the
-// section, measured): refused, saying why.
-TEST(VoxelEngine, TablePiecesThatAbutAreRefused) {
+// The same ridge only standing on the square, face to face, or reaching 0.1 mm into it: the
+// union taken as the least of the pieces' distances would leave the rock along their common
+// part uncounted (face to face: -2 % of the section, measured): refused, saying why.
+TEST(VoxelEngine, TablePiecesThatMeetTooShallowlyAreRefused) {
   const core::Config config = core::resolve_config(nlohmann::json::object(), "test",
                                                    {"bit.template=single-cutter", "motion.type=linear"});
-  core::Bit bit = core::load_bit(config.bit);
-  test::set_table(bit, {{{-8, -8, -2.5}, {8, 8, 0}}, {{-2, 8, -2.5}, {2, 9, 0}}});
-  const auto motion = core::make_motion(config.motion, bit);
-  VoxelEngine engine(config.voxel);
-  try {
-    engine.start(bit, config.rock, *motion, 1.0);
-    FAIL() << "abutting pieces were swept";
-  } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("its convex shells 1 and 2 abut"), std::string::npos) << e.what();
+  for (const auto& [ridge_bottom, message] : {std::pair<double, const char*>{8, "its convex shells 1 and 2 abut"},
+                                              {7.9, "its convex shells 1 and 2 overlap only 0.1 mm deep"}}) {
+    core::Bit bit = core::load_bit(config.bit);
+    test::set_table(bit, {{{-8, -8, -2.5}, {8, 8, 0}}, {{-2, ridge_bottom, -2.5}, {2, 9, 0}}});
+    const auto motion = core::make_motion(config.motion, bit);
+    VoxelEngine engine(config.voxel);
+    try {
+      engine.start(bit, config.rock, *motion, 1.0);
+      ADD_FAILURE() << "pieces meeting at " << ridge_bottom << " were swept";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
   }
 }
 
