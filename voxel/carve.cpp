@@ -395,7 +395,10 @@ private:
     out_.box.extend(x);
     // Region and normal of the table surface nearest this voxel, at the nearest pose.
     const core::CutterRegion region = sweep_.sdf->region(sp.segment);
-    const core::Vec3 outward = -(sweep_.table_to_world[sp.interval].rotation * sp.gradient);
+    // The gradient is in the table's frame at parameter s of the chord: turned into the world
+    // by the nearer of the chord's two poses (at s = 1, the one it was taken at).
+    const std::size_t pose = static_cast<std::size_t>(sp.interval) + (sp.s >= 0.5 ? 1 : 0);
+    const core::Vec3 outward = -(sweep_.table_to_world[pose].rotation * sp.gradient);
     // The changes' buffer was last written a step ago and is out of the cache by now: its lines
     // are asked for a few ahead of the writes, which would otherwise wait for each in turn. The
     // fields are written in place: a change built aside and copied in is read back before its
