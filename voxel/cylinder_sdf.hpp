@@ -12,10 +12,8 @@
 /// differ by at most r (1 - cos(pi / segments)) radially.
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstddef>
-#include <vector>
 
 #include "core/bit.hpp"
 #include "voxel/table_sdf.hpp"

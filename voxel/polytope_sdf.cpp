@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/units.hpp"
 #include "voxel/chord_search.hpp"
 
 namespace bitsim::voxel {
@@ -175,7 +176,7 @@ PolytopeEdge<T> make_edge(const core::Vec3& a, const core::Vec3& b) {
 }
 
 core::CutterRegion region_of_normal(double normal_z) {
-  if (normal_z >= std::cos(5 * 3.14159265358979323846 / 180)) return core::CutterRegion::face;
+  if (normal_z >= std::cos(5 * core::deg)) return core::CutterRegion::face;
   if (normal_z > 0.1) return core::CutterRegion::chamfer;
   return core::CutterRegion::side;
 }
