@@ -14,12 +14,18 @@ using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
 using ExactPoint = Kernel::Point_3;
 using ExactMesh = CGAL::Surface_mesh<ExactPoint>;
 
+using FaceLabels = ExactMesh::Property_map<ExactMesh::Face_index, int>;
+
 struct ExactSolid::Impl {
   ExactMesh mesh;
   bool kept_exact = false;
 };
 
-/// An ExactSolid of `mesh`, after the checks of ExactSolid::from_mesh (exact_solid.cpp).
+/// The labels of `mesh`'s faces (brep/face_labels.hpp), added (all 0) when it has none.
+FaceLabels face_labels(ExactMesh& mesh);
+
+/// An ExactSolid of `mesh` (labels added if missing), after the checks of
+/// ExactSolid::from_mesh (exact_solid.cpp).
 ExactSolid solid_of(ExactMesh mesh, const std::string& what);
 
 }  // namespace bitsim::brep

@@ -2,8 +2,13 @@
 // translation unit with CGAL's corefinement.
 #include "brep/exact_solid.hpp"
 
+#include <algorithm>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <boost/optional.hpp>
 
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
@@ -19,6 +24,23 @@ namespace bitsim::brep {
 namespace {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
+using Face = ExactMesh::Face_index;
+using Vertex = ExactMesh::Vertex_index;
+
+// Hands a face's label on to the faces corefinement makes of it: the pieces a face is split
+// into, and the copies the output is assembled from. The state is shared because CGAL copies
+// visitors.
+class LabelVisitor : public PMP::Corefinement::Default_visitor<ExactMesh> {
+public:
+  void before_subface_creations(Face split, ExactMesh& mesh) { *label_ = face_labels(mesh)[split]; }
+  void after_subface_created(Face created, ExactMesh& mesh) { face_labels(mesh)[created] = *label_; }
+  void after_face_copy(Face from, const ExactMesh& source, Face to, ExactMesh& target) {
+    face_labels(target)[to] = face_labels(const_cast<ExactMesh&>(source))[from];
+  }
+
+private:
+  std::shared_ptr<int> label_ = std::make_shared<int>(0);
+};
 
 // What keeps a surface from bounding a solid, or nothing. An empty surface bounds the empty
 // solid (what is left when a boolean removes everything).
@@ -31,10 +53,52 @@ std::string defect(const ExactMesh& mesh) {
   return "";
 }
 
+Kernel::Iso_cuboid_3 cuboid(const core::Box& box, double margin) {
+  return {ExactPoint(box.min.x() - margin, box.min.y() - margin, box.min.z() - margin),
+          ExactPoint(box.max.x() + margin, box.max.y() + margin, box.max.z() + margin)};
+}
+
+// The faces with a vertex inside `box`, or crossing it: the only ones an operation confined to
+// the box can have changed.
+std::vector<Face> faces_meeting(const ExactMesh& mesh, const core::Box& box) {
+  const CGAL::Bbox_3 region(box.min.x(), box.min.y(), box.min.z(), box.max.x(), box.max.y(), box.max.z());
+  std::vector<Face> out;
+  for (const Face f : mesh.faces()) {
+    CGAL::Bbox_3 b;
+    for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) b += mesh.point(v).bbox();
+    if (CGAL::do_overlap(b, region)) out.push_back(f);
+  }
+  return out;
+}
+
+// The check after a boolean: its result closed. Corefinement with exact constructions gives a
+// surface free of self-intersections from operands free of them, and testing that again would
+// cost more than the boolean: on the coplanar triangles it leaves, each test is decided in
+// exact arithmetic on constructed points. It is the rounding (settle()) that can break it, and
+// that is checked.
+std::string result_defect(const ExactMesh& mesh) {
+  if (mesh.is_empty()) return "";
+  if (!CGAL::is_closed(mesh)) return "is not closed";
+  return "";
+}
+
+core::Box box_of(const ExactMesh& mesh) {
+  core::Box box;
+  for (const Vertex v : mesh.vertices()) {
+    const CGAL::Bbox_3 b = mesh.point(v).bbox();
+    box.extend(core::Vec3(b.xmin(), b.ymin(), b.zmin()));
+    box.extend(core::Vec3(b.xmax(), b.ymax(), b.zmax()));
+  }
+  return box;
+}
+
 // Whether every face around `v` lies in one plane and faces one way: `v` is inside a flat
-// region, not on its rim.
-bool inside_flat_region(const ExactMesh& mesh, ExactMesh::Vertex_index v) {
+// region, not on its rim. Faces of different labels are not merged, so the label of every
+// point of the surface stays what it was.
+bool inside_flat_region(ExactMesh& mesh, Vertex v) {
+  const FaceLabels labels = face_labels(mesh);
   Kernel::Vector_3 first(0, 0, 0);
+  int label = 0;
   for (const auto f : CGAL::faces_around_target(mesh.halfedge(v), mesh)) {
     if (f == ExactMesh::null_face()) return false;
     const auto h = mesh.halfedge(f);
@@ -43,82 +107,147 @@ bool inside_flat_region(const ExactMesh& mesh, ExactMesh::Vertex_index v) {
     const Kernel::Vector_3 normal = CGAL::cross_product(b - a, c - a);
     if (first == CGAL::NULL_VECTOR) {
       first = normal;
+      label = labels[f];
       continue;
     }
+    if (labels[f] != label) return false;
     if (CGAL::cross_product(first, normal) != CGAL::NULL_VECTOR || first * normal <= 0) return false;
   }
   return true;
 }
 
-// The same solid, exactly, without the vertices inside its flat regions: each removed, the
-// polygon it leaves triangulated again in its plane. Corefinement splits both operands' faces
-// where they cross; on the flat walls that a chain of windows cuts again and again, those splits
-// would otherwise pile up. Left as it was when any step fails or the result is not a valid solid.
-void merge_flat_regions(ExactMesh& mesh) {
-  ExactMesh merged = mesh;
-  std::vector<ExactMesh::Vertex_index> flat;
-  for (const auto v : merged.vertices())
-    if (inside_flat_region(merged, v)) flat.push_back(v);
+// Gives the triangles a polygon is cut into the polygon's label.
+struct SameLabel : PMP::Triangulate_faces::Default_visitor<ExactMesh> {
+  FaceLabels* labels;
+  int label;
+  SameLabel(FaceLabels* l, int value) : labels(l), label(value) {}
+  void after_subface_created(Face f) { (*labels)[f] = label; }
+};
+
+// Within `box`, the same solid, exactly, without the vertices inside its flat regions: each
+// removed, the polygon it leaves triangulated again in its plane. Corefinement splits both
+// operands' faces where they cross; on the flat walls a chain of windows cuts again and again,
+// those splits would otherwise pile up. Left as it was when any step fails or the result is not
+// valid.
+void merge_flat_regions(ExactMesh& mesh, const core::Box& box) {
+  const Kernel::Iso_cuboid_3 region = cuboid(box, 0);
+  std::vector<Vertex> flat;
+  for (const Vertex v : mesh.vertices())
+    if (!region.has_on_unbounded_side(mesh.point(v)) && inside_flat_region(mesh, v)) flat.push_back(v);
   if (flat.empty()) return;
-  for (const auto v : flat) {
+  ExactMesh merged = mesh;
+  FaceLabels labels = face_labels(merged);
+  for (const Vertex v : flat) {
     // A neighbour's removal leaves the faces around v in the same plane, but check again.
     if (merged.is_removed(v) || !inside_flat_region(merged, v)) continue;
+    const int label = labels[merged.face(merged.halfedge(v))];
     const auto h = CGAL::Euler::remove_center_vertex(merged.halfedge(v), merged);
-    if (!PMP::triangulate_face(merged.face(h), merged)) return;
+    labels[merged.face(h)] = label;
+    if (!PMP::triangulate_face(merged.face(h), merged, CGAL::parameters::visitor(SameLabel{&labels, label})))
+      return;
   }
   merged.collect_garbage();
-  if (defect(merged).empty()) mesh = std::move(merged);
+  // The same points, the polygons triangulated in their planes: nothing new to intersect.
+  if (result_defect(merged).empty()) mesh = std::move(merged);
 }
 
-// Rounds the coordinates to double where that leaves a valid solid; says whether it did.
-bool round_coordinates(ExactMesh& mesh) {
-  ExactMesh rounded = mesh;
-  for (const auto v : rounded.vertices()) {
-    const ExactPoint& p = rounded.point(v);
-    rounded.point(v) = ExactPoint(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
-  if (!defect(rounded).empty()) return false;
-  mesh = std::move(rounded);
-  return true;
+ExactPoint rounded(const ExactPoint& p) {
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
 }
 
-enum class Boolean { difference, intersection };
-
-// The boolean of copies of `a` and `b` (corefinement changes its inputs), checked.
-ExactMesh boolean(const ExactMesh& a, const ExactMesh& b, Boolean operation, const std::string& what) {
-  ExactMesh first = a, second = b, out;
-  bool manifold = false;
-  try {
-    manifold = operation == Boolean::difference ? PMP::corefine_and_compute_difference(first, second, out)
-                                                : PMP::corefine_and_compute_intersection(first, second, out);
-  } catch (const std::exception& e) {
-    throw core::RunError(what + ": the boolean failed: " + e.what());
+// Rounds the coordinates of the vertices in `box` to double, then undoes the rounding at the
+// vertices of every face pair that intersects because of it, until none does. Returns how many
+// vertices keep exact coordinates.
+std::size_t round_coordinates(ExactMesh& mesh, const core::Box& box) {
+  const Kernel::Iso_cuboid_3 region = cuboid(box, 0);
+  std::vector<std::pair<Vertex, ExactPoint>> moved;
+  for (const Vertex v : mesh.vertices()) {
+    const ExactPoint& p = mesh.point(v);
+    if (region.has_on_unbounded_side(p)) continue;
+    ExactPoint r = rounded(p);
+    if (r == p) {
+      mesh.point(v) = r;  // the same point without the history of its construction
+      continue;
+    }
+    moved.emplace_back(v, p);
+    mesh.point(v) = r;
   }
-  if (!manifold) throw core::RunError(what + ": the boolean's result is not a 2-manifold solid");
-  if (const std::string d = defect(out); !d.empty()) throw core::RunError(what + ": the boolean's result " + d);
-  return out;
+  if (moved.empty()) return 0;
+  std::vector<Vertex> exact;  // vertices given back their exact point
+  std::vector<std::pair<Face, Face>> crossing;
+  // A rounding moves a point by at most an ulp: the faces it can bring together lie in the box.
+  core::Box near = box;
+  near.min -= core::Vec3::Constant(1e-6);
+  near.max += core::Vec3::Constant(1e-6);
+  for (int round = 0; round < 8; ++round) {
+    crossing.clear();
+    PMP::self_intersections(faces_meeting(mesh, near), mesh, std::back_inserter(crossing));
+    if (crossing.empty()) return exact.size();
+    for (const auto& [f, g] : crossing)
+      for (const Face face : {f, g})
+        for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(face), mesh)) {
+          const auto m = std::find_if(moved.begin(), moved.end(), [&](const auto& e) { return e.first == v; });
+          if (m == moved.end() || mesh.point(v) == m->second) continue;
+          mesh.point(v) = m->second;
+          exact.push_back(v);
+        }
+  }
+  // Still intersecting: undo all of it.
+  for (const auto& [v, p] : moved) mesh.point(v) = p;
+  return moved.size();
+}
+
+// A labelled empty mesh for corefinement's outputs.
+ExactMesh labelled_empty() {
+  ExactMesh mesh;
+  face_labels(mesh);
+  return mesh;
 }
 
 Kernel::FT exact_volume(const ExactMesh& mesh) { return mesh.is_empty() ? Kernel::FT(0) : PMP::volume(mesh); }
 
 }  // namespace
 
+FaceLabels face_labels(ExactMesh& mesh) { return mesh.add_property_map<Face, int>("f:label", 0).first; }
+
 ExactSolid solid_of(ExactMesh mesh, const std::string& what) {
   if (const std::string d = defect(mesh); !d.empty()) throw core::InputError(what + ": the surface " + d);
+  face_labels(mesh);
   auto impl = std::make_unique<ExactSolid::Impl>();
   impl->mesh = std::move(mesh);
   return ExactSolid(std::move(impl));
 }
 
-ExactSolid ExactSolid::from_mesh(const core::TriangleMesh& mesh, const std::string& what) {
+namespace {
+
+// The exact mesh of `mesh`, or nothing when it is not a 2-manifold.
+boost::optional<ExactMesh> exact_mesh_of(const core::TriangleMesh& mesh, const std::vector<int>& labels) {
   ExactMesh exact;
-  std::vector<ExactMesh::Vertex_index> vertex;
+  FaceLabels label = face_labels(exact);
+  std::vector<Vertex> vertex;
   vertex.reserve(mesh.vertices.size());
   for (const core::Vec3& v : mesh.vertices) vertex.push_back(exact.add_vertex(ExactPoint(v.x(), v.y(), v.z())));
-  for (const auto& t : mesh.triangles)
-    if (exact.add_face(vertex.at(t[0]), vertex.at(t[1]), vertex.at(t[2])) == ExactMesh::null_face())
-      throw core::InputError(what + ": the surface is not a 2-manifold");
-  return solid_of(std::move(exact), what);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const auto& c = mesh.triangles[t];
+    const Face f = exact.add_face(vertex.at(c[0]), vertex.at(c[1]), vertex.at(c[2]));
+    if (f == ExactMesh::null_face()) return boost::none;
+    label[f] = labels.empty() ? 0 : labels.at(t);
+  }
+  return exact;
+}
+
+}  // namespace
+
+ExactSolid ExactSolid::from_mesh(const core::TriangleMesh& mesh, const std::string& what,
+                                 const std::vector<int>& labels) {
+  boost::optional<ExactMesh> exact = exact_mesh_of(mesh, labels);
+  if (!exact) throw core::InputError(what + ": the surface is not a 2-manifold");
+  return solid_of(std::move(*exact), what);
+}
+
+std::string ExactSolid::defect_of(const core::TriangleMesh& mesh) {
+  const boost::optional<ExactMesh> exact = exact_mesh_of(mesh, {});
+  return exact ? defect(*exact) : "is not a 2-manifold";
 }
 
 ExactSolid::ExactSolid(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -128,44 +257,100 @@ ExactSolid::ExactSolid(const ExactSolid& other)
     : impl_(other.impl_ ? std::make_unique<Impl>(*other.impl_) : nullptr) {}
 ExactSolid::~ExactSolid() = default;
 
+ExactSolid ExactSolid::remove(const ExactSolid& tool, const std::string& what) {
+  ExactMesh cutter = tool.impl_->mesh;  // corefinement changes both operands
+  auto removed = std::make_unique<Impl>();
+  removed->mesh = labelled_empty();
+  removed->kept_exact = true;
+  const std::array<boost::optional<ExactMesh*>, 4> outputs{boost::none, &removed->mesh, &impl_->mesh, boost::none};
+  std::array<bool, 4> manifold{};
+  try {
+    manifold = PMP::corefine_and_compute_boolean_operations(
+        impl_->mesh, cutter, outputs, CGAL::parameters::visitor(LabelVisitor()), CGAL::parameters::default_values());
+  } catch (const std::exception& e) {
+    throw core::RunError(what + ": the boolean failed (" + e.what() + ")");
+  }
+  if (!manifold[PMP::Corefinement::TM1_MINUS_TM2])
+    throw core::RunError(what + ": what is left is not a 2-manifold solid");
+  if (!manifold[PMP::Corefinement::INTERSECTION])
+    throw core::RunError(what + ": what is removed is not a 2-manifold solid");
+  if (const std::string d = result_defect(impl_->mesh); !d.empty()) throw core::RunError(what + ": what is left " + d);
+  if (const std::string d = result_defect(removed->mesh); !d.empty()) throw core::RunError(what + ": what is removed " + d);
+  impl_->kept_exact = true;
+  return ExactSolid(std::move(removed));
+}
+
 double ExactSolid::subtract(const ExactSolid& tool, const std::string& what) {
-  ExactMesh out = boolean(impl_->mesh, tool.impl_->mesh, Boolean::difference, what);
+  ExactMesh cutter = tool.impl_->mesh, left = labelled_empty();
+  bool manifold = false;
+  try {
+    manifold = PMP::corefine_and_compute_difference(impl_->mesh, cutter, left, CGAL::parameters::visitor(LabelVisitor()));
+  } catch (const std::exception& e) {
+    throw core::RunError(what + ": the boolean failed (" + e.what() + ")");
+  }
+  if (!manifold) throw core::RunError(what + ": what is left is not a 2-manifold solid");
+  if (const std::string d = result_defect(left); !d.empty()) throw core::RunError(what + ": what is left " + d);
   // Measured before the rounding: exact.
-  const double removed = CGAL::to_double(exact_volume(impl_->mesh) - exact_volume(out));
-  merge_flat_regions(out);
-  impl_->kept_exact = !round_coordinates(out);
-  impl_->mesh = std::move(out);
+  const double removed = CGAL::to_double(exact_volume(impl_->mesh) - exact_volume(left));
+  impl_->mesh = std::move(left);
+  settle(tool.bounding_box());
   return removed;
 }
 
 ExactSolid ExactSolid::intersection(const ExactSolid& other, const std::string& what) const {
-  // A fresh solid, to be measured: its coordinates stay exact.
-  auto impl = std::make_unique<Impl>();
-  impl->mesh = boolean(impl_->mesh, other.impl_->mesh, Boolean::intersection, what);
-  impl->kept_exact = true;
-  return ExactSolid(std::move(impl));
+  ExactMesh first = impl_->mesh, second = other.impl_->mesh;
+  auto common = std::make_unique<Impl>();
+  common->mesh = labelled_empty();
+  common->kept_exact = true;
+  bool manifold = false;
+  try {
+    manifold = PMP::corefine_and_compute_intersection(
+        first, second, common->mesh,
+        CGAL::parameters::visitor(LabelVisitor()));
+  } catch (const std::exception& e) {
+    throw core::RunError(what + ": the boolean failed (" + e.what() + ")");
+  }
+  if (!manifold) throw core::RunError(what + ": the boolean's result is not a 2-manifold solid");
+  if (const std::string d = result_defect(common->mesh); !d.empty())
+    throw core::RunError(what + ": the boolean's result " + d);
+  return ExactSolid(std::move(common));
 }
+
+std::size_t ExactSolid::settle(const core::Box& where) {
+  merge_flat_regions(impl_->mesh, where);
+  const std::size_t exact = round_coordinates(impl_->mesh, where);
+  impl_->kept_exact = exact > 0;
+  return exact;
+}
+
+bool ExactSolid::surface_meets(const core::Box& box) const { return !faces_meeting(impl_->mesh, box).empty(); }
 
 double ExactSolid::volume() const { return CGAL::to_double(exact_volume(impl_->mesh)); }
 std::size_t ExactSolid::face_count() const { return impl_->mesh.number_of_faces(); }
+bool ExactSolid::empty() const { return impl_->mesh.is_empty(); }
+core::Box ExactSolid::bounding_box() const { return box_of(impl_->mesh); }
 bool ExactSolid::kept_exact() const { return impl_->kept_exact; }
 
-core::TriangleMesh ExactSolid::mesh() const {
-  core::TriangleMesh out;
-  const ExactMesh& m = impl_->mesh;
+core::TriangleMesh ExactSolid::mesh() const { return labelled_mesh().mesh; }
+
+LabelledMesh ExactSolid::labelled_mesh() const {
+  LabelledMesh out;
+  ExactMesh& m = impl_->mesh;
+  const FaceLabels labels = face_labels(m);
   std::vector<std::uint32_t> index(m.number_of_vertices() + m.number_of_removed_vertices());
-  for (const auto v : m.vertices()) {
-    index[v.idx()] = static_cast<std::uint32_t>(out.vertices.size());
+  for (const Vertex v : m.vertices()) {
+    index[v.idx()] = static_cast<std::uint32_t>(out.mesh.vertices.size());
     const ExactPoint& p = m.point(v);
-    out.vertices.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    out.mesh.vertices.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   }
   // Every face is a triangle: corefinement and the hulls make only those.
-  for (const auto f : m.faces()) {
+  for (const Face f : m.faces()) {
     std::vector<std::uint32_t> corners;
-    for (const auto v : CGAL::vertices_around_face(m.halfedge(f), m)) corners.push_back(index[v.idx()]);
+    for (const Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) corners.push_back(index[v.idx()]);
     if (corners.size() != 3)
       throw core::RunError("exact solid: a face with " + std::to_string(corners.size()) + " corners");
-    out.triangles.push_back({corners[0], corners[1], corners[2]});
+    out.mesh.triangles.push_back({corners[0], corners[1], corners[2]});
+    out.labels.push_back(labels[f]);
   }
   return out;
 }

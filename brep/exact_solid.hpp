@@ -3,51 +3,88 @@
 /// @brief bitsim::brep: a closed solid for the exact engine (DESIGN.md, "Brep engine"). Exact
 /// within each operation (CGAL, exact constructions); between operations its coordinates are
 /// rounded to double so that the size of its numbers stays bounded over long runs — each
-/// rounding checked to leave the solid closed and free of self-intersections, and not taken
-/// where it would not (the solid then keeps its exact coordinates).
+/// rounding checked to leave the solid free of self-intersections, and undone on the faces
+/// where it would not (those keep their exact coordinates).
 ///
 /// Chained booleans with inexact coordinates are known to fail (CGAL's corefinement trips on
 /// the self-intersections rounding can create); kept exact without rounding, the numbers grow
-/// with every operation. Rounding checked and refused where unsafe avoids both.
+/// with every operation. Rounding checked and undone where unsafe avoids both.
+///
+/// Every face carries an integer label that booleans hand on to the pieces of it they keep:
+/// what the measures need to tell rock faces from a part's (brep/face_labels.hpp).
 
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/mesh.hpp"
 
 namespace bitsim::brep {
 
+/// A surface with coordinates rounded to double and one label per triangle.
+struct LabelledMesh {
+  core::TriangleMesh mesh;
+  std::vector<int> labels;  ///< same length as mesh.triangles
+};
+
 class ExactSolid {
 public:
-  /// The solid `mesh` bounds. `what` names it in errors.
-  /// @throw core::InputError "<what>: ..." unless `mesh` is closed, bounds a volume and does not
-  /// intersect itself.
-  static ExactSolid from_mesh(const core::TriangleMesh& mesh, const std::string& what);
+  /// The solid `mesh` bounds, every face labelled `labels[t]` (0 when `labels` is empty).
+  /// `what` names it in errors.
+  /// @throw core::InputError "<what>: ..." unless `mesh` is closed, bounds a volume, is outward
+  /// and does not intersect itself.
+  static ExactSolid from_mesh(const core::TriangleMesh& mesh, const std::string& what,
+                              const std::vector<int>& labels = {});
+  /// Why `mesh` bounds no solid ("is not closed", "intersects itself", ...), or "" when it does:
+  /// the test from_mesh makes, for callers that have another way when it fails.
+  static std::string defect_of(const core::TriangleMesh& mesh);
 
   ExactSolid(ExactSolid&&) noexcept;
   ExactSolid& operator=(ExactSolid&&) noexcept;
   ExactSolid(const ExactSolid&);
   ~ExactSolid();
 
-  /// Removes `tool` from this solid; returns the volume removed (exact, then rounded). `what`
-  /// names the operation in errors.
-  /// @throw core::RunError "<what>: ..." when the boolean fails or its result is not a closed
-  /// solid free of self-intersections; the solid is then unchanged.
+  /// Removes `tool` from this solid and returns what it removed (this ∩ tool, exact
+  /// coordinates), both from one corefinement. The result is checked where the tool reaches:
+  /// closed and free of self-intersections. `what` names the operation in errors.
+  /// @throw core::RunError "<what>: ..." when the boolean fails or its result is not such a
+  /// solid; this solid is then unusable.
+  ExactSolid remove(const ExactSolid& tool, const std::string& what);
+
+  /// Removes `tool`, settles the result (settle(), over the tool's box) and returns the volume
+  /// removed, exact then rounded: remove() for when what it removes is not wanted (one boolean
+  /// output, which may be a solid where what is removed is not: a sliver left where the tool's
+  /// faces run a rounding's width from this solid's).
+  /// @throw core::RunError as remove(); this solid is then unchanged.
   double subtract(const ExactSolid& tool, const std::string& what);
 
   /// The common part of this solid and `other` (both unchanged), with exact coordinates.
-  /// @throw core::RunError "<what>: ..." as subtract().
+  /// @throw core::RunError "<what>: ..." as remove().
   ExactSolid intersection(const ExactSolid& other, const std::string& what) const;
+
+  /// Between operations: within `where`, merges away the vertices inside flat regions (the
+  /// splits corefinement leaves on faces cut again and again) and rounds the coordinates to
+  /// double, undoing the rounding on the faces where it would make the surface intersect itself.
+  /// Returns how many vertices kept exact coordinates.
+  std::size_t settle(const core::Box& where);
+
+  /// Whether the surface has a face in `box` or crossing it.
+  bool surface_meets(const core::Box& box) const;
 
   /// Enclosed volume, exact then rounded, mm^3.
   double volume() const;
   std::size_t face_count() const;
-  /// Whether the solid has exact coordinates: the last difference's result because rounding
-  /// them to double would have broken it, or an intersection's (never rounded).
+  bool empty() const;
+  /// Box of the vertices (rounded), empty for the empty solid.
+  core::Box bounding_box() const;
+  /// Whether any vertex has coordinates that are not doubles (the last settle() kept them, or
+  /// the solid came from a boolean and was never settled).
   bool kept_exact() const;
   /// The surface with coordinates rounded to double.
   core::TriangleMesh mesh() const;
+  /// The surface with coordinates rounded to double, and the faces' labels.
+  LabelledMesh labelled_mesh() const;
 
   struct Impl;  ///< exact_mesh.hpp
   /// For brep's own translation units, which build solids from exact meshes (exact_mesh.hpp).

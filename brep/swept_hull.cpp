@@ -3,6 +3,7 @@
 #include <CGAL/convex_hull_3.h>
 
 #include "brep/exact_mesh.hpp"
+#include "brep/face_labels.hpp"
 #include "core/error.hpp"
 
 namespace bitsim::brep {
@@ -21,6 +22,9 @@ ExactSolid hull_at_poses(const core::TriangleMesh& part, const std::vector<core:
   // Points all in one plane give a flat hull (a polygon): no solid.
   if (hull.number_of_faces() < 4 || !CGAL::is_closed(hull))
     throw core::InputError(what + ": the part is flat, it sweeps no volume");
+  // No face of a hull is told to be the part's front: all of it is the sweep's side.
+  FaceLabels labels = face_labels(hull);
+  for (const auto f : hull.faces()) labels[f] = face_label::sweep_wall;
   return solid_of(std::move(hull), what);
 }
 

@@ -14,7 +14,8 @@
 namespace bitsim::brep {
 
 /// The convex hull of the vertices of `part` (a convex mesh in its own frame) placed at every
-/// pose of `poses` (each mapping the part's frame into the world).
+/// pose of `poses` (each mapping the part's frame into the world), its faces labelled
+/// face_label::sweep_wall.
 /// @throw core::InputError "<what>: ..." when the hull is flat (fewer than four points off a
 /// plane).
 ExactSolid hull_at_poses(const core::TriangleMesh& part, const std::vector<core::Pose>& poses,

@@ -10,6 +10,7 @@
 #include "core/interaction.hpp"
 #include "core/motion.hpp"
 #include "core/rock.hpp"
+#include "core/schedule.hpp"
 
 namespace bitsim::core {
 
@@ -52,6 +53,22 @@ public:
   /// the bit (indexed like Bit::parts); the stepping loop fills velocities, sections and forces.
   /// @throw RunError naming the step and part when a geometric operation fails.
   virtual StepInteractions advance(const StepSpan& span) = 0;
+  /// How many consecutive steps of `schedule` the engine takes in one advance_window() call,
+  /// once started: 1 for an engine that works step by step. An engine whose geometric
+  /// operations are few and large (the exact one) sweeps a window of steps at once.
+  virtual std::size_t window_steps(const Motion& motion, const Schedule& schedule) const {
+    (void)motion;
+    (void)schedule;
+    return 1;
+  }
+  /// Moves the bit through consecutive steps, as advance() does each; returns one
+  /// StepInteractions per span, in order. The default calls advance() span by span.
+  virtual std::vector<StepInteractions> advance_window(const std::vector<StepSpan>& window) {
+    std::vector<StepInteractions> out;
+    out.reserve(window.size());
+    for (const StepSpan& span : window) out.push_back(advance(span));
+    return out;
+  }
   /// The account of the work done so far; zeros for an engine that keeps none.
   virtual EngineWork work() const { return {}; }
 };

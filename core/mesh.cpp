@@ -56,6 +56,15 @@ Box bounding_box(const TriangleMesh& mesh) {
   return box;
 }
 
+TriangleMesh box_mesh(const Vec3& min, const Vec3& max) {
+  TriangleMesh mesh;
+  for (int i = 0; i < 8; ++i)  // vertex i has x from bit 0, y from bit 1, z from bit 2
+    mesh.vertices.emplace_back(i & 1 ? max.x() : min.x(), i & 2 ? max.y() : min.y(), i & 4 ? max.z() : min.z());
+  mesh.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                    {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  return mesh;
+}
+
 TriangleMesh transformed(const TriangleMesh& mesh, const Pose& pose) {
   TriangleMesh out;
   out.triangles = mesh.triangles;

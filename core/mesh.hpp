@@ -47,6 +47,8 @@ Box bounding_box(const TriangleMesh& mesh);
 /// Unnormalised normal (b - a) x (c - a) of triangle `t`; its norm is twice the area.
 Vec3 triangle_normal(const TriangleMesh& mesh, std::size_t t);
 
+/// The axis-aligned box [min, max] as 8 vertices and 12 outward triangles.
+TriangleMesh box_mesh(const Vec3& min, const Vec3& max);
 /// The mesh with every vertex mapped through `pose`.
 TriangleMesh transformed(const TriangleMesh& mesh, const Pose& pose);
 /// Appends `other` to `into`, re-indexing its triangles.

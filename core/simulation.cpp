@@ -1,5 +1,6 @@
 #include "core/simulation.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <string>
 
@@ -34,6 +35,39 @@ StepSpan make_span(const Motion& motion, const Schedule& schedule, std::size_t k
   return span;
 }
 
+// The forces layer on one step's records: velocities, sections, forces, loads. Velocities are
+// taken at mid-step, where the removed chip's centroid lies on average.
+void complete_step(StepResult& step, const Bit& bit, const Motion& motion, const RockOptions& rock,
+                   const LoadContext& context, const std::string& engine) {
+  if (step.interactions.parts.size() != bit.parts.size()) {
+    throw RunError(engine + " engine: step " + std::to_string(step.index) + " returned " +
+                   std::to_string(step.interactions.parts.size()) + " part records for " +
+                   std::to_string(bit.parts.size()) + " parts");
+  }
+  const double t_mid = 0.5 * (step.t0_s + step.t1_s);
+  const Twist twist = motion.twist(t_mid);
+  const Pose pose_mid = motion.pose(t_mid);
+  const Vec3 origin = pose_mid.translation;
+  step.forces.resize(bit.parts.size());
+  for (std::size_t p = 0; p < bit.parts.size(); ++p) {
+    Interaction& record = step.interactions.parts[p];
+    record.part = static_cast<int>(p);
+    const Part& part = bit.parts[p];
+    if (removes_rock(part.role)) {
+      if (record.cut.removed_volume_mm3 <= 0) continue;
+      complete_cut_record(record.cut, twist, origin, step.t1_s - step.t0_s);
+      const RockLayer& layer = layer_at(rock, record.cut.centroid);
+      step.forces[p] = cutting_force(record.cut, bit.cutters.at(part.cutter), layer.cutting);
+    } else {
+      if (record.contact.area_mm2 <= 0) continue;
+      record.contact.velocity_mm_s = twist.velocity_at(record.contact.centroid, origin);
+      const RockLayer& layer = layer_at(rock, record.contact.centroid);
+      step.forces[p] = contact_force(record.contact, layer.contact);
+    }
+  }
+  step.loads = bit_loads(step.forces, pose_mid, context);
+}
+
 }  // namespace
 
 void complete_cut_record(CutRecord& record, const Twist& twist, const Vec3& origin, double dt_s) {
@@ -59,59 +93,43 @@ RunResult run_simulation(const SimulationInputs& inputs, Engine& engine, Progres
   const LoadContext context{bit.diameter_mm, motion.rop_mm_s(), motion.spin_rate_rad_s(),
                             inputs.build_direction_rad};
   const std::size_t total = result.schedule.step_count();
+  const std::size_t window_steps = std::max<std::size_t>(1, engine.window_steps(motion, result.schedule));
   result.steps.reserve(total);
-  for (std::size_t k = 0; k < total; ++k) {
-    if (progress && progress->cancelled()) throw RunError("cancelled at step " + std::to_string(k));
+  for (std::size_t first = 0; first < total; first += window_steps) {
+    if (progress && progress->cancelled()) throw RunError("cancelled at step " + std::to_string(first));
     phase = Clock::now();
-    const double t0 = result.schedule.times_s[k], t1 = result.schedule.times_s[k + 1];
-    const int substeps = substep_count(motion, t0, t1, radius, engine.sagitta_tolerance_mm());
-    const StepSpan span = make_span(motion, result.schedule, k, substeps);
-
-    StepResult step;
-    step.index = k;
-    step.t0_s = t0;
-    step.t1_s = t1;
-    step.measured = span.measured;
-    step.substeps = substeps;
-    step.bit_angle_rad = motion.spin_rate_rad_s() * t1;
-    step.pose = span.poses.back();
+    const std::size_t end = std::min(total, first + window_steps);
+    std::vector<StepSpan> window;
+    for (std::size_t k = first; k < end; ++k) {
+      const double t0 = result.schedule.times_s[k], t1 = result.schedule.times_s[k + 1];
+      const int substeps = substep_count(motion, t0, t1, radius, engine.sagitta_tolerance_mm());
+      window.push_back(make_span(motion, result.schedule, k, substeps));
+    }
     times.kinematics_s += seconds_since(phase);
     phase = Clock::now();
-    step.interactions = engine.advance(span);
+    std::vector<StepInteractions> interactions = engine.advance_window(window);
     times.engine_s += seconds_since(phase);
-    if (step.interactions.parts.size() != bit.parts.size()) {
-      throw RunError(engine.name() + " engine: step " + std::to_string(k) + " returned " +
-                     std::to_string(step.interactions.parts.size()) + " part records for " +
-                     std::to_string(bit.parts.size()) + " parts");
+    if (interactions.size() != window.size()) {
+      throw RunError(engine.name() + " engine: steps " + std::to_string(first) + " to " + std::to_string(end - 1) +
+                     " returned records for " + std::to_string(interactions.size()) + " steps");
     }
-
-    // Velocities are taken at mid-step, where the removed chip's centroid lies on average.
     phase = Clock::now();
-    const double t_mid = 0.5 * (t0 + t1);
-    const Twist twist = motion.twist(t_mid);
-    const Pose pose_mid = motion.pose(t_mid);
-    const Vec3 origin = pose_mid.translation;
-    step.forces.resize(bit.parts.size());
-    for (std::size_t p = 0; p < bit.parts.size(); ++p) {
-      Interaction& record = step.interactions.parts[p];
-      record.part = static_cast<int>(p);
-      const Part& part = bit.parts[p];
-      if (removes_rock(part.role)) {
-        if (record.cut.removed_volume_mm3 <= 0) continue;
-        complete_cut_record(record.cut, twist, origin, t1 - t0);
-        const RockLayer& layer = layer_at(*inputs.rock, record.cut.centroid);
-        step.forces[p] = cutting_force(record.cut, bit.cutters.at(part.cutter), layer.cutting);
-      } else {
-        if (record.contact.area_mm2 <= 0) continue;
-        record.contact.velocity_mm_s = twist.velocity_at(record.contact.centroid, origin);
-        const RockLayer& layer = layer_at(*inputs.rock, record.contact.centroid);
-        step.forces[p] = contact_force(record.contact, layer.contact);
-      }
+    for (std::size_t w = 0; w < window.size(); ++w) {
+      const StepSpan& span = window[w];
+      StepResult step;
+      step.index = span.index;
+      step.t0_s = span.t0_s;
+      step.t1_s = span.t1_s;
+      step.measured = span.measured;
+      step.substeps = static_cast<int>(span.poses.size()) - 1;
+      step.bit_angle_rad = motion.spin_rate_rad_s() * span.t1_s;
+      step.pose = span.poses.back();
+      step.interactions = std::move(interactions[w]);
+      complete_step(step, bit, motion, *inputs.rock, context, engine.name());
+      result.steps.push_back(std::move(step));
     }
-    step.loads = bit_loads(step.forces, pose_mid, context);
-    result.steps.push_back(std::move(step));
     times.forces_s += seconds_since(phase);
-    if (progress) progress->on_step(k + 1, total);
+    if (progress) progress->on_step(end, total);
   }
   result.work = engine.work();
   return result;

@@ -19,6 +19,23 @@ double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b, bool ray = 
   return (p - (a + t * ab)).norm();
 }
 
+// Marks in `keep` the points of line[first..last] the polyline needs to pass within `tolerance`
+// of every point it drops (Douglas-Peucker).
+void keep_points(const std::vector<Vec2>& line, std::size_t first, std::size_t last, double tolerance,
+                 std::vector<bool>& keep) {
+  double worst = 0;
+  std::size_t at = first;
+  for (std::size_t i = first + 1; i < last; ++i)
+    if (const double d = segment_distance(line[i], line[first], line[last]); d > worst) {
+      worst = d;
+      at = i;
+    }
+  if (worst <= tolerance) return;
+  keep[at] = true;
+  keep_points(line, first, at, tolerance, keep);
+  keep_points(line, at, last, tolerance, keep);
+}
+
 }  // namespace
 
 SteadyHole::SteadyHole(const Bit& bit, const SteadyHoleOptions& options) : bin_(options.resolution_mm) {
@@ -191,6 +208,16 @@ double SteadyHole::exact_signed_distance(double r_mm, double z_mm) const {
 
 double SteadyHole::signed_distance(const Vec3& point_b) const {
   return signed_distance(std::sqrt(point_b.x() * point_b.x() + point_b.y() * point_b.y()), point_b.z());
+}
+
+std::vector<Vec2> SteadyHole::simplified_polyline(double tolerance_mm) const {
+  std::vector<bool> keep(polyline_.size(), false);
+  keep.front() = keep.back() = true;
+  keep_points(polyline_, 0, polyline_.size() - 1, tolerance_mm, keep);
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < polyline_.size(); ++i)
+    if (keep[i]) out.push_back(polyline_[i]);
+  return out;
 }
 
 }  // namespace bitsim::core

@@ -46,6 +46,9 @@ public:
   /// The profile polyline: from the axis along the bottom, then up the wall to the wall top; the
   /// distances take its last piece as a ray, the wall going on up.
   const std::vector<Vec2>& polyline() const { return polyline_; }
+  /// The polyline with the points dropped that it passes within `tolerance_mm` of without them
+  /// (Douglas-Peucker): its ends and corners kept.
+  std::vector<Vec2> simplified_polyline(double tolerance_mm) const;
 
 private:
   bool in_hole(double r, double z) const;

@@ -16,6 +16,7 @@
 #include "core/simulation.hpp"
 #include "core/wall_clock.hpp"
 #include "tools/commands.hpp"
+#include "brep/brep_engine.hpp"
 #include "tools/progress.hpp"
 #include "voxel/voxel_engine.hpp"
 
@@ -59,13 +60,31 @@ void make_parent_folder(const std::string& path) {
   if (error) throw core::RunError(path + ": cannot create folder '" + folder.string() + "': " + error.message());
 }
 
-void export_hole(const voxel::VoxelEngine& engine, const std::string& path) {
+// The engine a run asked for.
+std::unique_ptr<core::Engine> make_engine(const std::string& name, const core::Config& config) {
+  if (name == "brep") return std::make_unique<brep::BrepEngine>(config.brep);
+  return std::make_unique<voxel::VoxelEngine>(config.voxel);
+}
+
+// Checked before the run, so that a hole the engine cannot write does not waste it.
+void check_hole_path(const std::string& path, const std::string& engine) {
+  if (path.empty() || core::is_mesh_file_path(path) || engine == "voxel") return;
+  throw core::InputError("--export-hole " + path + ": the exact engine's hole is a mesh (.stl, .ply, .obj, .vtk); "
+                         "a .vdb level set needs --engine voxel");
+}
+
+void export_hole(const core::Engine& engine, const std::string& path) {
   make_parent_folder(path);
+  if (const auto* exact = dynamic_cast<const brep::BrepEngine*>(&engine)) {
+    core::write_mesh_file(path, {{"hole", exact->rock_surface()}});
+    return;
+  }
+  const auto& voxels = dynamic_cast<const voxel::VoxelEngine&>(engine);
   // The option's check let through mesh formats and .vdb only.
   if (core::is_mesh_file_path(path))
-    core::write_mesh_file(path, {{"hole", engine.rock_surface()}});
+    core::write_mesh_file(path, {{"hole", voxels.rock_surface()}});
   else
-    engine.write_vdb(path);
+    voxels.write_vdb(path);
 }
 
 // The contact parts that touched the rock in at least one measured step, each placed at the
@@ -142,11 +161,12 @@ void simulate(const SimulateArguments& arguments) {
 
   const core::Config config = core::load_config(arguments.case_arguments.config, arguments.case_arguments.overrides);
   const core::Bit bit = core::load_bit(config.bit);
-  if (arguments.engine == "brep") not_in_this_build("simulate", "the exact engine (brep)");
   const std::string folder = results_folder(arguments);
   check_results_folder(folder);
+  check_hole_path(arguments.hole, arguments.engine);
   const std::unique_ptr<core::Motion> motion = core::make_motion(config.motion, bit);
-  voxel::VoxelEngine engine(config.voxel);
+  const std::unique_ptr<core::Engine> engine_owner = make_engine(arguments.engine, config);
+  core::Engine& engine = *engine_owner;
   std::vector<std::pair<std::string, double>> phases;
   phases.emplace_back("setup", seconds_since(command_start));
 
@@ -160,6 +180,14 @@ void simulate(const SimulateArguments& arguments) {
   phases.emplace_back("start", times.start_s);
   phases.emplace_back("kinematics", times.kinematics_s);
   phases.emplace_back("sweep", run.work.sweep_s);
+  if (const auto* exact = dynamic_cast<const brep::BrepEngine*>(&engine)) {
+    // The exact engine's sweep by phase.
+    const brep::BrepWork& w = exact->brep_work();
+    phases.emplace_back("sweep: solids", w.sweeps_s);
+    phases.emplace_back("sweep: removal", w.removal_s);
+    phases.emplace_back("sweep: chips", w.chips_s);
+    phases.emplace_back("sweep: rounding", w.settle_s);
+  }
   phases.emplace_back("measures", run.work.measures_s);
   phases.emplace_back("forces", times.forces_s);
   // The progress display and whatever else the phases above do not cover.
@@ -195,7 +223,7 @@ void register_simulate_command(CLI::App& app) {
   auto arguments = std::make_shared<SimulateArguments>();
   auto* command = app.add_subcommand("simulate", "run one case on one engine and write its results folder");
   add_case_arguments(*command, arguments->case_arguments, false);
-  command->add_option("--engine", arguments->engine, "geometric engine (brep: not part of this build yet)")
+  command->add_option("--engine", arguments->engine, "geometric engine: voxel (fast) or brep (exact)")
       ->check(CLI::IsMember({"voxel", "brep"}))
       ->capture_default_str();
   command->add_option("--out", arguments->out, "results folder (default: results/<config name>, results/default)")

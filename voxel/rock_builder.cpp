@@ -16,8 +16,6 @@
 namespace bitsim::voxel {
 namespace {
 
-constexpr double margin_mm = 3.0;  // rock beyond the farthest reach of the bit
-
 // The rock inside the voxel box `box`, whose signed distance (world, mm; 1-Lipschitz) is `sdf`:
 // the narrow band is filled a leaf (8^3 voxels) at a time in parallel, and every leaf-sized
 // block without band voxels becomes a tile, of rock (-background) or of air (the background).
@@ -110,81 +108,16 @@ Grid::Ptr rock_from_mesh(const std::string& path, const VoxelFrame& frame) {
   return grid;
 }
 
-// Length of rock a linear pass crosses: the pass starts with the table's front 1 mm before
-// X = 0 and ends with its back 1 mm past X = length (core/motion.hpp).
-double linear_rock_length(const core::Bit& bit, const core::Motion& motion) {
-  const core::Pose end = motion.pose(motion.duration_s());
-  double back = 1e300;
-  for (const core::Vec3& v : bit.parts.at(bit.cutter_part(0)).mesh.vertices) back = std::min(back, end.apply(v).x());
-  return back - 1.0;
-}
-
 }  // namespace
 
-RunReach run_reach(const core::Bit& bit, const core::Motion& motion, double end_time_s) {
-  // Sample the run densely enough that no part moves more than a few millimetres between
-  // samples: the box is then padded by that much. The poses are independent: each pass over
-  // them runs in parallel into one summary per pose, combined after.
-  const int samples = 720;
-  std::vector<core::Pose> poses;
-  for (int i = 0; i <= samples; ++i) poses.push_back(motion.pose(end_time_s * i / samples));
-  const auto radius = [](const core::Vec3& w) { return std::sqrt(w.x() * w.x() + w.y() * w.y()); };
-  struct PoseReach {
-    core::Box box;
-    double max_radius_mm = 0;
-    double top_near_radius_z = -std::numeric_limits<double>::infinity();
-  };
-  std::vector<PoseReach> at(poses.size());
-  tbb::parallel_for(std::size_t(0), poses.size(), [&](std::size_t i) {
-    for (const core::Part& part : bit.parts)
-      for (const core::Vec3& v : part.mesh.vertices) {
-        const core::Vec3 w = poses[i].apply(v);
-        at[i].box.extend(w);
-        at[i].max_radius_mm = std::max(at[i].max_radius_mm, radius(w));
-      }
-  });
-  RunReach reach;
-  double max_step = 0;
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    if (i > 0) max_step = std::max(max_step, (poses[i].translation - poses[i - 1].translation).norm());
-    reach.box.extend(at[i].box);
-    reach.max_radius_mm = std::max(reach.max_radius_mm, at[i].max_radius_mm);
-  }
-  const double pad = margin_mm + max_step + 0.5 * end_time_s / samples * motion.spin_rate_rad_s() *
-                                                 reach.max_radius_mm;
-  // The highest point of any part that comes within the pad of the outermost radius: above it
-  // nothing reaches the hole wall.
-  tbb::parallel_for(std::size_t(0), poses.size(), [&](std::size_t i) {
-    for (const core::Part& part : bit.parts)
-      for (const core::Vec3& v : part.mesh.vertices) {
-        const core::Vec3 w = poses[i].apply(v);
-        if (radius(w) >= reach.max_radius_mm - pad) at[i].top_near_radius_z = std::max(at[i].top_near_radius_z, w.z());
-      }
-  });
-  reach.wall_top_z = reach.box.min.z();
-  for (const PoseReach& r : at) reach.wall_top_z = std::max(reach.wall_top_z, r.top_near_radius_z);
-  reach.wall_top_z += pad;
-  reach.box.min -= core::Vec3::Constant(pad);
-  reach.box.max += core::Vec3::Constant(pad);
-  reach.max_radius_mm += pad;
-  return reach;
-}
-
 InitialRock build_rock(const core::Bit& bit, const core::RockOptions& rock, const core::Motion& motion,
-                       const RunReach& reach, const VoxelFrame& frame) {
+                       const core::RunReach& reach, const VoxelFrame& frame) {
   const core::Box& b = reach.box;
   switch (rock.initial) {
     case core::InitialRock::mesh:
       return {rock_from_mesh(rock.mesh_file, frame), {}};
     case core::InitialRock::flat: {
-      // The rock block under the bit's reach; for a linear pass it starts at X = 0 and ends at
-      // X = length so the cutter enters and leaves it.
-      core::Box block = b;
-      block.max.z() = 0;
-      if (motion.type() == core::MotionType::linear) {
-        block.min.x() = 0;
-        block.max.x() = linear_rock_length(bit, motion);
-      }
+      const core::Box block = core::flat_rock_block(bit, motion, reach);
       // The top face, and for a linear pass the faces the cutter enters and leaves by; the
       // block's other faces are beyond the bit's reach.
       const bool linear = motion.type() == core::MotionType::linear;

@@ -5,19 +5,12 @@
 
 #include "core/bit.hpp"
 #include "core/motion.hpp"
+#include "core/run_reach.hpp"
 #include "core/rock.hpp"
 #include "voxel/level_set.hpp"
 
 namespace bitsim::voxel {
 
-/// Where the bit's parts go during a run, world frame, padded by a margin: the rock is built
-/// only there.
-struct RunReach {
-  core::Box box;                 ///< of every part over the run
-  double max_radius_mm = 0;      ///< largest distance of any part from the W Z axis
-  double wall_top_z = 0;         ///< highest Z of any part that comes near max_radius_mm
-};
-RunReach run_reach(const core::Bit& bit, const core::Motion& motion, double end_time_s);
 
 /// The initial rock. `steady` is the bit's steady hole (core::SteadyHole) at the pose of t = 0,
 /// `flat` the half-space Z < 0 (for `linear`, the block 0 <= X <= motion.length), `mesh` the
@@ -30,7 +23,7 @@ struct InitialRock {
   openvdb::CoordBBox extent;
 };
 InitialRock build_rock(const core::Bit& bit, const core::RockOptions& rock, const core::Motion& motion,
-                       const RunReach& reach, const VoxelFrame& frame);
+                       const core::RunReach& reach, const VoxelFrame& frame);
 
 /// A copy of `rock` with a band over the faces where `extent` cuts it off, so that it meshes as
 /// one closed solid. An empty extent gives a plain copy.

@@ -178,7 +178,7 @@ void VoxelEngine::start(const core::Bit& bit, const core::RockOptions& rock, con
                                                     sample_sub_block_voxels * m.frame.h, sub_blocks_per_side);
         });
       },
-      [&] { initial = build_rock(bit, rock, motion, run_reach(bit, motion, end_time_s), m.frame); });
+      [&] { initial = build_rock(bit, rock, motion, core::run_reach(bit, motion, end_time_s), m.frame); });
   m.rock = initial.grid;
   m.rock_extent = initial.extent;
   m.air = AirClearance(*m.rock, m.frame);

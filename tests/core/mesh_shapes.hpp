@@ -8,16 +8,8 @@
 
 namespace bitsim::test {
 
-/// The axis-aligned box [min, max] as 8 vertices and 12 outward triangles; volume is the
-/// product of the sides.
-inline core::TriangleMesh box_mesh(const core::Vec3& min, const core::Vec3& max) {
-  core::TriangleMesh mesh;
-  for (int i = 0; i < 8; ++i)  // vertex i has x from bit 0, y from bit 1, z from bit 2
-    mesh.vertices.emplace_back(i & 1 ? max.x() : min.x(), i & 2 ? max.y() : min.y(), i & 4 ? max.z() : min.z());
-  mesh.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
-                    {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
-  return mesh;
-}
+/// The axis-aligned box [min, max]; volume is the product of the sides.
+using core::box_mesh;
 
 inline core::TriangleMesh unit_cube() { return box_mesh(core::Vec3::Zero(), core::Vec3::Ones()); }
 

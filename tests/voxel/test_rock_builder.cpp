@@ -22,7 +22,7 @@ TEST(VoxelRockBuilder, SteadyRockLiesUnderTheHoleBottomEverywhere) {
   const core::Bit bit = core::load_bit(config.bit);
   const auto motion = core::make_motion(config.motion, bit);
   const VoxelFrame frame = test_frame(h);
-  const RunReach reach = run_reach(bit, *motion, 2 * 2 * core::pi / motion->spin_rate_rad_s());
+  const core::RunReach reach = core::run_reach(bit, *motion, 2 * 2 * core::pi / motion->spin_rate_rad_s());
   const InitialRock rock = build_rock(bit, config.rock, *motion, reach, frame);
   const core::SteadyHole hole(bit);
   auto acc = rock.grid->getConstAccessor();

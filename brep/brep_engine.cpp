@@ -1,0 +1,362 @@
+#include "brep/brep_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "brep/exact_solid.hpp"
+#include "brep/face_labels.hpp"
+#include "brep/initial_rock.hpp"
+#include "brep/measures.hpp"
+#include "brep/swept_hull.hpp"
+#include "brep/swept_tube.hpp"
+#include "core/error.hpp"
+#include "core/run_reach.hpp"
+#include "core/units.hpp"
+#include "core/wall_clock.hpp"
+
+namespace bitsim::brep {
+namespace {
+
+using core::WallClock;
+using core::seconds_since;
+
+constexpr double window_rad = 36 * core::deg;
+
+// `mesh` scaled by 1 + `growth` about the mean of its vertices.
+core::TriangleMesh scaled(core::TriangleMesh mesh, double growth) {
+  core::Vec3 centre = core::Vec3::Zero();
+  for (const core::Vec3& v : mesh.vertices) centre += v / static_cast<double>(mesh.vertices.size());
+  for (core::Vec3& v : mesh.vertices) v = centre + (1 + growth) * (v - centre);
+  return mesh;
+}
+
+// The sweep up to a step's end cuts a window's chip along the walls the window's sweep left:
+// built from the same poses, the two would share those faces, and corefinement would have to
+// settle every coincident pair in exact arithmetic. Built from the piece grown by this fraction
+// about its centre, its walls pass just outside the chip's (about 1e-6 mm for a 16 mm table),
+// and its front moves ahead as much, which shifts that thin a slice of a step's chip into the
+// step before it: nothing in the chips of a steady cut, whose step ends all move alike.
+constexpr double step_sweep_growth = 1e-7;
+
+struct CutterPiece {
+  SweptPart part;   ///< convex, frame B
+  SweptPart grown;  ///< the same grown by step_sweep_growth, for the steps' sweeps
+};
+
+struct CutterState {
+  int part = -1;
+  std::vector<CutterPiece> pieces;
+};
+
+CutterPiece cutter_piece(const core::TriangleMesh& mesh, const std::vector<core::CutterRegion>& regions) {
+  return {{mesh, regions}, {scaled(mesh, step_sweep_growth), regions}};
+}
+
+// A contact part that only touches the rock — a substrate sliding in the groove its own table
+// cut, face to face with the groove's walls — would meet it in faces, not a volume, and the
+// overlap would not be a solid. Measured shrunk by this fraction about its centre (about 1e-9
+// mm), a touch is no contact, as its penetration (zero) says.
+constexpr double contact_part_shrink = 1e-10;
+
+struct ContactState {
+  int part = -1;
+  core::TriangleMesh mesh;          ///< the part's, shrunk by contact_part_shrink, frame B
+  std::vector<core::Vec3> corners;  ///< of the part's box in B
+};
+
+
+// One solid a piece sweeps over poses [first, last] of a window, with the sides its faces kept.
+struct Sweep {
+  std::size_t first = 0, last = 0;
+  std::vector<int> sides;  ///< empty for a hull
+  ExactSolid solid;
+};
+
+// The poses first..last of `poses`, or only the two ends when the part does not turn between
+// them: a translation's sweep is the loft between its ends, exactly, and substeps would only
+// split its walls.
+std::vector<core::Pose> pose_range(const std::vector<core::Pose>& poses, std::size_t first, std::size_t last) {
+  bool turns = false;
+  for (std::size_t i = first + 1; i <= last && !turns; ++i)
+    turns = poses[i].rotation.coeffs() != poses[first].rotation.coeffs();
+  if (!turns) return {poses[first], poses[last]};
+  return {poses.begin() + static_cast<std::ptrdiff_t>(first), poses.begin() + static_cast<std::ptrdiff_t>(last) + 1};
+}
+
+// The solids `piece` sweeps over poses [first, last]: one tube when no face turns over and the
+// tube is a valid solid, else the run split in two (at a step's end when one is inside it), down
+// to single substeps, which a face cannot turn over within and which fall back on the hull of
+// their two poses when their tube folds.
+void plan_sweeps(const SweptPart& piece, const std::vector<core::Pose>& poses, const std::vector<std::size_t>& step_end,
+                 std::size_t first, std::size_t last, std::vector<Sweep>& out, BrepWork& work) {
+  const std::vector<core::Pose> run = pose_range(poses, first, last);
+  std::vector<int> sides = face_sides(piece.mesh, run);
+  if (std::find(sides.begin(), sides.end(), 0) == sides.end()) {
+    if (std::optional<ExactSolid> tube = swept_tube(piece, sides, run, face_label::sweep_front)) {
+      out.push_back({first, last, std::move(sides), std::move(*tube)});
+      return;
+    }
+  }
+  if (last - first == 1) {
+    out.push_back({first, last, {}, hull_at_poses(piece.mesh, run, "substep hull")});
+    ++work.hull_sweeps;
+    return;
+  }
+  // Split at the step end nearest the middle, or at the middle.
+  const double half = 0.5 * double(first + last);
+  std::size_t middle = (first + last) / 2;
+  bool at_step_end = false;
+  for (const std::size_t end : step_end)
+    if (end > first && end < last && (!at_step_end || std::abs(double(end) - half) < std::abs(double(middle) - half))) {
+      middle = end;
+      at_step_end = true;
+    }
+  plan_sweeps(piece, poses, step_end, first, middle, out, work);
+  plan_sweeps(piece, poses, step_end, middle, last, out, work);
+}
+
+// A chip's sums and front, gathered over a cutter's pieces and sweeps within one step.
+struct StepChip {
+  ChipSums sums;
+  ChipFront front;
+
+  void add(const ChipSums& more, const ChipFront& f) {
+    sums += more;
+    for (int r = 0; r < core::cutter_region_count; ++r) front.region_weight[r] += f.region_weight[r];
+    front.points.insert(front.points.end(), f.points.begin(), f.points.end());
+  }
+};
+
+std::string step_name(const std::vector<core::StepSpan>& window, std::size_t k) {
+  return "step " + std::to_string(window.at(k).index);
+}
+
+core::Box moved_box(const std::vector<core::Vec3>& corners, const core::Pose& pose) {
+  core::Box box;
+  for (const core::Vec3& c : corners) box.extend(pose.apply(c));
+  return box;
+}
+
+}  // namespace
+
+struct BrepEngine::Impl {
+  core::BrepOptions options;
+  const core::Bit* bit = nullptr;
+  std::optional<ExactSolid> rock;
+  std::vector<CutterState> cutters;  ///< leaders first
+  std::vector<ContactState> contacts;
+  BrepWork work;
+
+  // Cuts the rock `chip` that `sweep` removed into the chips of the steps it spans, adding
+  // each to `steps`. Each step's end is where the piece's sweep up to it (from the sweep's first
+  // pose) leaves the chip: the chip up to there is chip ∩ that sweep, one boolean of its own per
+  // step (a chain of them would pile exact constructions on each other), and a step's chip is
+  // the difference of its end's and its start's (ChipSums add up).
+  void split_chip(const ExactSolid& chip, const CutterPiece& piece, const Sweep& sweep,
+                  const std::vector<core::Pose>& poses, const std::vector<std::size_t>& step_end,
+                  const std::vector<core::StepSpan>& window, std::vector<StepChip>& steps, const std::string& part) {
+    ChipSums before;  // of the chip up to the last step's end
+    std::size_t from = sweep.first;
+    for (std::size_t k = 0; k < step_end.size(); ++k) {
+      if (step_end[k] <= sweep.first) continue;
+      const std::size_t to = std::min(step_end[k], sweep.last);
+      if (to == sweep.last) {
+        const LabelledMesh surface = chip.labelled_mesh();
+        steps[k].add(chip_sums(surface) - before, chip_front(surface, poses[from], poses[to]));
+        return;
+      }
+      const std::string what = step_name(window, k) + ", " + part;
+      const std::vector<core::Pose> run = pose_range(poses, sweep.first, to);
+      std::optional<ExactSolid> tube = swept_tube(piece.grown, sweep.sides, run, face_label::step_front);
+      if (!tube && run.size() == 2) tube = hull_at_poses(piece.grown.mesh, run, what);
+      if (!tube) throw core::RunError(what + ": its sweep up to the step's end is not a valid solid");
+      const LabelledMesh surface = chip.intersection(*tube, what + ": the chip up to the step's end").labelled_mesh();
+      const ChipSums upto = chip_sums(surface);
+      steps[k].add(upto - before, chip_front(surface, poses[from], poses[to]));
+      before = upto;
+      from = to;
+    }
+  }
+};
+
+BrepEngine::BrepEngine(const core::BrepOptions& options) : impl_(std::make_unique<Impl>()) {
+  impl_->options = options;
+}
+
+BrepEngine::~BrepEngine() = default;
+
+double BrepEngine::sagitta_tolerance_mm() const { return impl_->options.tolerance_mm; }
+
+void BrepEngine::start(const core::Bit& bit, const core::RockOptions& rock, const core::Motion& motion,
+                       double end_time_s) {
+  Impl& m = *impl_;
+  m.bit = &bit;
+  m.cutters.clear();
+  m.contacts.clear();
+  m.work = {};
+  for (std::size_t p = 0; p < bit.parts.size(); ++p) {
+    const core::Part& part = bit.parts[p];
+    if (core::removes_rock(part.role)) {
+      const core::Cutter& c = bit.cutters.at(part.cutter);
+      CutterState s{static_cast<int>(p), {}};
+      if (c.cylindrical || part.convex_pieces.empty()) {
+        if (!c.cylindrical)
+          throw core::InputError("brep engine: cutting part '" + part.name + "' is not a chamfered cylinder (" +
+                                 c.shape_note + "); the exact engine sweeps only convex pieces");
+        s.pieces.push_back(cutter_piece(part.mesh, part.triangle_regions));
+      } else {
+        for (const core::TriangleMesh& piece : part.convex_pieces) s.pieces.push_back(cutter_piece(piece, {}));
+      }
+      m.cutters.push_back(std::move(s));
+    } else {
+      // Checked once here: every step moves it rigidly, which keeps it a solid.
+      ExactSolid::from_mesh(part.mesh, "brep engine: part '" + part.name + "'");
+      const core::Box b = core::bounding_box(part.mesh);
+      ContactState s{static_cast<int>(p), scaled(part.mesh, -contact_part_shrink), {}};
+      for (int corner = 0; corner < 8; ++corner)
+        s.corners.emplace_back(corner & 1 ? b.max.x() : b.min.x(), corner & 2 ? b.max.y() : b.min.y(),
+                               corner & 4 ? b.max.z() : b.min.z());
+      m.contacts.push_back(std::move(s));
+    }
+  }
+  // Leaders first: by azimuth against the turn, starting after the widest gap between cutters,
+  // so that within a window a cutter meets only rock the ones before it left.
+  const double turn = motion.spin_rate_rad_s() >= 0 ? 1.0 : -1.0;
+  std::vector<double> azimuth;
+  for (const CutterState& s : m.cutters) {
+    const double a = turn * bit.cutters.at(bit.parts[s.part].cutter).angular_position_rad;
+    azimuth.push_back(a - 2 * core::pi * std::floor(a / (2 * core::pi)));
+  }
+  std::vector<double> sorted = azimuth;
+  std::sort(sorted.begin(), sorted.end());
+  double gap_end = sorted.empty() ? 0 : sorted.front(), widest = -1;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    const double next = i + 1 < sorted.size() ? sorted[i + 1] : sorted.front() + 2 * core::pi;
+    if (next - sorted[i] > widest) {
+      widest = next - sorted[i];
+      gap_end = next;
+    }
+  }
+  std::vector<std::size_t> order(m.cutters.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto lead = [&](std::size_t i) {
+    const double a = azimuth[i] - gap_end;
+    return a - 2 * core::pi * std::floor(a / (2 * core::pi));
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return lead(a) > lead(b); });
+  std::vector<CutterState> ordered;
+  for (const std::size_t i : order) ordered.push_back(std::move(m.cutters[i]));
+  m.cutters = std::move(ordered);
+
+  const core::RunReach reach = core::run_reach(bit, motion, end_time_s);
+  const core::TriangleMesh surface = initial_rock_surface(bit, rock, motion, reach, m.options.tolerance_mm);
+  m.rock = ExactSolid::from_mesh(
+      surface, rock.initial == core::InitialRock::mesh ? rock.mesh_file + ": rock mesh" : "brep engine: initial rock");
+}
+
+std::size_t BrepEngine::window_steps(const core::Motion& motion, const core::Schedule& schedule) const {
+  if (schedule.step_count() == 0) return 1;
+  const double step_rad = std::abs(motion.spin_rate_rad_s()) * (schedule.times_s[1] - schedule.times_s[0]);
+  if (step_rad <= 0) return schedule.step_count();
+  return std::max<std::size_t>(1, static_cast<std::size_t>(std::floor(window_rad / step_rad + 1e-9)));
+}
+
+core::StepInteractions BrepEngine::advance(const core::StepSpan& span) { return advance_window({span}).front(); }
+
+std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector<core::StepSpan>& window) {
+  Impl& m = *impl_;
+  BrepWork& work = m.work;
+  const WallClock::time_point window_start = WallClock::now();
+  const std::size_t part_count = m.bit->parts.size();
+  std::vector<core::StepInteractions> out(window.size());
+  for (core::StepInteractions& step : out) step.parts.resize(part_count);
+
+  // The window's poses (every step's substep boundaries) and where each step ends among them.
+  std::vector<core::Pose> poses{window.front().poses.front()};
+  std::vector<std::size_t> step_end;
+  for (const core::StepSpan& span : window) {
+    poses.insert(poses.end(), span.poses.begin() + 1, span.poses.end());
+    step_end.push_back(poses.size() - 1);
+  }
+  const std::string steps = window.size() == 1 ? step_name(window, 0)
+                                               : "steps " + std::to_string(window.front().index) + " to " +
+                                                     std::to_string(window.back().index);
+
+  core::Box reached;
+  for (const CutterState& cutter : m.cutters) {
+    const std::string part = "part '" + m.bit->parts[cutter.part].name + "'";
+    std::vector<StepChip> chips(window.size());
+    for (const CutterPiece& piece : cutter.pieces) {
+      WallClock::time_point phase = WallClock::now();
+      std::vector<Sweep> sweeps;
+      plan_sweeps(piece.part, poses, step_end, 0, poses.size() - 1, sweeps, work);
+      work.sweeps += sweeps.size();
+      work.sweeps_s += seconds_since(phase);
+      for (const Sweep& sweep : sweeps) {
+        phase = WallClock::now();
+        reached.extend(sweep.solid.bounding_box());
+        ExactSolid chip = m.rock->remove(sweep.solid, steps + ", " + part + ": removing its sweep");
+        work.removal_s += seconds_since(phase);
+        phase = WallClock::now();
+        if (!chip.empty()) m.split_chip(chip, piece, sweep, poses, step_end, window, chips, part);
+        work.chips_s += seconds_since(phase);
+      }
+    }
+    for (std::size_t k = 0; k < window.size(); ++k)
+      out[k].parts[cutter.part].cut = cut_record(chips[k].sums, chips[k].front);
+  }
+  WallClock::time_point phase = WallClock::now();
+  if (!reached.empty()) work.exact_vertices = m.rock->settle(reached);
+  work.settle_s += seconds_since(phase);
+
+  // Contact parts against the rock the window leaves, cut down to the box each part keeps to
+  // over the window so that each step's boolean is small.
+  phase = WallClock::now();
+  for (const ContactState& contact : m.contacts) {
+    const core::Part& part = m.bit->parts[contact.part];
+    core::Box box;
+    for (const core::StepSpan& span : window) box.extend(moved_box(contact.corners, span.poses.back()));
+    if (!m.rock->surface_meets(box)) continue;
+    box.min -= core::Vec3::Constant(1.0);
+    box.max += core::Vec3::Constant(1.0);
+    const std::string name = "part '" + part.name + "'";
+    const ExactSolid local = m.rock->intersection(
+        ExactSolid::from_mesh(core::box_mesh(box.min, box.max), "contact box",
+                              std::vector<int>(12, face_label::clip)),
+        steps + ", " + name + ": the rock around it");
+    if (local.empty()) continue;
+    const std::vector<int> labels(part.mesh.triangles.size(), face_label::part);
+    for (std::size_t k = 0; k < window.size(); ++k) {
+      const core::Pose& pose = window[k].poses.back();
+      if (!local.surface_meets(moved_box(contact.corners, pose))) continue;
+      const ExactSolid placed = ExactSolid::from_mesh(core::transformed(contact.mesh, pose), name, labels);
+      const ExactSolid overlap = local.intersection(placed, step_name(window, k) + ", " + name + ": its overlap");
+      if (!overlap.empty()) out[k].parts[contact.part].contact = contact_record(overlap.labelled_mesh());
+    }
+  }
+  work.contacts_s += seconds_since(phase);
+
+  ++work.windows;
+  work.rock_faces.push_back(m.rock->face_count());
+  work.window_s.push_back(seconds_since(window_start));
+  return out;
+}
+
+core::EngineWork BrepEngine::work() const {
+  const BrepWork& w = impl_->work;
+  core::EngineWork out;
+  out.sweep_s = w.sweeps_s + w.removal_s + w.chips_s + w.settle_s;
+  out.write_s = w.removal_s + w.settle_s;
+  out.measures_s = w.contacts_s;
+  return out;
+}
+
+const BrepWork& BrepEngine::brep_work() const { return impl_->work; }
+
+core::TriangleMesh BrepEngine::rock_surface() const { return impl_->rock->mesh(); }
+
+double BrepEngine::rock_volume() const { return impl_->rock->volume(); }
+
+}  // namespace bitsim::brep

@@ -1,0 +1,72 @@
+#pragma once
+/// @file brep_engine.hpp
+/// @brief The exact geometric engine (DESIGN.md, "Brep engine"): the rock is a closed triangle
+/// surface with exact coordinates within each boolean (CGAL); cutting parts remove one swept
+/// solid per window of steps, contact parts are intersected with the rock. No CGAL type appears
+/// in this header.
+///
+/// A window is a run of steps (36 degrees of bit rotation; a whole linear pass). Each cutting
+/// part's sweep over it is one solid (swept_tube.hpp), split where a face of the part turns
+/// over; cutters go leaders first, so rock two cutters reach within a window goes to the one
+/// that got there first. What a sweep removes (rock ∩ sweep, one boolean with the removal) is
+/// then cut at the steps' poses into the steps' chips, each measured exactly. Contact parts are
+/// measured at the end of every step against the rock as the window leaves it.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/engine.hpp"
+#include "core/engine_options.hpp"
+#include "core/mesh.hpp"
+
+namespace bitsim::brep {
+
+/// Where the exact engine's time went and how its rock grew: what the benchmarks report.
+struct BrepWork {
+  double sweeps_s = 0;     ///< building and checking the swept solids
+  double removal_s = 0;    ///< the booleans that take the sweeps out of the rock
+  double chips_s = 0;      ///< cutting the removed rock into the steps' chips, and measuring them
+  double settle_s = 0;     ///< rounding the rock between windows
+  double contacts_s = 0;   ///< contact parts against the rock
+  std::size_t windows = 0;
+  std::size_t sweeps = 0;        ///< swept solids, of every piece over every window (split ones count each)
+  std::size_t hull_sweeps = 0;   ///< of them, substeps swept as the hull of their two poses
+  std::vector<std::size_t> rock_faces;  ///< after each window
+  std::vector<double> window_s;         ///< wall time of each window
+  std::size_t exact_vertices = 0;       ///< rock vertices the last window's rounding left exact
+};
+
+class BrepEngine final : public core::Engine {
+public:
+  explicit BrepEngine(const core::BrepOptions& options);
+  ~BrepEngine() override;
+  BrepEngine(const BrepEngine&) = delete;
+  BrepEngine& operator=(const BrepEngine&) = delete;
+
+  std::string name() const override { return "brep"; }
+  /// brep.tolerance: the largest sagitta of a rotating sweep's facets.
+  double sagitta_tolerance_mm() const override;
+  /// @throw InputError for a rock mesh that does not bound a solid, a part that does not, or a
+  ///        cutting part that is neither convex nor a union of convex pieces.
+  void start(const core::Bit& bit, const core::RockOptions& rock, const core::Motion& motion,
+             double end_time_s) override;
+  /// Steps of 36 degrees of bit rotation, or a whole pass of a motion that does not turn.
+  std::size_t window_steps(const core::Motion& motion, const core::Schedule& schedule) const override;
+  std::vector<core::StepInteractions> advance_window(const std::vector<core::StepSpan>& window) override;
+  /// One step as a window of its own.
+  core::StepInteractions advance(const core::StepSpan& span) override;
+  core::EngineWork work() const override;
+  const BrepWork& brep_work() const;
+
+  /// The current rock surface (the hole), world frame, coordinates rounded to double.
+  core::TriangleMesh rock_surface() const;
+  /// The rock's volume, exact then rounded, mm^3.
+  double rock_volume() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bitsim::brep

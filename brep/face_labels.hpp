@@ -1,0 +1,27 @@
+#pragma once
+/// @file face_labels.hpp
+/// @brief What the label of an exact solid's face says it is (ExactSolid carries one per face,
+/// booleans hand it on): how the measures tell the rock's surface from a part's.
+
+#include "core/bit.hpp"
+
+namespace bitsim::brep::face_label {
+
+constexpr int rock = 0;        ///< the rock's surface (and anything built without labels)
+constexpr int part = 1;        ///< a contact part's surface
+constexpr int sweep_back = 2;  ///< a sweep's start: the part's back at its first pose
+constexpr int sweep_wall = 3;  ///< a sweep's side: where the part's silhouette passed
+constexpr int clip = 4;        ///< the box a region of interest is cut out with
+/// A sweep's end, the part's front at its last pose: sweep_front + the face's CutterRegion.
+constexpr int sweep_front = 8;
+/// The same for the sweep up to a step's end that cuts a window's chip (brep_engine.cpp).
+constexpr int step_front = 12;
+
+constexpr int front(core::CutterRegion region, int base = sweep_front) { return base + static_cast<int>(region); }
+constexpr bool in_range(int label, int base) { return label >= base && label < base + core::cutter_region_count; }
+constexpr bool is_front(int label) { return in_range(label, sweep_front) || in_range(label, step_front); }
+constexpr core::CutterRegion front_region(int label) {
+  return static_cast<core::CutterRegion>(label - (in_range(label, sweep_front) ? sweep_front : step_front));
+}
+
+}  // namespace bitsim::brep::face_label

@@ -1,0 +1,80 @@
+#include "brep/initial_rock.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/mesh_io.hpp"
+#include "core/profile.hpp"
+#include "core/steady_hole.hpp"
+#include "core/units.hpp"
+
+namespace bitsim::brep {
+namespace {
+
+// The solid swept by the closed (r, z) polygon `profile` turning about Z in `segments` facets;
+// the polygon runs with the solid on its right (clockwise, r to the right and z up), and its
+// points with r = 0 lie on the axis.
+core::TriangleMesh revolved(const std::vector<core::Vec2>& profile, int segments) {
+  core::TriangleMesh mesh;
+  std::vector<std::uint32_t> first;  // first vertex of each profile point's ring
+  for (const core::Vec2& p : profile) {
+    first.push_back(static_cast<std::uint32_t>(mesh.vertices.size()));
+    const int count = p.x() > 0 ? segments : 1;
+    for (int j = 0; j < count; ++j) {
+      const double a = 2 * core::pi * j / segments;
+      mesh.vertices.emplace_back(p.x() * std::cos(a), p.x() * std::sin(a), p.y());
+    }
+  }
+  const auto ring = [&](std::size_t i, int j) {
+    return profile[i].x() > 0 ? first[i] + static_cast<std::uint32_t>(j % segments) : first[i];
+  };
+  for (std::size_t i = 0; i < profile.size(); ++i) {
+    const std::size_t n = (i + 1) % profile.size();
+    for (int j = 0; j < segments; ++j) {
+      const std::uint32_t a = ring(i, j), b = ring(n, j), c = ring(n, j + 1), d = ring(i, j + 1);
+      if (b != c) mesh.triangles.push_back({a, b, c});
+      if (a != d) mesh.triangles.push_back({a, c, d});
+    }
+  }
+  return mesh;
+}
+
+core::TriangleMesh steady_rock(const core::Bit& bit, const core::Motion& motion, const core::RunReach& reach,
+                               double tolerance_mm) {
+  const core::SteadyHole hole(bit, {std::min(0.05, tolerance_mm), reach.wall_top_z, 0});
+  // The hole from the axis to the wall top, then out to the reach, down and back to the axis.
+  std::vector<core::Vec2> profile = hole.simplified_polyline(0.5 * tolerance_mm);
+  const double outer = reach.max_radius_mm, bottom = reach.box.min.z();
+  if (profile.front().x() > 0) profile.insert(profile.begin(), core::Vec2(0, profile.front().y()));
+  profile.emplace_back(outer, hole.wall_top_mm());
+  profile.emplace_back(outer, bottom);
+  profile.emplace_back(0, bottom);
+  // Facets whose sagitta at the hole wall is within the tolerance.
+  const double facet_angle = 2 * std::acos(1 - tolerance_mm / hole.reach_radius_mm());
+  const int segments = std::max(16, static_cast<int>(std::ceil(2 * core::pi / facet_angle)));
+  return core::transformed(revolved(profile, segments), motion.pose(0));
+}
+
+}  // namespace
+
+core::TriangleMesh initial_rock_surface(const core::Bit& bit, const core::RockOptions& rock,
+                                        const core::Motion& motion, const core::RunReach& reach,
+                                        double tolerance_mm) {
+  switch (rock.initial) {
+    case core::InitialRock::mesh: {
+      core::TriangleMesh surface;
+      for (const core::NamedMesh& part : core::read_mesh_file(rock.mesh_file)) core::append(surface, part.mesh);
+      return surface;
+    }
+    case core::InitialRock::flat: {
+      const core::Box block = core::flat_rock_block(bit, motion, reach);
+      return core::box_mesh(block.min, block.max);
+    }
+    case core::InitialRock::steady:
+      return steady_rock(bit, motion, reach, tolerance_mm);
+  }
+  throw core::RunError("unknown initial rock");
+}
+
+}  // namespace bitsim::brep

@@ -1,0 +1,176 @@
+#include "brep/measures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "brep/face_labels.hpp"
+
+namespace bitsim::brep {
+namespace {
+
+using core::Vec3;
+
+struct Corners {
+  Vec3 a, b, c;
+  Vec3 area_normal() const { return 0.5 * (b - a).cross(c - a); }
+  Vec3 centre() const { return (a + b + c) / 3; }
+};
+
+Corners corners(const LabelledMesh& m, std::size_t t) {
+  const auto& c = m.mesh.triangles[t];
+  return {m.mesh.vertices[c[0]], m.mesh.vertices[c[1]], m.mesh.vertices[c[2]]};
+}
+
+// Distance from p to the triangle (closest point by the triangle's Voronoi regions).
+double triangle_distance(const Vec3& p, const Corners& t) {
+  const Vec3 ab = t.b - t.a, ac = t.c - t.a, ap = p - t.a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return ap.norm();
+  const Vec3 bp = p - t.b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return bp.norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (t.a + d1 / (d1 - d3) * ab)).norm();
+  const Vec3 cp = p - t.c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return cp.norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (t.a + d2 / (d2 - d6) * ac)).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return (p - (t.b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (t.c - t.b))).norm();
+  const double denominator = 1 / (va + vb + vc);
+  return (p - (t.a + ab * (vb * denominator) + ac * (vc * denominator))).norm();
+}
+
+// Connected groups of the triangles `chosen` marks, sharing an edge.
+int patch_count(const LabelledMesh& m, const std::vector<bool>& chosen) {
+  std::vector<std::size_t> parent(m.mesh.triangles.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::vector<std::pair<std::uint64_t, std::size_t>> edges;
+  for (std::size_t t = 0; t < m.mesh.triangles.size(); ++t) {
+    if (!chosen[t]) continue;
+    const auto& c = m.mesh.triangles[t];
+    for (int e = 0; e < 3; ++e) {
+      const std::uint64_t a = std::min(c[e], c[(e + 1) % 3]), b = std::max(c[e], c[(e + 1) % 3]);
+      edges.emplace_back((a << 32) | b, t);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t i = 1; i < edges.size(); ++i)
+    if (edges[i].first == edges[i - 1].first) parent[root(edges[i].second)] = root(edges[i - 1].second);
+  int patches = 0;
+  for (std::size_t t = 0; t < chosen.size(); ++t)
+    if (chosen[t] && root(t) == t) ++patches;
+  return patches;
+}
+
+}  // namespace
+
+ChipSums ChipSums::operator-(const ChipSums& earlier) const {
+  return {volume_mm3 - earlier.volume_mm3, moment - earlier.moment, rock_area - earlier.rock_area};
+}
+
+ChipSums& ChipSums::operator+=(const ChipSums& other) {
+  volume_mm3 += other.volume_mm3;
+  moment += other.moment;
+  rock_area += other.rock_area;
+  return *this;
+}
+
+ChipSums chip_sums(const LabelledMesh& chip) {
+  ChipSums sums;
+  if (chip.mesh.vertices.empty()) return sums;
+  // Tetrahedra from a point of the chip, so the sums do not lose digits far from the origin.
+  const Vec3 o = chip.mesh.vertices.front();
+  Vec3 moment = Vec3::Zero();
+  for (std::size_t t = 0; t < chip.mesh.triangles.size(); ++t) {
+    const Corners c = corners(chip, t);
+    const Vec3 a = c.a - o, b = c.b - o, d = c.c - o;
+    const double six_volume = a.dot(b.cross(d));
+    sums.volume_mm3 += six_volume / 6;
+    moment += six_volume * (a + b + d) / 24;
+    if (chip.labels[t] == face_label::rock) sums.rock_area += c.area_normal();
+  }
+  sums.moment = moment + sums.volume_mm3 * o;
+  return sums;
+}
+
+ChipFront chip_front(const LabelledMesh& chip, const core::Pose& from, const core::Pose& to) {
+  ChipFront front;
+  const core::Pose back = from * to.inverse();  // where a point of the part at `to` was at `from`
+  for (std::size_t t = 0; t < chip.mesh.triangles.size(); ++t) {
+    if (!face_label::is_front(chip.labels[t])) continue;
+    const Corners c = corners(chip, t);
+    const Vec3 advance = c.centre() - back.apply(c.centre());
+    front.region_weight[static_cast<int>(face_label::front_region(chip.labels[t]))] +=
+        std::max(0.0, advance.dot(c.area_normal()));
+    for (const Vec3& v : {c.a, c.b, c.c}) front.points.push_back(v);
+  }
+  return front;
+}
+
+core::CutRecord cut_record(const ChipSums& sums, const ChipFront& front) {
+  core::CutRecord cut;
+  if (sums.volume_mm3 <= 0) return cut;
+  cut.removed_volume_mm3 = sums.volume_mm3;
+  cut.centroid = sums.moment / sums.volume_mm3;
+  if (sums.rock_area.norm() > 0) cut.rock_normal = sums.rock_area.normalized();
+  const double weight = front.region_weight[0] + front.region_weight[1] + front.region_weight[2];
+  for (int r = 0; r < core::cutter_region_count; ++r)
+    cut.region_volume_mm3[r] = weight > 0 ? sums.volume_mm3 * front.region_weight[r] / weight : 0.0;
+  if (weight <= 0) cut.region_volume_mm3[static_cast<int>(core::CutterRegion::face)] = sums.volume_mm3;
+  double lo = 1e300, hi = -1e300;
+  for (const Vec3& p : front.points) {
+    lo = std::min(lo, p.dot(cut.rock_normal));
+    hi = std::max(hi, p.dot(cut.rock_normal));
+  }
+  cut.depth_mm = hi > lo ? hi - lo : 0.0;
+  return cut;
+}
+
+core::ContactRecord contact_record(const LabelledMesh& overlap) {
+  core::ContactRecord contact;
+  const double volume_mm3 = chip_sums(overlap).volume_mm3;
+  std::vector<bool> on_part(overlap.mesh.triangles.size(), false);
+  std::vector<std::size_t> rock;
+  Vec3 normal = Vec3::Zero(), centre = Vec3::Zero();
+  for (std::size_t t = 0; t < overlap.mesh.triangles.size(); ++t) {
+    if (overlap.labels[t] == face_label::rock) rock.push_back(t);
+    if (overlap.labels[t] != face_label::part) continue;
+    on_part[t] = true;
+    const Corners c = corners(overlap, t);
+    const Vec3 n = c.area_normal();
+    contact.area_mm2 += n.norm();
+    normal += n;
+    centre += n.norm() * c.centre();
+  }
+  if (contact.area_mm2 <= 0) return contact;
+  contact.overlap_volume_mm3 = volume_mm3;
+  contact.mean_penetration_mm = volume_mm3 / contact.area_mm2;
+  if (normal.norm() > 0) contact.normal = normal.normalized();
+  contact.centroid = centre / contact.area_mm2;
+  contact.patches = patch_count(overlap, on_part);
+  // Penetration: how far the part's surface inside the rock lies below the rock's surface
+  // there (the rock's faces within the part).
+  std::vector<bool> seen(overlap.mesh.vertices.size(), false);
+  for (std::size_t t = 0; t < on_part.size(); ++t) {
+    if (!on_part[t]) continue;
+    for (const std::uint32_t v : overlap.mesh.triangles[t]) {
+      if (seen[v] || rock.empty()) continue;
+      seen[v] = true;
+      double nearest = 1e300;
+      for (const std::size_t r : rock)
+        nearest = std::min(nearest, triangle_distance(overlap.mesh.vertices[v], corners(overlap, r)));
+      contact.max_penetration_mm = std::max(contact.max_penetration_mm, nearest);
+    }
+  }
+  return contact;
+}
+
+}  // namespace bitsim::brep

@@ -1,0 +1,168 @@
+// The exact engine against the closed forms of ../shared/cases/README.md, on small cases so the
+// suite stays fast.
+#include "brep/brep_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/bit_file.hpp"
+#include "core/closed_forms.hpp"
+#include "core/profile.hpp"
+#include "core/run_reach.hpp"
+#include "core/config.hpp"
+#include "core/simulation.hpp"
+#include "core/units.hpp"
+
+namespace bitsim::brep {
+namespace {
+
+struct SimulatedCase {
+  core::Config config;
+  core::Bit bit;
+  std::unique_ptr<core::Motion> motion;
+  core::RunResult result;
+  BrepWork work;
+  double measured_volume = 0;
+  double measured_time = 0;
+  double rock_length_mm = 0;  ///< of a flat block, along X
+};
+
+SimulatedCase simulate(const std::vector<std::string>& overrides) {
+  SimulatedCase r;
+  r.config = core::resolve_config(nlohmann::json::object(), "test", overrides);
+  r.bit = core::load_bit(r.config.bit);
+  r.motion = core::make_motion(r.config.motion, r.bit);
+  BrepEngine engine(r.config.brep);
+  core::SimulationInputs in{&r.bit, r.motion.get(), &r.config.rock, r.config.run, 0};
+  r.result = core::run_simulation(in, engine);
+  r.work = engine.brep_work();
+  const core::Box block =
+      core::flat_rock_block(r.bit, *r.motion, core::run_reach(r.bit, *r.motion, r.result.schedule.times_s.back()));
+  r.rock_length_mm = block.max.x() - block.min.x();
+  for (const auto& s : r.result.steps) {
+    if (!s.measured) continue;
+    r.measured_time += s.t1_s - s.t0_s;
+    for (const auto& i : s.interactions.parts) r.measured_volume += i.cut.removed_volume_mm3;
+  }
+  std::printf("brep: %zu windows, %zu sweeps (%zu hulls); solids %.2f s, removal %.2f s, chips %.2f s, rounding %.2f s, "
+              "contacts %.2f s; rock %zu faces\n",
+              r.work.windows, r.work.sweeps, r.work.hull_sweeps, r.work.sweeps_s, r.work.removal_s, r.work.chips_s,
+              r.work.settle_s, r.work.contacts_s, r.work.rock_faces.empty() ? 0 : r.work.rock_faces.back());
+  return r;
+}
+
+// The section a convex part sweeps moving along X below Z = 0: its outline seen along X (the
+// convex hull of its vertices' (y, z)) clipped to z <= 0.
+double swept_section(const core::TriangleMesh& part, const core::Pose& pose) {
+  std::vector<core::Vec2> points;
+  for (const core::Vec3& v : part.vertices) {
+    const core::Vec3 w = pose.apply(v);
+    points.emplace_back(w.y(), w.z());
+  }
+  std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  const auto cross = [](const core::Vec2& o, const core::Vec2& a, const core::Vec2& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  std::vector<core::Vec2> hull;  // Andrew's monotone chain, counter-clockwise
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t base = hull.size();
+    for (const core::Vec2& p : points) {
+      while (hull.size() >= base + 2 && cross(hull[hull.size() - 2], hull.back(), p) <= 0) hull.pop_back();
+      hull.push_back(p);
+    }
+    hull.pop_back();
+    std::reverse(points.begin(), points.end());
+  }
+  std::vector<core::Vec2> clipped;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const core::Vec2 &p = hull[i], &q = hull[(i + 1) % hull.size()];
+    if (p.y() <= 0) clipped.push_back(p);
+    if ((p.y() < 0) != (q.y() < 0)) clipped.push_back(p + (q - p) * (p.y() / (p.y() - q.y())));
+  }
+  double area = 0;
+  for (std::size_t i = 0; i < clipped.size(); ++i) area += cross(core::Vec2::Zero(), clipped[i], clipped[(i + 1) % clipped.size()]);
+  return 0.5 * std::abs(area);
+}
+
+// A straight pass through a block: every step in the block removes the faceted table's swept
+// section times its travel, exactly; the section is within the faceting of the circle's.
+TEST(BrepEngine, StraightCutSections) {
+  for (const double rake : {0.0, 20.0}) {
+    const SimulatedCase r =
+        simulate({"bit.template=single-cutter", "bit.cutter.back_rake=" + std::to_string(rake), "bit.cutter.chamfer=0",
+                  "motion.type=linear", "motion.depth=2", "motion.length=6", "rock.initial=flat"});
+    const core::Part& table = r.bit.parts.at(r.bit.cutter_part(0));
+    const double polygon = swept_section(table.mesh, r.motion->pose(0));
+    const double circle = core::straight_cut_section(0.5 * r.bit.cutters[0].diameter_mm, 2.0, rake * core::deg);
+    double most = 0;
+    for (const auto& s : r.result.steps) most = std::max(most, s.interactions.parts.at(r.bit.cutter_part(0)).cut.section_mm2);
+    std::printf("rake %.0f: section %.12f, polygon %.12f, circle %.4f (%.3f %%)\n", rake, most, polygon, circle,
+                100 * (polygon / circle - 1));
+    EXPECT_NEAR(most, polygon, 1e-9 * polygon);
+    EXPECT_NEAR(polygon, circle, 0.005 * circle);
+    // The whole pass: the section times the block's length.
+    EXPECT_NEAR(r.measured_volume, polygon * r.rock_length_mm, 1e-9 * r.measured_volume);
+  }
+}
+
+}  // namespace
+}  // namespace bitsim::brep
+
+namespace bitsim::brep {
+namespace {
+
+// The rock a part turning about Z and advancing p per revolution removes per revolution, once
+// steady: at radius r the part reaches the helical heights zeta = z + p phi / 2 pi of its points
+// at that radius (phi their azimuth), an interval of some length h(r); each revolution lowers
+// the hole there by p where h >= p, and by h where the part is thinner than p (at the edges of
+// its radial reach it leaves a helical ridge). So V = integral of 2 pi r min(p, h(r)) dr — the
+// annulus times p where the part is thick everywhere. h from points on the part's surface, where
+// the extremes of a convex part's slice lie, in radial bins.
+double helix_removal_per_revolution(const core::TriangleMesh& part, double p) {
+  const double bin = 0.005, spacing = 0.01;
+  const auto [r_min, r_max] = core::radial_extent(part);
+  const int bins = static_cast<int>(std::ceil((r_max - r_min) / bin));
+  std::vector<double> lo(bins, 1e300), hi(bins, -1e300);
+  for (std::size_t t = 0; t < part.triangles.size(); ++t) {
+    const core::Vec3 &a = part.vertices[part.triangles[t][0]], &b = part.vertices[part.triangles[t][1]],
+                     &c = part.vertices[part.triangles[t][2]];
+    const int n = 1 + static_cast<int>(std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()}) / spacing);
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; i + j <= n; ++j) {
+        const core::Vec3 x = a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n);
+        const double r = std::hypot(x.x(), x.y());
+        const int k = std::clamp(static_cast<int>((r - r_min) / bin), 0, bins - 1);
+        const double zeta = x.z() + p * std::atan2(x.y(), x.x()) / (2 * core::pi);
+        lo[k] = std::min(lo[k], zeta);
+        hi[k] = std::max(hi[k], zeta);
+      }
+  }
+  double volume = 0;
+  for (int k = 0; k < bins; ++k) {
+    const double r0 = r_min + k * bin, r1 = std::min(r_max, r0 + bin);
+    if (hi[k] >= lo[k]) volume += core::pi * (r1 * r1 - r0 * r0) * std::min(p, hi[k] - lo[k]);
+  }
+  return volume;
+}
+
+// Single-cutter helix: the measured revolution (after one of warm-up) removes what the part's
+// helical sweep does (above), the circles of its path faceted as the substeps' chords (inscribed
+// polygons: sin(a)/a of their area for substeps of angle a).
+TEST(BrepEngine, SingleCutterHelixConservesVolume) {
+  const SimulatedCase r = simulate({"bit.template=single-cutter", "run.step_deg=6", "brep.tolerance=0.05"});
+  const core::TriangleMesh& table = r.bit.parts.at(r.bit.cutter_part(0)).mesh;
+  const auto [r_min, r_max] = core::radial_extent(table);
+  const double p = r.config.motion.rop_mm_s * 2 * core::pi / r.config.motion.rpm_rad_s;
+  const double revs = r.measured_time * r.config.motion.rpm_rad_s / (2 * core::pi);
+  const double a = r.config.run.step_rad / r.result.steps.front().substeps;
+  const double annulus = core::pi * (r_max * r_max - r_min * r_min) * p;
+  const double expected = std::sin(a) / a * helix_removal_per_revolution(table, p) * revs;
+  std::printf("single cutter: %.3f mm3 expected %.3f (%.4f %%); the full annulus %.3f\n", r.measured_volume,
+              expected, 100 * (r.measured_volume / expected - 1), annulus * revs);
+  EXPECT_NEAR(r.measured_volume, expected, 0.001 * expected);
+}
+
+}  // namespace
+}  // namespace bitsim::brep
