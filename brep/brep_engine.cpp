@@ -42,7 +42,7 @@ constexpr double step_sweep_growth = 1e-7;
 
 struct CutterPiece {
   SweptPart part;   ///< convex, frame B
-  SweptPart grown;  ///< the same grown by step_sweep_growth, for the steps' sweeps
+  SweptPart grown;  ///< grown by step_sweep_growth, for the sweeps up to the steps' ends
 };
 
 struct CutterState {

@@ -78,6 +78,7 @@ std::vector<Face> faces_meeting(const ExactMesh& mesh, const core::Box& box) {
 // that is checked.
 std::string result_defect(const ExactMesh& mesh) {
   if (mesh.is_empty()) return "";
+  if (!mesh.is_valid(false)) return "is not a valid surface (its connectivity is broken)";
   if (!CGAL::is_closed(mesh)) return "is not closed";
   return "";
 }
@@ -272,6 +273,9 @@ ExactSolid ExactSolid::remove(const ExactSolid& tool, const std::string& what) {
   }
   if (!manifold[PMP::Corefinement::TM1_MINUS_TM2])
     throw core::RunError(what + ": what is left is not a 2-manifold solid");
+  // In place, the difference leaves the faces it took out as garbage, which later booleans
+  // would carry along.
+  impl_->mesh.collect_garbage();
   if (!manifold[PMP::Corefinement::INTERSECTION])
     throw core::RunError(what + ": what is removed is not a 2-manifold solid");
   if (const std::string d = result_defect(impl_->mesh); !d.empty()) throw core::RunError(what + ": what is left " + d);
@@ -306,7 +310,7 @@ ExactSolid ExactSolid::intersection(const ExactSolid& other, const std::string& 
   try {
     manifold = PMP::corefine_and_compute_intersection(
         first, second, common->mesh,
-        CGAL::parameters::visitor(LabelVisitor()));
+        CGAL::parameters::visitor(LabelVisitor()).throw_on_self_intersection(true));
   } catch (const std::exception& e) {
     throw core::RunError(what + ": the boolean failed (" + e.what() + ")");
   }
@@ -337,21 +341,27 @@ LabelledMesh ExactSolid::labelled_mesh() const {
   LabelledMesh out;
   ExactMesh& m = impl_->mesh;
   const FaceLabels labels = face_labels(m);
-  std::vector<std::uint32_t> index(m.number_of_vertices() + m.number_of_removed_vertices());
+  auto index = m.add_property_map<Vertex, std::uint32_t>("v:output_index", 0).first;
   for (const Vertex v : m.vertices()) {
-    index[v.idx()] = static_cast<std::uint32_t>(out.mesh.vertices.size());
+    index[v] = static_cast<std::uint32_t>(out.mesh.vertices.size());
     const ExactPoint& p = m.point(v);
     out.mesh.vertices.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
   }
   // Every face is a triangle: corefinement and the hulls make only those.
   for (const Face f : m.faces()) {
     std::vector<std::uint32_t> corners;
-    for (const Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) corners.push_back(index[v.idx()]);
-    if (corners.size() != 3)
+    for (const Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) {
+      corners.push_back(index[v]);
+      if (corners.size() > 3) break;  // not a triangle (nor a closed cycle, it may be)
+    }
+    if (corners.size() != 3) {
+      m.remove_property_map(index);
       throw core::RunError("exact solid: a face with " + std::to_string(corners.size()) + " corners");
+    }
     out.mesh.triangles.push_back({corners[0], corners[1], corners[2]});
     out.labels.push_back(labels[f]);
   }
+  m.remove_property_map(index);
   return out;
 }
 
