@@ -66,7 +66,6 @@ struct ContactState {
   std::vector<core::Vec3> corners;  ///< of the part's box in B
 };
 
-
 // One solid a piece sweeps over poses [first, last] of a window, with the sides its faces kept.
 struct Sweep {
   std::size_t first = 0, last = 0;
@@ -211,7 +210,7 @@ void BrepEngine::start(const core::Bit& bit, const core::RockOptions& rock, cons
       }
       m.cutters.push_back(std::move(s));
     } else {
-      // Checked once here: every step moves it rigidly, which keeps it a solid.
+      // Checked here so that a broken part is an input error at the start, not a run error later.
       ExactSolid::from_mesh(part.mesh, "brep engine: part '" + part.name + "'");
       const core::Box b = core::bounding_box(part.mesh);
       ContactState s{static_cast<int>(p), scaled(part.mesh, -contact_part_shrink), {}};

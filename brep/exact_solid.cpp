@@ -246,11 +246,6 @@ ExactSolid ExactSolid::from_mesh(const core::TriangleMesh& mesh, const std::stri
   return solid_of(std::move(*exact), what);
 }
 
-std::string ExactSolid::defect_of(const core::TriangleMesh& mesh) {
-  const boost::optional<ExactMesh> exact = exact_mesh_of(mesh, {});
-  return exact ? defect(*exact) : "is not a 2-manifold";
-}
-
 ExactSolid::ExactSolid(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 ExactSolid::ExactSolid(ExactSolid&&) noexcept = default;
 ExactSolid& ExactSolid::operator=(ExactSolid&&) noexcept = default;

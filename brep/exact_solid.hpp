@@ -36,9 +36,6 @@ public:
   /// and does not intersect itself.
   static ExactSolid from_mesh(const core::TriangleMesh& mesh, const std::string& what,
                               const std::vector<int>& labels = {});
-  /// Why `mesh` bounds no solid ("is not closed", "intersects itself", ...), or "" when it does:
-  /// the test from_mesh makes, for callers that have another way when it fails.
-  static std::string defect_of(const core::TriangleMesh& mesh);
 
   ExactSolid(ExactSolid&&) noexcept;
   ExactSolid& operator=(ExactSolid&&) noexcept;

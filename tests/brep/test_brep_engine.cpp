@@ -47,9 +47,10 @@ SimulatedCase simulate(const std::vector<std::string>& overrides) {
     for (const auto& i : s.interactions.parts) r.measured_volume += i.cut.removed_volume_mm3;
   }
   std::printf("brep: %zu windows, %zu sweeps (%zu hulls); solids %.2f s, removal %.2f s, chips %.2f s, rounding %.2f s, "
-              "contacts %.2f s; rock %zu faces\n",
+              "contacts %.2f s; rock %zu faces, %zu vertices left exact\n",
               r.work.windows, r.work.sweeps, r.work.hull_sweeps, r.work.sweeps_s, r.work.removal_s, r.work.chips_s,
-              r.work.settle_s, r.work.contacts_s, r.work.rock_faces.empty() ? 0 : r.work.rock_faces.back());
+              r.work.settle_s, r.work.contacts_s, r.work.rock_faces.empty() ? 0 : r.work.rock_faces.back(),
+              r.work.exact_vertices);
   return r;
 }
 
