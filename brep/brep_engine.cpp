@@ -299,7 +299,8 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
         ExactSolid chip = m.rock->remove(sweep.solid, steps + ", " + part + ": removing its sweep");
         work.removal_s += seconds_since(phase);
         phase = WallClock::now();
-        if (!chip.empty()) m.split_chip(chip, piece, sweep, poses, step_end, window, chips, part);
+        if (!chip.empty())
+          for (const ExactSolid& lump : chip.pieces()) m.split_chip(lump, piece, sweep, poses, step_end, window, chips, part);
         work.chips_s += seconds_since(phase);
       }
     }

@@ -11,7 +11,9 @@
 #include <boost/optional.hpp>
 
 #include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -275,6 +277,9 @@ ExactSolid ExactSolid::remove(const ExactSolid& tool, const std::string& what) {
     throw core::RunError(what + ": what is removed is not a 2-manifold solid");
   if (const std::string d = result_defect(impl_->mesh); !d.empty()) throw core::RunError(what + ": what is left " + d);
   if (const std::string d = result_defect(removed->mesh); !d.empty()) throw core::RunError(what + ": what is removed " + d);
+  // Pieces of what is removed that touch at a vertex only (where the tool grazes the rock's
+  // edge) share it; given a vertex each, they are solids of their own (pieces()).
+  PMP::duplicate_non_manifold_vertices(removed->mesh);
   impl_->kept_exact = true;
   return ExactSolid(std::move(removed));
 }
@@ -313,6 +318,41 @@ ExactSolid ExactSolid::intersection(const ExactSolid& other, const std::string& 
   if (const std::string d = result_defect(common->mesh); !d.empty())
     throw core::RunError(what + ": the boolean's result " + d);
   return ExactSolid(std::move(common));
+}
+
+std::vector<ExactSolid> ExactSolid::pieces() const {
+  const ExactMesh& m = impl_->mesh;
+  auto component = const_cast<ExactMesh&>(m).add_property_map<Face, std::size_t>("f:piece", 0).first;
+  const std::size_t count = PMP::connected_components(m, component);
+  std::vector<ExactSolid> out;
+  if (count <= 1) {
+    const_cast<ExactMesh&>(m).remove_property_map(component);
+    out.push_back(*this);
+    return out;
+  }
+  const FaceLabels labels = face_labels(const_cast<ExactMesh&>(m));
+  std::vector<ExactMesh> meshes(count);
+  std::vector<std::vector<Vertex>> copied(count, std::vector<Vertex>(m.num_vertices(), ExactMesh::null_vertex()));
+  for (const Face f : m.faces()) {
+    const std::size_t c = component[f];
+    ExactMesh& piece = meshes[c];
+    std::vector<Vertex> corners;
+    for (const Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) {
+      Vertex& w = copied[c][v.idx()];
+      if (w == ExactMesh::null_vertex()) w = piece.add_vertex(m.point(v));
+      corners.push_back(w);
+    }
+    const Face g = piece.add_face(corners);
+    face_labels(piece)[g] = labels[f];
+  }
+  const_cast<ExactMesh&>(m).remove_property_map(component);
+  for (ExactMesh& piece : meshes) {
+    auto impl = std::make_unique<Impl>();
+    impl->mesh = std::move(piece);
+    impl->kept_exact = impl_->kept_exact;
+    out.emplace_back(std::move(impl));
+  }
+  return out;
 }
 
 std::size_t ExactSolid::settle(const core::Box& where) {

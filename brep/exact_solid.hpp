@@ -69,6 +69,9 @@ public:
   /// Whether the surface has a face in `box` or crossing it.
   bool surface_meets(const core::Box& box) const;
 
+  /// The solid's connected pieces, each a solid (one: this solid itself).
+  std::vector<ExactSolid> pieces() const;
+
   /// Enclosed volume, exact then rounded, mm^3.
   double volume() const;
   std::size_t face_count() const;
