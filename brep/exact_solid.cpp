@@ -207,6 +207,23 @@ ExactMesh labelled_empty() {
   return mesh;
 }
 
+// Runs a corefinement, its failures turned into "<what>: the boolean failed (...)".
+template <class Boolean>
+auto corefined(const std::string& what, Boolean&& boolean) {
+  try {
+    return boolean();
+  } catch (const std::exception& e) {
+    throw core::RunError(what + ": the boolean failed (" + e.what() + ")");
+  }
+}
+
+// Throws "<what>: <whose> ..." unless `output` (a boolean's, which it said was a 2-manifold or
+// not) is a closed solid.
+void check_output(const ExactMesh& output, bool manifold, const std::string& what, const std::string& whose) {
+  if (!manifold) throw core::RunError(what + ": " + whose + " is not a 2-manifold solid");
+  if (const std::string d = result_defect(output); !d.empty()) throw core::RunError(what + ": " + whose + " " + d);
+}
+
 Kernel::FT exact_volume(const ExactMesh& mesh) { return mesh.is_empty() ? Kernel::FT(0) : PMP::volume(mesh); }
 
 }  // namespace
@@ -261,22 +278,16 @@ ExactSolid ExactSolid::remove(const ExactSolid& tool, const std::string& what) {
   removed->mesh = labelled_empty();
   removed->kept_exact = true;
   const std::array<boost::optional<ExactMesh*>, 4> outputs{boost::none, &removed->mesh, &impl_->mesh, boost::none};
-  std::array<bool, 4> manifold{};
-  try {
-    manifold = PMP::corefine_and_compute_boolean_operations(
-        impl_->mesh, cutter, outputs, CGAL::parameters::visitor(LabelVisitor()), CGAL::parameters::default_values());
-  } catch (const std::exception& e) {
-    throw core::RunError(what + ": the boolean failed (" + e.what() + ")");
-  }
-  if (!manifold[PMP::Corefinement::TM1_MINUS_TM2])
-    throw core::RunError(what + ": what is left is not a 2-manifold solid");
+  const std::array<bool, 4> manifold = corefined(what, [&] {
+    return PMP::corefine_and_compute_boolean_operations(impl_->mesh, cutter, outputs,
+                                                        CGAL::parameters::visitor(LabelVisitor()),
+                                                        CGAL::parameters::default_values());
+  });
   // In place, the difference leaves the faces it took out as garbage, which later booleans
   // would carry along.
   impl_->mesh.collect_garbage();
-  if (!manifold[PMP::Corefinement::INTERSECTION])
-    throw core::RunError(what + ": what is removed is not a 2-manifold solid");
-  if (const std::string d = result_defect(impl_->mesh); !d.empty()) throw core::RunError(what + ": what is left " + d);
-  if (const std::string d = result_defect(removed->mesh); !d.empty()) throw core::RunError(what + ": what is removed " + d);
+  check_output(impl_->mesh, manifold[PMP::Corefinement::TM1_MINUS_TM2], what, "what is left");
+  check_output(removed->mesh, manifold[PMP::Corefinement::INTERSECTION], what, "what is removed");
   // Pieces of what is removed that touch at a vertex only (where the tool grazes the rock's
   // edge) share it; given a vertex each, they are solids of their own (pieces()).
   PMP::duplicate_non_manifold_vertices(removed->mesh);
@@ -286,14 +297,10 @@ ExactSolid ExactSolid::remove(const ExactSolid& tool, const std::string& what) {
 
 double ExactSolid::subtract(const ExactSolid& tool, const std::string& what) {
   ExactMesh cutter = tool.impl_->mesh, left = labelled_empty();
-  bool manifold = false;
-  try {
-    manifold = PMP::corefine_and_compute_difference(impl_->mesh, cutter, left, CGAL::parameters::visitor(LabelVisitor()));
-  } catch (const std::exception& e) {
-    throw core::RunError(what + ": the boolean failed (" + e.what() + ")");
-  }
-  if (!manifold) throw core::RunError(what + ": what is left is not a 2-manifold solid");
-  if (const std::string d = result_defect(left); !d.empty()) throw core::RunError(what + ": what is left " + d);
+  const bool manifold = corefined(what, [&] {
+    return PMP::corefine_and_compute_difference(impl_->mesh, cutter, left, CGAL::parameters::visitor(LabelVisitor()));
+  });
+  check_output(left, manifold, what, "what is left");
   // Measured before the rounding: exact.
   const double removed = CGAL::to_double(exact_volume(impl_->mesh) - exact_volume(left));
   impl_->mesh = std::move(left);
@@ -306,17 +313,12 @@ ExactSolid ExactSolid::intersection(const ExactSolid& other, const std::string& 
   auto common = std::make_unique<Impl>();
   common->mesh = labelled_empty();
   common->kept_exact = true;
-  bool manifold = false;
-  try {
-    manifold = PMP::corefine_and_compute_intersection(
-        first, second, common->mesh,
-        CGAL::parameters::visitor(LabelVisitor()).throw_on_self_intersection(true));
-  } catch (const std::exception& e) {
-    throw core::RunError(what + ": the boolean failed (" + e.what() + ")");
-  }
-  if (!manifold) throw core::RunError(what + ": the boolean's result is not a 2-manifold solid");
-  if (const std::string d = result_defect(common->mesh); !d.empty())
-    throw core::RunError(what + ": the boolean's result " + d);
+  // The operands are small here (a chip, a part): corefinement may as well check them.
+  const bool manifold = corefined(what, [&] {
+    return PMP::corefine_and_compute_intersection(
+        first, second, common->mesh, CGAL::parameters::visitor(LabelVisitor()).throw_on_self_intersection(true));
+  });
+  check_output(common->mesh, manifold, what, "the boolean's result");
   return ExactSolid(std::move(common));
 }
 

@@ -43,8 +43,10 @@ public:
   ~ExactSolid();
 
   /// Removes `tool` from this solid and returns what it removed (this ∩ tool, exact
-  /// coordinates), both from one corefinement. The result is checked where the tool reaches:
-  /// closed and free of self-intersections. `what` names the operation in errors.
+  /// coordinates), both from one corefinement, each checked closed with a valid connectivity
+  /// (corefinement keeps exact operands free of self-intersections; it is settle()'s rounding
+  /// that is checked for them). What is removed gets a vertex for each of its pieces where they
+  /// touch at one (pieces()). `what` names the operation in errors.
   /// @throw core::RunError "<what>: ..." when the boolean fails or its result is not such a
   /// solid; this solid is then unusable.
   ExactSolid remove(const ExactSolid& tool, const std::string& what);
@@ -53,7 +55,7 @@ public:
   /// removed, exact then rounded: remove() for when what it removes is not wanted (one boolean
   /// output, which may be a solid where what is removed is not: a sliver left where the tool's
   /// faces run a rounding's width from this solid's).
-  /// @throw core::RunError as remove(); this solid is then unchanged.
+  /// @throw core::RunError as remove(); this solid is then the same solid, its faces maybe split.
   double subtract(const ExactSolid& tool, const std::string& what);
 
   /// The common part of this solid and `other` (both unchanged), with exact coordinates.
