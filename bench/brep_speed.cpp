@@ -1,18 +1,21 @@
 // How fast is the exact engine, where does its time go, and how does its rock grow? Runs each
 // case (config overrides on the embedded default case) several times and prints one Markdown
 // row per case: medians over the runs of the wall time and of each phase (the swept solids, the
-// booleans that take them out of the rock, the chips cut at the steps, the rounding between
-// windows, the contact parts), the removed volume per measured revolution, and the rock's faces
+// booleans that take them out of the rock, the chips cut at the steps, the rounding after each
+// removal, the contact parts), the removed volume per measured revolution, and the rock's faces
 // and the time of the windows (first, last, largest) of the last run. Usage:
 //   bitsim_brep_speed [--runs N] [--windows FILE] CASE...
 //   CASE: overrides separated by spaces, e.g. "bit.template=single-cutter run.revolutions=10".
 //   --windows FILE: the last case's last run, window by window (faces, seconds), as CSV.
+//   --region X0,Y0,Z0,X1,Y1,Z1,T0,T1: run every case in that region of interest (a world box,
+//   mm, over a time window, s), as `refine` does for a flag.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -46,11 +49,11 @@ struct Run {
   brep::BrepWork work;
 };
 
-Run run_case(const std::vector<std::string>& overrides) {
+Run run_case(const std::vector<std::string>& overrides, const std::optional<brep::RegionOfInterest>& region) {
   const core::Config config = core::resolve_config(nlohmann::json::object(), "bench", overrides);
   const core::Bit bit = core::load_bit(config.bit);
   const auto motion = core::make_motion(config.motion, bit);
-  brep::BrepEngine engine(config.brep);
+  brep::BrepEngine engine = region ? brep::BrepEngine(config.brep, *region) : brep::BrepEngine(config.brep);
   const core::WallClock::time_point start = core::WallClock::now();
   const core::RunResult result =
       core::run_simulation({&bit, motion.get(), &config.rock, config.run, config.motion.build_direction_rad}, engine);
@@ -78,12 +81,25 @@ Run run_case(const std::vector<std::string>& overrides) {
 int main(int argc, char** argv) {
   int runs = 3;
   std::string windows_file;
+  std::optional<brep::RegionOfInterest> region;
   std::vector<std::string> cases;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) {
       runs = std::max(1, std::atoi(argv[++i]));
     } else if (!std::strcmp(argv[i], "--windows") && i + 1 < argc) {
       windows_file = argv[++i];
+    } else if (!std::strcmp(argv[i], "--region") && i + 1 < argc) {
+      double v[8];
+      if (std::sscanf(argv[++i], "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6],
+                      &v[7]) != 8) {
+        std::fprintf(stderr, "--region wants X0,Y0,Z0,X1,Y1,Z1,T0,T1\n");
+        return 2;
+      }
+      region = brep::RegionOfInterest{};
+      region->box.extend(core::Vec3(v[0], v[1], v[2]));
+      region->box.extend(core::Vec3(v[3], v[4], v[5]));
+      region->t0_s = v[6];
+      region->t1_s = v[7];
     } else {
       cases.push_back(argv[i]);
     }
@@ -95,7 +111,7 @@ int main(int argc, char** argv) {
   for (const std::string& c : cases) {
     std::vector<Run> done;
     try {
-      for (int k = 0; k < runs; ++k) done.push_back(run_case(split_words(c)));
+      for (int k = 0; k < runs; ++k) done.push_back(run_case(split_words(c), region));
     } catch (const std::exception& e) {
       std::printf("| %s | failed: %s |\n", c.c_str(), e.what());
       continue;

@@ -40,6 +40,23 @@ core::TriangleMesh scaled(core::TriangleMesh mesh, double growth) {
 // step before it: nothing in the chips of a steady cut, whose step ends all move alike.
 constexpr double step_sweep_growth = 1e-7;
 
+// A window's sweep starts where the last one ended: built from the same piece, the two would
+// share the edges of the piece's silhouette there, and where the earlier one left rock on one
+// side of such an edge, the later one's chip would meet it in an edge only (corefinement's
+// result is then not a 2-manifold, and the run stops: the single cutter at 1-degree steps did,
+// half a revolution in). So every window after the first (which meets only the initial rock)
+// sweeps the piece grown by a fraction of its own, in [window_growth_unit, 2 window_growth_unit)
+// and no two consecutive ones alike (steps of the golden ratio): consecutive sweeps part by at
+// least a third of the unit (about 3e-9 mm for a 16 mm table), which makes those touches thin
+// overlaps, and the removed volume changes by some 1e-8 of itself.
+constexpr double window_growth_unit = 1e-8;
+
+double window_growth(std::size_t window) {
+  if (window == 0) return 0;
+  const double turn = double(window) * 0.6180339887498949;
+  return window_growth_unit * (1 + (turn - std::floor(turn)));
+}
+
 struct CutterPiece {
   SweptPart part;   ///< convex, frame B
   SweptPart grown;  ///< grown by step_sweep_growth, for the sweeps up to the steps' ends
@@ -138,6 +155,40 @@ core::Box moved_box(const std::vector<core::Vec3>& corners, const core::Pose& po
   return box;
 }
 
+bool boxes_meet(const core::Box& a, const core::Box& b) {
+  return !a.empty() && !b.empty() && (a.min.array() <= b.max.array()).all() && (b.min.array() <= a.max.array()).all();
+}
+
+// One step's part of a sweep: window step k, over poses [from, to].
+struct StepCut {
+  std::size_t k = 0, from = 0, to = 0;
+};
+
+// The steps `sweep` spans, each cut to the sweep's poses.
+std::vector<StepCut> steps_of(const Sweep& sweep, const std::vector<std::size_t>& step_end) {
+  std::vector<StepCut> out;
+  std::size_t from = sweep.first;
+  for (std::size_t k = 0; k < step_end.size() && from < sweep.last; ++k) {
+    if (step_end[k] <= sweep.first) continue;
+    const std::size_t to = std::min(step_end[k], sweep.last);
+    out.push_back({k, from, to});
+    from = to;
+  }
+  return out;
+}
+
+// The grown piece's sweep over `run`, a sub-run of `sweep`'s poses (the faces keep the sides
+// they have over the whole sweep): a tube, or the hull of a single substep's two poses when
+// its tube folds.
+ExactSolid step_sweep(const CutterPiece& piece, const Sweep& sweep, const std::vector<core::Pose>& run,
+                      const std::string& what) {
+  std::optional<ExactSolid> tube;
+  if (!sweep.sides.empty()) tube = swept_tube(piece.grown, sweep.sides, run, face_label::step_front);
+  if (!tube && run.size() == 2) tube = hull_at_poses(piece.grown.mesh, run, what);
+  if (!tube) throw core::RunError(what + ": the piece's sweep over the step is not a valid solid");
+  return std::move(*tube);
+}
+
 }  // namespace
 
 struct BrepEngine::Impl {
@@ -146,42 +197,58 @@ struct BrepEngine::Impl {
   std::optional<ExactSolid> rock;
   std::vector<CutterState> cutters;  ///< leaders first
   std::vector<ContactState> contacts;
+  std::optional<RegionOfInterest> region;
   BrepWork work;
 
+  // Whether `box` can matter: always without a region of interest, else when it meets its box.
+  bool in_region(const core::Box& box) const { return !region || boxes_meet(box, region->box); }
+
   // Cuts the rock `chip` that `sweep` removed into the chips of the steps it spans, adding
-  // each to `steps`. Each step's end is where the piece's sweep up to it (from the sweep's first
-  // pose) leaves the chip: the chip up to there is chip ∩ that sweep, one boolean of its own per
-  // step (a chain of them would pile exact constructions on each other), and a step's chip is
-  // the difference of its end's and its start's (ChipSums add up).
+  // each to `steps`.
   void split_chip(const ExactSolid& chip, const CutterPiece& piece, const Sweep& sweep,
                   const std::vector<core::Pose>& poses, const std::vector<std::size_t>& step_end,
                   const std::vector<core::StepSpan>& window, std::vector<StepChip>& steps, const std::string& part) {
-    ChipSums before;  // of the chip up to the last step's end
-    std::size_t from = sweep.first;
-    for (std::size_t k = 0; k < step_end.size(); ++k) {
-      if (step_end[k] <= sweep.first) continue;
-      const std::size_t to = std::min(step_end[k], sweep.last);
-      if (to == sweep.last) {
-        const LabelledMesh surface = chip.labelled_mesh();
-        steps[k].add(chip_sums(surface) - before, chip_front(surface, poses[from], poses[to]));
-        return;
-      }
-      const std::string what = step_name(window, k) + ", " + part;
-      const std::vector<core::Pose> run = pose_range(poses, sweep.first, to);
-      std::optional<ExactSolid> tube = swept_tube(piece.grown, sweep.sides, run, face_label::step_front);
-      if (!tube && run.size() == 2) tube = hull_at_poses(piece.grown.mesh, run, what);
-      if (!tube) throw core::RunError(what + ": its sweep up to the step's end is not a valid solid");
-      const LabelledMesh surface = chip.intersection(*tube, what + ": the chip up to the step's end").labelled_mesh();
-      const ChipSums upto = chip_sums(surface);
-      steps[k].add(upto - before, chip_front(surface, poses[from], poses[to]));
-      before = upto;
-      from = to;
+    const std::vector<StepCut> cuts = steps_of(sweep, step_end);
+    if (!cuts.empty()) bisect(chip, piece, sweep, poses, window, cuts, 0, cuts.size() - 1, steps, part);
+  }
+
+  // Adds to `steps` the chips of cuts[first..last] in `chip`, the rock of the sweep first
+  // reached from cuts[first]'s start on: one boolean cuts it at the middle step's end into
+  // what the piece's sweep from cuts[first]'s start to there covers (first reached up to that
+  // end, since none of it was before) and the rest (first reached after), and each half is cut
+  // again. Exact for any motion, and the booleans halve in size as they go down, where cutting
+  // the whole chip once per step would carry all of it every time.
+  void bisect(const ExactSolid& chip, const CutterPiece& piece, const Sweep& sweep,
+              const std::vector<core::Pose>& poses, const std::vector<core::StepSpan>& window,
+              const std::vector<StepCut>& cuts, std::size_t first, std::size_t last, std::vector<StepChip>& steps,
+              const std::string& part) {
+    if (chip.empty()) return;
+    if (first == last) {
+      const LabelledMesh surface = chip.labelled_mesh();
+      steps[cuts[first].k].add(chip_sums(surface), chip_front(surface, poses[cuts[first].from], poses[cuts[first].to]));
+      return;
+    }
+    const std::size_t middle = (first + last) / 2;
+    const std::string what = step_name(window, cuts[middle].k) + ", " + part + ": the chip cut at the step's end";
+    const ExactSolid cutter = step_sweep(piece, sweep, pose_range(poses, cuts[first].from, cuts[middle].to), what);
+    for (ExactSolid lump : chip.pieces()) {
+      ExactSolid before = lump.remove(cutter, what);
+      // The cut is the later half's start, not its front.
+      lump.relabel(face_label::step_front, core::cutter_region_count, face_label::step_back);
+      bisect(before, piece, sweep, poses, window, cuts, first, middle, steps, part);
+      bisect(lump, piece, sweep, poses, window, cuts, middle + 1, last, steps, part);
     }
   }
 };
 
 BrepEngine::BrepEngine(const core::BrepOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
+}
+
+BrepEngine::BrepEngine(const core::BrepOptions& options, const RegionOfInterest& region) : BrepEngine(options) {
+  if (region.box.empty() || !(region.t0_s < region.t1_s))
+    throw core::InputError("brep engine: a region of interest needs a box and a time window t0 < t1");
+  impl_->region = region;
 }
 
 BrepEngine::~BrepEngine() = default;
@@ -253,6 +320,11 @@ void BrepEngine::start(const core::Bit& bit, const core::RockOptions& rock, cons
   const core::TriangleMesh surface = initial_rock_surface(bit, rock, motion, reach, m.options.tolerance_mm);
   m.rock = ExactSolid::from_mesh(
       surface, rock.initial == core::InitialRock::mesh ? rock.mesh_file + ": rock mesh" : "brep engine: initial rock");
+  if (m.region) {
+    const ExactSolid box = ExactSolid::from_mesh(core::box_mesh(m.region->box.min, m.region->box.max),
+                                                 "region of interest", std::vector<int>(12, face_label::clip));
+    m.rock = m.rock->intersection(box, "region of interest: the rock in its box");
+  }
 }
 
 std::size_t BrepEngine::window_steps(const core::Motion& motion, const core::Schedule& schedule) const {
@@ -271,6 +343,11 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
   const std::size_t part_count = m.bit->parts.size();
   std::vector<core::StepInteractions> out(window.size());
   for (core::StepInteractions& step : out) step.parts.resize(part_count);
+  // With a region of interest: nothing after its time window, and before it only what the
+  // removals leave in its box.
+  const double t0 = window.front().times_s.front(), t1 = window.back().times_s.back();
+  if (m.region && t0 >= m.region->t1_s) return out;
+  const bool replay = m.region && t1 <= m.region->t0_s;
 
   // The window's poses (every step's substep boundaries) and where each step ends among them.
   std::vector<core::Pose> poses{window.front().poses.front()};
@@ -283,42 +360,48 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
                                                : "steps " + std::to_string(window.front().index) + " to " +
                                                      std::to_string(window.back().index);
 
-  core::Box reached;
   for (const CutterState& cutter : m.cutters) {
     const std::string part = "part '" + m.bit->parts[cutter.part].name + "'";
     std::vector<StepChip> chips(window.size());
     for (const CutterPiece& piece : cutter.pieces) {
       WallClock::time_point phase = WallClock::now();
       std::vector<Sweep> sweeps;
-      plan_sweeps(piece.part, poses, step_end, 0, poses.size() - 1, sweeps, work);
+      const SweptPart swept{scaled(piece.part.mesh, window_growth(work.windows)), piece.part.regions};
+      plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, sweeps, work);
       work.sweeps += sweeps.size();
       work.sweeps_s += seconds_since(phase);
       for (const Sweep& sweep : sweeps) {
+        const core::Box reach = sweep.solid.bounding_box();
+        if (!m.in_region(reach)) {
+          ++work.skipped_sweeps;
+          continue;
+        }
         phase = WallClock::now();
-        reached.extend(sweep.solid.bounding_box());
         ExactSolid chip = m.rock->remove(sweep.solid, steps + ", " + part + ": removing its sweep");
         work.removal_s += seconds_since(phase);
+        // Rounded after every removal, not once a window: removals chained on the same rock in
+        // exact arithmetic pile constructions on constructions (the many cutters a window sweeps
+        // through a small region of interest made numbers of thousands of digits).
         phase = WallClock::now();
-        if (!chip.empty())
-          for (const ExactSolid& lump : chip.pieces()) m.split_chip(lump, piece, sweep, poses, step_end, window, chips, part);
+        work.exact_vertices = m.rock->settle(reach);
+        work.settle_s += seconds_since(phase);
+        if (replay) continue;
+        phase = WallClock::now();
+        m.split_chip(chip, piece, sweep, poses, step_end, window, chips, part);
         work.chips_s += seconds_since(phase);
       }
     }
     for (std::size_t k = 0; k < window.size(); ++k)
       out[k].parts[cutter.part].cut = cut_record(chips[k].sums, chips[k].front);
   }
-  WallClock::time_point phase = WallClock::now();
-  if (!reached.empty()) work.exact_vertices = m.rock->settle(reached);
-  work.settle_s += seconds_since(phase);
-
   // Contact parts against the rock the window leaves, cut down to the box each part keeps to
   // over the window so that each step's boolean is small.
-  phase = WallClock::now();
+  const WallClock::time_point phase = WallClock::now();
   for (const ContactState& contact : m.contacts) {
     const core::Part& part = m.bit->parts[contact.part];
     core::Box box;
     for (const core::StepSpan& span : window) box.extend(moved_box(contact.corners, span.poses.back()));
-    if (!m.rock->surface_meets(box)) continue;
+    if (replay || !m.in_region(box) || !m.rock->surface_meets(box)) continue;
     box.min -= core::Vec3::Constant(1.0);
     box.max += core::Vec3::Constant(1.0);
     const std::string name = "part '" + part.name + "'";
@@ -337,6 +420,10 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
     }
   }
   work.contacts_s += seconds_since(phase);
+  if (m.region)
+    for (std::size_t k = 0; k < window.size(); ++k)
+      if (window[k].times_s.back() <= m.region->t0_s || window[k].times_s.front() >= m.region->t1_s)
+        out[k].parts.assign(part_count, core::Interaction{});
 
   ++work.windows;
   work.rock_faces.push_back(m.rock->face_count());

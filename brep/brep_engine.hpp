@@ -27,19 +27,32 @@ struct BrepWork {
   double sweeps_s = 0;     ///< building and checking the swept solids
   double removal_s = 0;    ///< the booleans that take the sweeps out of the rock
   double chips_s = 0;      ///< cutting the removed rock into the steps' chips, and measuring them
-  double settle_s = 0;     ///< rounding the rock between windows
+  double settle_s = 0;     ///< rounding the rock after each removal
   double contacts_s = 0;   ///< contact parts against the rock
   std::size_t windows = 0;
   std::size_t sweeps = 0;        ///< swept solids, of every piece over every window (split ones count each)
   std::size_t hull_sweeps = 0;   ///< of them, substeps swept as the hull of their two poses
   std::vector<std::size_t> rock_faces;  ///< after each window
   std::vector<double> window_s;         ///< wall time of each window
-  std::size_t exact_vertices = 0;       ///< rock vertices the last window's rounding left exact
+  std::size_t exact_vertices = 0;       ///< rock vertices the last rounding left exact
+  std::size_t skipped_sweeps = 0;       ///< sweeps clear of the region of interest, not removed
+};
+
+/// Where and when a run is wanted: a world-frame box over a time window (a flag's, for
+/// `refine`). The run then keeps only the rock in the box, sweeps only the parts whose sweeps
+/// enter it, replays the steps before the window without measuring them (only the removals
+/// that reach the box), and measures the steps that overlap the window; the others report
+/// nothing. What it measures is what happens in the box: a chip is the rock removed there.
+struct RegionOfInterest {
+  core::Box box;
+  double t0_s = 0, t1_s = 0;
 };
 
 class BrepEngine final : public core::Engine {
 public:
   explicit BrepEngine(const core::BrepOptions& options);
+  /// The same, run only in `region`.
+  BrepEngine(const core::BrepOptions& options, const RegionOfInterest& region);
   ~BrepEngine() override;
   BrepEngine(const BrepEngine&) = delete;
   BrepEngine& operator=(const BrepEngine&) = delete;

@@ -10,6 +10,7 @@
 
 #include <boost/optional.hpp>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
@@ -46,7 +47,8 @@ private:
 
 // What keeps a surface from bounding a solid, or nothing. An empty surface bounds the empty
 // solid (what is left when a boolean removes everything).
-std::string defect(const ExactMesh& mesh) {
+template <class Mesh>
+std::string defect(const Mesh& mesh) {
   if (mesh.is_empty()) return "";
   if (!CGAL::is_closed(mesh)) return "is not closed";
   if (PMP::does_self_intersect(mesh)) return "intersects itself";
@@ -54,6 +56,13 @@ std::string defect(const ExactMesh& mesh) {
   if (!PMP::is_outward_oriented(mesh)) return "is inside out";
   return "";
 }
+
+// For surfaces whose coordinates are doubles: the checks above ask only predicates, which this
+// kernel decides exactly as the exact one does, without building lazy triangles and segments
+// for every pair of faces it tests (what made checking the swept solids cost more than
+// subtracting them).
+using CheckKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using CheckMesh = CGAL::Surface_mesh<CheckKernel::Point_3>;
 
 Kernel::Iso_cuboid_3 cuboid(const core::Box& box, double margin) {
   return {ExactPoint(box.min.x() - margin, box.min.y() - margin, box.min.z() - margin),
@@ -154,6 +163,44 @@ void merge_flat_regions(ExactMesh& mesh, const core::Box& box) {
   if (result_defect(merged).empty()) mesh = std::move(merged);
 }
 
+// Reads a vertex's point as doubles, for the predicates-only kernel: exact where the point is
+// a double, as rounded ones are.
+struct DoublePoints {
+  using key_type = Vertex;
+  using value_type = CheckKernel::Point_3;
+  using reference = value_type;
+  using category = boost::readable_property_map_tag;
+  const ExactMesh* mesh;
+  friend value_type get(const DoublePoints& map, Vertex v) {
+    const ExactPoint& p = map.mesh->point(v);
+    return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+  }
+};
+
+bool is_double(const ExactPoint& p) {
+  for (int i = 0; i < 3; ++i) {
+    const std::pair<double, double> bounds = CGAL::to_interval(p[i]);  // holds the exact value
+    if (bounds.first != bounds.second) return false;
+  }
+  return true;
+}
+
+// The pairs of `faces` that intersect. Where every corner is a double (what rounding leaves),
+// asked of the predicates-only kernel, which answers as the exact one does without building
+// lazy triangles for every pair it tests.
+std::vector<std::pair<Face, Face>> crossing_pairs(const ExactMesh& mesh, const std::vector<Face>& faces) {
+  bool doubles = true;
+  for (const Face f : faces)
+    for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) doubles = doubles && is_double(mesh.point(v));
+  std::vector<std::pair<Face, Face>> out;
+  if (doubles)
+    PMP::self_intersections(faces, mesh, std::back_inserter(out),
+                            CGAL::parameters::vertex_point_map(DoublePoints{&mesh}).geom_traits(CheckKernel()));
+  else
+    PMP::self_intersections(faces, mesh, std::back_inserter(out));
+  return out;
+}
+
 ExactPoint rounded(const ExactPoint& p) {
   return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
 }
@@ -167,24 +214,19 @@ std::size_t round_coordinates(ExactMesh& mesh, const core::Box& box) {
   for (const Vertex v : mesh.vertices()) {
     const ExactPoint& p = mesh.point(v);
     if (region.has_on_unbounded_side(p)) continue;
-    ExactPoint r = rounded(p);
-    if (r == p) {
-      mesh.point(v) = r;  // the same point without the history of its construction
-      continue;
-    }
-    moved.emplace_back(v, p);
-    mesh.point(v) = r;
+    // Told by its interval, not by comparing it with its rounding, which would evaluate the
+    // exact number of every point a boolean constructed.
+    if (!is_double(p)) moved.emplace_back(v, p);
+    mesh.point(v) = rounded(p);  // a double point loses the history of its construction
   }
   if (moved.empty()) return 0;
   std::vector<Vertex> exact;  // vertices given back their exact point
-  std::vector<std::pair<Face, Face>> crossing;
   // A rounding moves a point by at most an ulp: the faces it can bring together lie in the box.
   core::Box near = box;
   near.min -= core::Vec3::Constant(1e-6);
   near.max += core::Vec3::Constant(1e-6);
   for (int round = 0; round < 8; ++round) {
-    crossing.clear();
-    PMP::self_intersections(faces_meeting(mesh, near), mesh, std::back_inserter(crossing));
+    const std::vector<std::pair<Face, Face>> crossing = crossing_pairs(mesh, faces_meeting(mesh, near));
     if (crossing.empty()) return exact.size();
     for (const auto& [f, g] : crossing)
       for (const Face face : {f, g})
@@ -240,29 +282,35 @@ ExactSolid solid_of(ExactMesh mesh, const std::string& what) {
 
 namespace {
 
-// The exact mesh of `mesh`, or nothing when it is not a 2-manifold.
-boost::optional<ExactMesh> exact_mesh_of(const core::TriangleMesh& mesh, const std::vector<int>& labels) {
-  ExactMesh exact;
-  FaceLabels label = face_labels(exact);
-  std::vector<Vertex> vertex;
+// `mesh` as a Surface_mesh, or nothing when it is not a 2-manifold.
+template <class Mesh>
+boost::optional<Mesh> surface_mesh_of(const core::TriangleMesh& mesh) {
+  using Point = typename Mesh::Point;
+  using Index = typename Mesh::Vertex_index;
+  Mesh out;
+  std::vector<Index> vertex;
   vertex.reserve(mesh.vertices.size());
-  for (const core::Vec3& v : mesh.vertices) vertex.push_back(exact.add_vertex(ExactPoint(v.x(), v.y(), v.z())));
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const auto& c = mesh.triangles[t];
-    const Face f = exact.add_face(vertex.at(c[0]), vertex.at(c[1]), vertex.at(c[2]));
-    if (f == ExactMesh::null_face()) return boost::none;
-    label[f] = labels.empty() ? 0 : labels.at(t);
-  }
-  return exact;
+  for (const core::Vec3& v : mesh.vertices) vertex.push_back(out.add_vertex(Point(v.x(), v.y(), v.z())));
+  for (const auto& c : mesh.triangles)
+    if (out.add_face(vertex.at(c[0]), vertex.at(c[1]), vertex.at(c[2])) == Mesh::null_face()) return boost::none;
+  return out;
 }
 
 }  // namespace
 
 ExactSolid ExactSolid::from_mesh(const core::TriangleMesh& mesh, const std::string& what,
                                  const std::vector<int>& labels) {
-  boost::optional<ExactMesh> exact = exact_mesh_of(mesh, labels);
-  if (!exact) throw core::InputError(what + ": the surface is not a 2-manifold");
-  return solid_of(std::move(*exact), what);
+  const boost::optional<CheckMesh> checked = surface_mesh_of<CheckMesh>(mesh);
+  if (!checked) throw core::InputError(what + ": the surface is not a 2-manifold");
+  if (const std::string d = defect(*checked); !d.empty()) throw core::InputError(what + ": the surface " + d);
+  // The same faces in the same order (add_face numbers them as they come).
+  ExactMesh exact = *surface_mesh_of<ExactMesh>(mesh);
+  FaceLabels label = face_labels(exact);
+  if (!labels.empty())
+    for (const Face f : exact.faces()) label[f] = labels.at(f.idx());
+  auto impl = std::make_unique<Impl>();
+  impl->mesh = std::move(exact);
+  return ExactSolid(std::move(impl));
 }
 
 ExactSolid::ExactSolid(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -313,13 +361,21 @@ ExactSolid ExactSolid::intersection(const ExactSolid& other, const std::string& 
   auto common = std::make_unique<Impl>();
   common->mesh = labelled_empty();
   common->kept_exact = true;
-  // The operands are small here (a chip, a part): corefinement may as well check them.
+  // Not tested for self-intersection, like remove()'s operands: they come checked (from_mesh)
+  // or from corefinement, and on a chip's coplanar triangles the test is decided on constructed
+  // points, at several times the boolean's cost.
   const bool manifold = corefined(what, [&] {
-    return PMP::corefine_and_compute_intersection(
-        first, second, common->mesh, CGAL::parameters::visitor(LabelVisitor()).throw_on_self_intersection(true));
+    return PMP::corefine_and_compute_intersection(first, second, common->mesh,
+                                                  CGAL::parameters::visitor(LabelVisitor()));
   });
   check_output(common->mesh, manifold, what, "the boolean's result");
   return ExactSolid(std::move(common));
+}
+
+void ExactSolid::relabel(int first, int count, int to) {
+  FaceLabels labels = face_labels(impl_->mesh);
+  for (const Face f : impl_->mesh.faces())
+    if (labels[f] >= first && labels[f] < first + count) labels[f] = to;
 }
 
 std::vector<ExactSolid> ExactSolid::pieces() const {

@@ -71,6 +71,9 @@ public:
   /// Whether the surface has a face in `box` or crossing it.
   bool surface_meets(const core::Box& box) const;
 
+  /// Gives the faces labelled first .. first + count - 1 the label `to`.
+  void relabel(int first, int count, int to);
+
   /// The solid's connected pieces, each a solid (one: this solid itself).
   std::vector<ExactSolid> pieces() const;
 

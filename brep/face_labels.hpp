@@ -12,9 +12,11 @@ constexpr int part = 1;        ///< a contact part's surface
 constexpr int sweep_back = 2;  ///< a sweep's start: the part's back at its first pose
 constexpr int sweep_wall = 3;  ///< a sweep's side: where the part's silhouette passed
 constexpr int clip = 4;        ///< the box a region of interest is cut out with
+/// Where a step's chip starts: the front that cut it off the chip of the steps before.
+constexpr int step_back = 5;
 /// A sweep's end, the part's front at its last pose: sweep_front + the face's CutterRegion.
 constexpr int sweep_front = 8;
-/// The same for the sweep up to a step's end that cuts a window's chip (brep_engine.cpp).
+/// The same for the sweeps that cut a window's chip at the steps' ends (brep_engine.cpp).
 constexpr int step_front = 12;
 
 constexpr int front(core::CutterRegion region, int base = sweep_front) { return base + static_cast<int>(region); }

@@ -1,6 +1,8 @@
 #include "brep/swept_tube.hpp"
 
+#include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstdint>
 #include <unordered_map>
 
@@ -44,26 +46,121 @@ private:
   LabelledMesh out_;
 };
 
+// The face each directed edge (edge_key) of `part` belongs to.
+std::unordered_map<std::uint64_t, std::size_t> faces_of_edges(const core::TriangleMesh& part) {
+  std::unordered_map<std::uint64_t, std::size_t> face_of_edge;
+  for (std::size_t t = 0; t < part.triangles.size(); ++t)
+    for (int e = 0; e < 3; ++e) face_of_edge[edge_key(part.triangles[t][e], part.triangles[t][(e + 1) % 3])] = t;
+  return face_of_edge;
+}
+
+// The faces around each vertex in turn: walking from a face across its edge into the vertex.
+std::vector<std::vector<std::size_t>> faces_around_vertices(const core::TriangleMesh& part) {
+  const std::unordered_map<std::uint64_t, std::size_t> face_of_edge = faces_of_edges(part);
+  std::vector<std::vector<std::size_t>> around(part.vertices.size());
+  std::vector<bool> started(part.vertices.size(), false);
+  for (std::size_t t0 = 0; t0 < part.triangles.size(); ++t0)
+    for (int e0 = 0; e0 < 3; ++e0) {
+      const std::uint32_t v = part.triangles[t0][e0];
+      if (started[v]) continue;
+      started[v] = true;
+      std::size_t t = t0;
+      for (std::size_t guard = 0; guard <= part.triangles.size(); ++guard) {
+        around[v].push_back(t);
+        const auto& c = part.triangles[t];
+        const int at = c[0] == v ? 0 : (c[1] == v ? 1 : 2);
+        const std::uint32_t before = c[(at + 2) % 3];  // the edge before -> v of this face
+        const auto next = face_of_edge.find(edge_key(v, before));
+        if (next == face_of_edge.end() || next->second == t0) break;
+        t = next->second;
+      }
+    }
+  return around;
+}
+
+// Makes the silhouette one simple loop where it is not only because of faces whose side is
+// not settled. In a turning motion a face's points move in directions that differ across it,
+// and a face nearly tangent to its motion (on a table's side or chamfer, at its silhouette)
+// moves forward at one end and backward at the other: it has no side, and neither choice is
+// more right; the tube's walls, traced by the edges of whole faces, differ from the envelope
+// there by that face's width anyway. Chosen at their centres, such faces can fall on opposite
+// sides in turn (the two triangles of a flat quad do, on the tables near the bit's axis), and a
+// vertex then has four silhouette edges: the tube's walls would meet there in a pinch, not a
+// 2-manifold surface. At such a vertex, the run of faces on one side whose sides are all
+// unsettled (`lean`, the largest cosine between a face's normal and its centre's motion, within
+// `spread`, how much that cosine varies over the face's corners) and that leans least is given
+// the other side, until no vertex has more than two.
+void untangle_silhouette(const core::TriangleMesh& part, std::vector<int>& sides, const std::vector<double>& lean,
+                         const std::vector<double>& spread) {
+  const std::vector<std::vector<std::size_t>> around = faces_around_vertices(part);
+  for (std::size_t pass = 0; pass < part.triangles.size(); ++pass) {
+    bool changed = false;
+    for (const std::vector<std::size_t>& faces : around) {
+      const std::size_t n = faces.size();
+      std::size_t changes = 0, first_change = n;
+      for (std::size_t i = 0; i < n; ++i)
+        if (sides[faces[i]] != sides[faces[(i + 1) % n]]) {
+          ++changes;
+          if (first_change == n) first_change = i;
+        }
+      if (changes <= 2) continue;
+      // The runs of faces on one side, starting after a change; the one that leans least.
+      std::size_t best_start = 0, best_length = 0;
+      double best_lean = 1;
+      for (std::size_t i = 0; i < n;) {
+        const std::size_t start = (first_change + 1 + i) % n;
+        std::size_t length = 0;
+        double most = 0;
+        bool unsettled = true;
+        while (length < n && sides[faces[(start + length) % n]] == sides[faces[start]]) {
+          const std::size_t f = faces[(start + length) % n];
+          most = std::max(most, lean[f]);
+          unsettled = unsettled && lean[f] <= spread[f];
+          ++length;
+        }
+        if (unsettled && most < best_lean) {
+          best_lean = most;
+          best_start = start;
+          best_length = length;
+        }
+        i += length;
+      }
+      for (std::size_t k = 0; k < best_length; ++k) sides[faces[(best_start + k) % n]] *= -1;
+      changed = changed || best_length > 0;
+    }
+    if (!changed) return;
+  }
+}
+
 }  // namespace
 
 std::vector<int> face_sides(const core::TriangleMesh& part, const std::vector<core::Pose>& poses) {
   std::vector<int> sides(part.triangles.size(), 0);
+  std::vector<double> lean(part.triangles.size(), 0), spread(part.triangles.size(), 0);
   for (std::size_t t = 0; t < part.triangles.size(); ++t) {
     const auto& c = part.triangles[t];
     const core::Vec3 centre = (part.vertices[c[0]] + part.vertices[c[1]] + part.vertices[c[2]]) / 3;
     const core::Vec3 normal = core::triangle_normal(part, t);
     bool forward = false, backward = false;
     for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
-      const core::Vec3 moved = poses[i + 1].apply(centre) - poses[i].apply(centre);
-      // The normal half way through the substep.
+      // The normal half way through the substep, and the cosine between it and the motion of `x`.
       const core::Vec3 turned = poses[i].rotate(normal) + poses[i + 1].rotate(normal);
-      const double along = moved.dot(turned);
+      const auto cosine = [&](const core::Vec3& x) {
+        const core::Vec3 moved = poses[i + 1].apply(x) - poses[i].apply(x);
+        const double scale = moved.norm() * turned.norm();
+        return scale > 0 ? moved.dot(turned) / scale : 0.0;
+      };
+      const double at_centre = cosine(centre);
       // A face moving in its own plane sweeps nothing beyond its edges: a back face, also when
       // rounding leaves it a hair in front (the sides of a table moving along its axis).
-      (along > parallel_tolerance * moved.norm() * turned.norm() ? forward : backward) = true;
+      (at_centre > parallel_tolerance ? forward : backward) = true;
+      lean[t] = std::max(lean[t], std::abs(at_centre));
+      for (int k = 0; k < 3; ++k)
+        spread[t] = std::max(spread[t], std::abs(cosine(part.vertices[c[k]]) - at_centre));
     }
     sides[t] = forward == backward ? 0 : (forward ? 1 : -1);
   }
+  if (std::find(sides.begin(), sides.end(), 0) == sides.end()) untangle_silhouette(part, sides, lean, spread);
   return sides;
 }
 
@@ -73,10 +170,7 @@ std::optional<ExactSolid> swept_tube(const SweptPart& part, const std::vector<in
   const core::TriangleMesh& mesh = part.mesh;
   const std::size_t last = poses.size() - 1;
   TubeBuilder tube(mesh, poses);
-  std::unordered_map<std::uint64_t, std::size_t> face_of_edge;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-    for (int e = 0; e < 3; ++e)
-      face_of_edge[edge_key(mesh.triangles[t][e], mesh.triangles[t][(e + 1) % 3])] = t;
+  const std::unordered_map<std::uint64_t, std::size_t> face_of_edge = faces_of_edges(mesh);
 
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& c = mesh.triangles[t];

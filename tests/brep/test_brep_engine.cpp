@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -29,12 +30,13 @@ struct SimulatedCase {
   double rock_length_mm = 0;  ///< of a flat block, along X
 };
 
-SimulatedCase simulate(const std::vector<std::string>& overrides) {
+SimulatedCase simulate(const std::vector<std::string>& overrides,
+                       const std::optional<RegionOfInterest>& region = std::nullopt) {
   SimulatedCase r;
   r.config = core::resolve_config(nlohmann::json::object(), "test", overrides);
   r.bit = core::load_bit(r.config.bit);
   r.motion = core::make_motion(r.config.motion, r.bit);
-  BrepEngine engine(r.config.brep);
+  BrepEngine engine = region ? BrepEngine(r.config.brep, *region) : BrepEngine(r.config.brep);
   core::SimulationInputs in{&r.bit, r.motion.get(), &r.config.rock, r.config.run, 0};
   r.result = core::run_simulation(in, engine);
   r.work = engine.brep_work();
@@ -163,6 +165,36 @@ TEST(BrepEngine, SingleCutterHelixConservesVolume) {
   std::printf("single cutter: %.3f mm3 expected %.3f (%.4f %%); the full annulus %.3f\n", r.measured_volume,
               expected, 100 * (r.measured_volume / expected - 1), annulus * revs);
   EXPECT_NEAR(r.measured_volume, expected, 0.001 * expected);
+}
+
+// A region of interest: the half space x >= 0 (a box through the axis) over the measured
+// revolution. Once steady, a revolution deepens the hole's helical pattern by a pitch, and the
+// rock it removes in a half space through the axis is half the whole: the poses of a revolution
+// come in pairs half a turn apart (30 steps of 6 degrees), which trade the half space for the
+// other. So the region's run, which keeps only the rock in the box, replays the warm-up there
+// and measures only the revolution, removes half of what the whole run does over it.
+TEST(BrepEngine, ARegionOfInterestRemovesItsShareOfTheHelix) {
+  const std::vector<std::string> single{"bit.template=single-cutter", "run.step_deg=6", "brep.tolerance=0.05"};
+  const SimulatedCase whole = simulate(single);
+  const double reach = 200;  // mm, beyond the bit
+  RegionOfInterest half;
+  half.box.extend(core::Vec3(0, -reach, -reach));
+  half.box.extend(core::Vec3(reach, reach, reach));
+  double warmup_end = 0;
+  for (const auto& s : whole.result.steps)
+    if (!s.measured) warmup_end = s.t1_s;
+  half.t0_s = warmup_end;
+  half.t1_s = whole.result.steps.back().t1_s;
+  const SimulatedCase region = simulate(single, half);
+  std::printf("half space: %.4f mm3 of %.4f (%.6f)\n", region.measured_volume, whole.measured_volume,
+              region.measured_volume / whole.measured_volume);
+  EXPECT_NEAR(region.measured_volume, 0.5 * whole.measured_volume, 1e-4 * whole.measured_volume);
+  EXPECT_GT(region.work.skipped_sweeps, 0u);  // the cutter's sweeps over the other half
+  // Nothing is measured outside the time window.
+  for (const auto& s : region.result.steps) {
+    if (s.t1_s > half.t0_s) continue;
+    for (const auto& i : s.interactions.parts) EXPECT_FALSE(i.active());
+  }
 }
 
 }  // namespace

@@ -4,11 +4,14 @@
 #include "brep/swept_tube.hpp"
 
 #include <cmath>
+#include <map>
 
 #include <gtest/gtest.h>
 
 #include "brep/face_labels.hpp"
 #include "brep/swept_hull.hpp"
+#include "core/bit_file.hpp"
+#include "core/config.hpp"
 #include "core/cutter_geometry.hpp"
 #include "core/units.hpp"
 #include "tests/core/mesh_shapes.hpp"
@@ -85,6 +88,45 @@ TEST(SweptTube, FacesThatTurnOverAreTold) {
   EXPECT_NE(std::find(sides.begin(), sides.end(), 0), sides.end());
   const std::vector<int> one_way = face_sides(box, {turned(0), turned(0.1)});
   EXPECT_EQ(std::find(one_way.begin(), one_way.end(), 0), one_way.end());
+}
+
+// How many of the edges at each vertex of `part` part a front face from a back one.
+std::vector<int> silhouette_edges_at_vertices(const core::TriangleMesh& part, const std::vector<int>& sides) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> face_of;
+  for (std::size_t t = 0; t < part.triangles.size(); ++t)
+    for (int e = 0; e < 3; ++e) face_of[{part.triangles[t][e], part.triangles[t][(e + 1) % 3]}] = t;
+  std::vector<int> count(part.vertices.size(), 0);
+  for (const auto& [edge, t] : face_of)
+    if (sides[t] > 0 && sides.at(face_of.at({edge.second, edge.first})) < 0) {
+      ++count[edge.first];
+      ++count[edge.second];
+    }
+  return count;
+}
+
+// The default bit's tables turning with the bit: the triangles of their chamfers' and sides'
+// flat quads, nearly tangent to their motion, fall on opposite sides at their centres (near the
+// axis, where the motion's direction varies most across a face); the sides are chosen so that
+// no vertex has more than two silhouette edges, and the tube over a window is then a solid.
+TEST(SweptTube, UnsettledFacesDoNotPinchTheSilhouette) {
+  const core::Config config = core::resolve_config(nlohmann::json::object(), "test", {});
+  const core::Bit bit = core::load_bit(config.bit);
+  const auto motion = core::make_motion(config.motion, bit);
+  std::vector<core::Pose> window;
+  for (int i = 0; i <= 36; ++i) window.push_back(motion->pose(i * core::deg / motion->spin_rate_rad_s()));
+  int tables = 0;
+  for (const core::Part& part : bit.parts) {
+    if (!core::removes_rock(part.role)) continue;
+    ++tables;
+    const std::vector<int> sides = face_sides(part.mesh, window);
+    for (const int n : silhouette_edges_at_vertices(part.mesh, sides))
+      EXPECT_TRUE(n == 0 || n == 2) << part.name << ": a vertex with " << n << " silhouette edges";
+    if (part.name == "cutter_b1_02") {
+      std::string why;
+      EXPECT_TRUE(swept_tube({part.mesh, part.triangle_regions}, sides, window, face_label::sweep_front, &why)) << why;
+    }
+  }
+  EXPECT_GT(tables, 20);
 }
 
 }  // namespace
