@@ -1,0 +1,124 @@
+// Both engines, behind the one engine interface, against the closed forms of
+// ../shared/cases/README.md, and against each other: the voxel engine within 2 % of the exact
+// one on the same case. Small cases (coarse voxels, coarse steps for the exact engine) so the
+// suite stays fast; bench/ has the fine ones.
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "brep/brep_engine.hpp"
+#include "core/bit_file.hpp"
+#include "core/closed_forms.hpp"
+#include "core/config.hpp"
+#include "core/simulation.hpp"
+#include "core/units.hpp"
+#include "voxel/voxel_engine.hpp"
+
+namespace bitsim {
+namespace {
+
+// One engine and the settings that keep its runs small, with what it is held to.
+struct EngineCase {
+  std::string name;
+  std::vector<std::string> settings;  ///< config overrides for this engine's runs
+  double section_tolerance;           ///< straight cut against the circle's section, relative
+  double helix_tolerance;             ///< single cutter against the annulus, relative
+};
+
+void PrintTo(const EngineCase& e, std::ostream* out) { *out << e.name; }
+
+std::unique_ptr<core::Engine> make_engine(const std::string& name, const core::Config& config) {
+  if (name == "brep") return std::make_unique<brep::BrepEngine>(config.brep);
+  return std::make_unique<voxel::VoxelEngine>(config.voxel);
+}
+
+struct Simulated {
+  core::Config config;
+  core::Bit bit;
+  core::RunResult result;
+  double measured_volume = 0, measured_time = 0;
+};
+
+Simulated simulate(const std::string& engine_name, std::vector<std::string> overrides,
+                   const std::vector<std::string>& settings) {
+  overrides.insert(overrides.end(), settings.begin(), settings.end());
+  Simulated r;
+  r.config = core::resolve_config(nlohmann::json::object(), "test", overrides);
+  r.bit = core::load_bit(r.config.bit);
+  const auto motion = core::make_motion(r.config.motion, r.bit);
+  const std::unique_ptr<core::Engine> engine = make_engine(engine_name, r.config);
+  r.result = core::run_simulation({&r.bit, motion.get(), &r.config.rock, r.config.run, 0}, *engine);
+  for (const auto& s : r.result.steps) {
+    if (!s.measured) continue;
+    r.measured_time += s.t1_s - s.t0_s;
+    for (const auto& i : s.interactions.parts) r.measured_volume += i.cut.removed_volume_mm3;
+  }
+  return r;
+}
+
+class BothEngines : public testing::TestWithParam<EngineCase> {};
+
+// Straight cut of a flat-faced cylinder, 2 mm deep: the section of every fully engaged step
+// against the circular segment's (the exact engine's table is a 72-gon: 0.40 % less).
+TEST_P(BothEngines, StraightCutSection) {
+  const EngineCase& e = GetParam();
+  const Simulated r = simulate(e.name,
+                         {"bit.template=single-cutter", "bit.cutter.chamfer=0", "bit.cutter.back_rake=0",
+                          "motion.type=linear", "motion.depth=2", "motion.length=20", "rock.initial=flat",
+                          "run.step_mm=0.5"},
+                         e.settings);
+  double most = 0;
+  for (const auto& s : r.result.steps) most = std::max(most, s.interactions.parts[0].cut.removed_volume_mm3);
+  double sum = 0;
+  int engaged = 0;
+  for (const auto& s : r.result.steps) {
+    const core::CutRecord& cut = s.interactions.parts[0].cut;
+    if (cut.removed_volume_mm3 < 0.97 * most) continue;
+    sum += cut.section_mm2;
+    ++engaged;
+  }
+  ASSERT_GT(engaged, 10);
+  const double expected = core::straight_cut_section(8.0, 2.0, 0.0);
+  std::printf("%s: section %.4f, circle %.4f (%.3f %%)\n", e.name.c_str(), sum / engaged, expected,
+              100 * (sum / engaged / expected - 1));
+  EXPECT_NEAR(sum / engaged, expected, e.section_tolerance * expected);
+}
+
+// Single-cutter helix: a measured revolution removes pi (r_max^2 - r_min^2) p, less the threads
+// a lone cutter leaves on its groove's walls (about 0.5 % here; tests/brep counts them).
+TEST_P(BothEngines, SingleCutterHelixConservesVolume) {
+  const EngineCase& e = GetParam();
+  const Simulated r = simulate(e.name, {"bit.template=single-cutter"}, e.settings);
+  const core::Cutter& c = r.bit.cutters.at(0);
+  const double p = r.config.motion.rop_mm_s * 2 * core::pi / r.config.motion.rpm_rad_s;
+  const double revolutions = r.measured_time * r.config.motion.rpm_rad_s / (2 * core::pi);
+  const double annulus = core::pi * (c.reach_max_mm * c.reach_max_mm - c.reach_min_mm * c.reach_min_mm);
+  const double expected = annulus * p * revolutions;
+  std::printf("%s: %.1f mm3, annulus %.1f (%.3f %%)\n", e.name.c_str(), r.measured_volume, expected,
+              100 * (r.measured_volume / expected - 1));
+  EXPECT_NEAR(r.measured_volume, expected, e.helix_tolerance * expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(Engines, BothEngines,
+                         testing::Values(EngineCase{"voxel", {"voxel.size=0.25", "run.step_deg=3"}, 0.05, 0.02},
+                                         EngineCase{"brep", {"brep.tolerance=0.05", "run.step_deg=6"}, 0.005, 0.01}),
+                         [](const testing::TestParamInfo<EngineCase>& info) { return info.param.name; });
+
+// The same case on both: the voxel engine's removed volume within 2 % of the exact engine's
+// (the accuracy the screening is held to), step by step summed over the measured revolution.
+TEST(BothEngines, TheVoxelEngineIsWithinTwoPercentOfTheExactOne) {
+  const std::vector<std::string> single{"bit.template=single-cutter", "run.step_deg=6"};
+  const Simulated exact = simulate("brep", single, {"brep.tolerance=0.05"});
+  const Simulated voxels = simulate("voxel", single, {"voxel.size=0.25"});
+  std::printf("voxel %.1f mm3, brep %.1f (%.3f %%)\n", voxels.measured_volume, exact.measured_volume,
+              100 * (voxels.measured_volume / exact.measured_volume - 1));
+  EXPECT_NEAR(voxels.measured_volume, exact.measured_volume, 0.02 * exact.measured_volume);
+}
+
+}  // namespace
+}  // namespace bitsim
