@@ -49,7 +49,9 @@ constexpr double step_sweep_growth = 1e-7;
 // and no two consecutive ones alike (steps of the golden ratio): consecutive sweeps part by at
 // least a third of the unit (about 3e-9 mm for a 16 mm table), which makes those touches thin
 // overlaps, and the removed volume changes by some 1e-8 of itself.
+// Below step_sweep_growth: the sweeps that cut a chip at the steps' ends must pass outside it.
 constexpr double window_growth_unit = 1e-8;
+static_assert(2 * window_growth_unit < step_sweep_growth, "the steps' sweeps must contain the window's");
 
 double window_growth(std::size_t window) {
   if (window == 0) return 0;
