@@ -369,6 +369,16 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
       WallClock::time_point phase = WallClock::now();
       std::vector<Sweep> sweeps;
       const SweptPart swept{scaled(piece.part.mesh, window_growth(work.windows)), piece.part.regions};
+      // Every sweep's vertices are the piece's at the window's poses: clear of the region of
+      // interest, none of them need be built.
+      if (m.region) {
+        core::Box placed;
+        for (const core::Pose& pose : poses) placed.extend(core::bounding_box(core::transformed(swept.mesh, pose)));
+        if (!m.in_region(placed)) {
+          ++work.skipped_sweeps;
+          continue;
+        }
+      }
       plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, sweeps, work);
       work.sweeps += sweeps.size();
       work.sweeps_s += seconds_since(phase);
