@@ -1,13 +1,10 @@
 // Writing a results folder so that an interrupted write never looks complete (results.hpp).
 #include "core/results.hpp"
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <functional>
 
 #include "core/error.hpp"
+#include "core/file_output.hpp"
 
 namespace bitsim::core {
 namespace {
@@ -19,15 +16,6 @@ const char* const staging_name = ".partial";
 
 [[noreturn]] void fail(const fs::path& path, const std::string& what, const std::string& reason) {
   throw RunError(path.string() + ": cannot " + what + (reason.empty() ? "" : ": " + reason));
-}
-
-void write_file(const fs::path& path, const std::function<void(std::ostream&)>& fill) {
-  errno = 0;
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) fail(path, "create file", errno ? std::strerror(errno) : "");
-  fill(out);
-  out.close();
-  if (!out) fail(path, "write file", errno ? std::strerror(errno) : "");
 }
 
 void move_into_place(const fs::path& from, const fs::path& to) {
@@ -48,9 +36,10 @@ fs::path prepare_folder(const std::string& out_dir) {
 
 }  // namespace
 
-void write_results(const std::string& out_dir, const ResultsInputs& inputs) {
+nlohmann::ordered_json write_results(const std::string& out_dir, const ResultsInputs& inputs) {
   // Computed before anything is touched, so that a failure here leaves an older result whole.
-  const std::string summary = summary_json(inputs).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+  nlohmann::ordered_json summary_content = summary_json(inputs);
+  const std::string summary = summary_content.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 
   const fs::path dir = prepare_folder(out_dir);
   std::error_code ec;
@@ -69,8 +58,8 @@ void write_results(const std::string& out_dir, const ResultsInputs& inputs) {
       {"steps.csv", write_steps_csv}, {"cutters.csv", write_cutters_csv}, {"contacts.csv", write_contacts_csv}};
   try {
     for (const auto& [name, writer] : tables)
-      write_file(staging / name, [&, writer = writer](std::ostream& out) { writer(out, inputs); });
-    write_file(staging / summary_name, [&](std::ostream& out) { out << summary; });
+      write_file((staging / name).string(), [&, writer = writer](std::ostream& out) { writer(out, inputs); });
+    write_file((staging / summary_name).string(), [&](std::ostream& out) { out << summary; });
     for (const auto& [name, writer] : tables) move_into_place(staging / name, dir / name);
     move_into_place(staging / summary_name, dir / summary_name);
   } catch (...) {
@@ -80,6 +69,7 @@ void write_results(const std::string& out_dir, const ResultsInputs& inputs) {
   // The result is complete; an empty staging folder that will not go is harmless, and the next
   // write clears it, so this failure is not reported.
   fs::remove(staging, ec);
+  return summary_content;
 }
 
 }  // namespace bitsim::core

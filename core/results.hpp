@@ -80,7 +80,8 @@ struct ResultsInputs {
 ///        written, renamed or removed. `out_dir` then holds no summary.json (unless the older
 ///        one could not be removed, which is that error) and no `.partial/`; CSV files already
 ///        moved into place may remain, marked incomplete by the missing summary.
-void write_results(const std::string& out_dir, const ResultsInputs& inputs);
+/// @return the summary written.
+nlohmann::ordered_json write_results(const std::string& out_dir, const ResultsInputs& inputs);
 
 /// The content of summary.json (see the file comment).
 nlohmann::ordered_json summary_json(const ResultsInputs& inputs);

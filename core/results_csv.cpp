@@ -1,11 +1,9 @@
 // The per-step CSV files of a results folder (results.hpp).
 #include <cassert>
-#include <charconv>
-#include <initializer_list>
 #include <ostream>
 #include <string>
-#include <string_view>
 
+#include "core/csv.hpp"
 #include "core/results.hpp"
 #include "core/units.hpp"
 
@@ -13,54 +11,6 @@ namespace bitsim::core {
 namespace {
 
 constexpr double Nm_per_Nmm = 1e-3;
-
-// One CSV file: the header on construction, then rows whose field count is checked against it.
-// Fields are comma-separated, RFC 4180 quoting for text that needs it, numbers in the shortest
-// form that reads back to the same double (std::to_chars ignores the locale).
-class CsvWriter {
-public:
-  CsvWriter(std::ostream& out, std::initializer_list<const char*> columns) : out_(out), columns_(columns.size()) {
-    for (const char* column : columns) text(column);
-    end_row();
-  }
-
-  CsvWriter& number(double value) {
-    if (value == 0) value = 0;  // -0 and 0 print alike
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    assert(result.ec == std::errc());
-    return field(std::string_view(buffer, static_cast<std::size_t>(result.ptr - buffer)));
-  }
-
-  CsvWriter& count(long long value) { return field(std::to_string(value)); }
-
-  CsvWriter& text(std::string_view value) {
-    if (value.find_first_of(",\"\r\n") == std::string_view::npos) return field(value);
-    std::string quoted = "\"";
-    for (const char c : value) {
-      if (c == '"') quoted += '"';
-      quoted += c;
-    }
-    return field(quoted + "\"");
-  }
-
-  void end_row() {
-    assert(fields_ == columns_);
-    out_ << '\n';
-    fields_ = 0;
-  }
-
-private:
-  CsvWriter& field(std::string_view value) {
-    if (fields_++ > 0) out_ << ',';
-    out_ << value;
-    return *this;
-  }
-
-  std::ostream& out_;
-  std::size_t columns_;
-  std::size_t fields_ = 0;
-};
 
 long long as_count(std::size_t n) { return static_cast<long long>(n); }
 

@@ -8,15 +8,14 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/bit_file.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "core/mesh_io.hpp"
 #include "core/results.hpp"
-#include "core/simulation.hpp"
 #include "core/wall_clock.hpp"
-#include "tools/commands.hpp"
 #include "brep/brep_engine.hpp"
+#include "tools/case_run.hpp"
+#include "tools/commands.hpp"
 #include "tools/progress.hpp"
 #include "voxel/voxel_engine.hpp"
 
@@ -58,12 +57,6 @@ void make_parent_folder(const std::string& path) {
   std::error_code error;
   fs::create_directories(folder, error);
   if (error) throw core::RunError(path + ": cannot create folder '" + folder.string() + "': " + error.message());
-}
-
-// The engine a run asked for.
-std::unique_ptr<core::Engine> make_engine(const std::string& name, const core::Config& config) {
-  if (name == "brep") return std::make_unique<brep::BrepEngine>(config.brep);
-  return std::make_unique<voxel::VoxelEngine>(config.voxel);
 }
 
 // Checked before the run, so that a hole the engine cannot write does not waste it.
@@ -159,40 +152,13 @@ void simulate(const SimulateArguments& arguments) {
   progress_options.label = "simulate";
   auto progress = std::make_unique<TerminalProgress>(progress_options);
 
-  const core::Config config = core::load_config(arguments.case_arguments.config, arguments.case_arguments.overrides);
-  const core::Bit bit = core::load_bit(config.bit);
+  core::Config config = core::load_config(arguments.case_arguments.config, arguments.case_arguments.overrides);
   const std::string folder = results_folder(arguments);
   check_results_folder(folder);
   check_hole_path(arguments.hole, arguments.engine);
-  const std::unique_ptr<core::Motion> motion = core::make_motion(config.motion, bit);
-  const std::unique_ptr<core::Engine> engine_owner = make_engine(arguments.engine, config);
-  core::Engine& engine = *engine_owner;
-  std::vector<std::pair<std::string, double>> phases;
-  phases.emplace_back("setup", seconds_since(command_start));
-
-  const Clock::time_point run_start = Clock::now();
-  const core::SimulationInputs inputs{&bit, motion.get(), &config.rock, config.run,
-                                      config.motion.build_direction_rad};
-  const core::RunResult run = core::run_simulation(inputs, engine, progress.get());
+  CaseRun run(std::move(config), engine_kind(arguments.engine), command_start);
+  run.run(progress.get());
   progress.reset();  // the previous SIGINT handler is back
-  const double run_s = seconds_since(run_start);
-  const core::RunTimes& times = run.times;
-  phases.emplace_back("start", times.start_s);
-  phases.emplace_back("kinematics", times.kinematics_s);
-  phases.emplace_back("sweep", run.work.sweep_s);
-  if (const auto* exact = dynamic_cast<const brep::BrepEngine*>(&engine)) {
-    // The exact engine's sweep by phase.
-    const brep::BrepWork& w = exact->brep_work();
-    phases.emplace_back("sweep: solids", w.sweeps_s);
-    phases.emplace_back("sweep: removal", w.removal_s);
-    phases.emplace_back("sweep: chips", w.chips_s);
-    phases.emplace_back("sweep: rounding", w.settle_s);
-  }
-  phases.emplace_back("measures", run.work.measures_s);
-  phases.emplace_back("forces", times.forces_s);
-  // The progress display and whatever else the phases above do not cover.
-  phases.emplace_back("other", std::max(0.0, run_s - times.start_s - times.kinematics_s - run.work.sweep_s -
-                                                 run.work.measures_s - times.forces_s));
 
   // Exports before the results, so that a failed export leaves no summary.json claiming a
   // complete result.
@@ -200,20 +166,18 @@ void simulate(const SimulateArguments& arguments) {
   if (!arguments.hole.empty() || !arguments.contacts.empty()) {
     const Clock::time_point export_start = Clock::now();
     if (!arguments.hole.empty()) {
-      export_hole(engine, arguments.hole);
+      export_hole(run.engine(), arguments.hole);
       notes.push_back("wrote " + arguments.hole + " (the hole at the end of the run)");
     }
-    if (!arguments.contacts.empty()) notes.push_back(export_contacts(bit, run, arguments.contacts));
-    phases.emplace_back("export", seconds_since(export_start));
+    if (!arguments.contacts.empty()) notes.push_back(export_contacts(run.bit(), run.result(), arguments.contacts));
+    run.add_phase("export", seconds_since(export_start));
   }
 
-  const core::ResultsInputs results{&config, &bit, motion.get(), &run, engine.name(), seconds_since(command_start),
-                                    phases};
   const Clock::time_point write_start = Clock::now();
-  core::write_results(folder, results);
+  const Json summary = run.write_results(folder);
   const double write_s = seconds_since(write_start);
   if (arguments.quiet) return;
-  print_summary(std::cout, folder, core::summary_json(results), write_s);
+  print_summary(std::cout, folder, summary, write_s);
   for (const std::string& note : notes) std::cout << note << "\n";
 }
 

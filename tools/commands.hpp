@@ -24,6 +24,8 @@ void register_bit_command(CLI::App& app);
 void register_config_command(CLI::App& app);
 void register_run_commands(CLI::App& app);  ///< simulate, sweep, refine, compare, report
 void register_simulate_command(CLI::App& app);  ///< called by register_run_commands
+void register_sweep_command(CLI::App& app);     ///< called by register_run_commands
+void register_compare_command(CLI::App& app);   ///< called by register_run_commands
 
 /// Adds the CONFIG positional and --set to `command`.
 void add_case_arguments(CLI::App& command, CaseArguments& arguments, bool config_required);

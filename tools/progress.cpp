@@ -1,6 +1,7 @@
 // The progress bar and the SIGINT flag behind TerminalProgress (progress.hpp).
 #include "tools/progress.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstdio>
@@ -66,29 +67,34 @@ bool TerminalProgress::cancelled() const {
 }
 
 void TerminalProgress::on_step(std::size_t done, std::size_t total) {
-  if (!drawing_) return;
-  const Clock::time_point now = Clock::now();
-  if (done < total && seconds_between(last_draw_, now) < options_.redraw_interval_s) return;
-  draw(done, total, now);
-  last_draw_ = now;
-  if (done >= total) finish();
+  on_progress(static_cast<double>(done), total);
 }
 
-void TerminalProgress::draw(std::size_t done, std::size_t total, Clock::time_point now) {
-  const double fraction = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
+void TerminalProgress::on_progress(double done, std::size_t total) {
+  if (!drawing_) return;
+  const Clock::time_point now = Clock::now();
+  const bool last = done >= static_cast<double>(total);
+  if (!last && seconds_between(last_draw_, now) < options_.redraw_interval_s) return;
+  draw(done, total, now);
+  last_draw_ = now;
+  if (last) finish();
+}
+
+void TerminalProgress::draw(double done, std::size_t total, Clock::time_point now) {
+  const double fraction = total > 0 ? std::min(1.0, done / static_cast<double>(total)) : 1.0;
   const int filled = static_cast<int>(fraction * bar_cells);
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.resize(bar_cells, '-');
   const double elapsed = seconds_between(created_, now);
   std::string eta = "--:--";
   if (done > 0) {
-    const double per_step = seconds_between(first_poll_, now) / static_cast<double>(done);
-    eta = clock_text(per_step * static_cast<double>(total - done));
+    const double per_unit = seconds_between(first_poll_, now) / done;
+    eta = clock_text(per_unit * std::max(0.0, static_cast<double>(total) - done));
   }
   char text[256];
-  std::snprintf(text, sizeof text, "%s%s[%s] %3d%%  %zu/%zu steps  %s elapsed  ETA %s", options_.label.c_str(),
-                options_.label.empty() ? "" : " ", bar.c_str(), static_cast<int>(fraction * 100), done, total,
-                clock_text(elapsed).c_str(), eta.c_str());
+  std::snprintf(text, sizeof text, "%s%s[%s] %3d%%  %zu/%zu %s  %s elapsed  ETA %s", options_.label.c_str(),
+                options_.label.empty() ? "" : " ", bar.c_str(), static_cast<int>(fraction * 100),
+                static_cast<std::size_t>(done), total, options_.unit.c_str(), clock_text(elapsed).c_str(), eta.c_str());
   std::string line = text;
   const std::size_t width = line.size();
   if (width < last_width_) line.append(last_width_ - width, ' ');  // cover a longer previous bar

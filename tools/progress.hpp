@@ -17,6 +17,7 @@ struct ProgressOptions {
   bool show = true;                ///< false (--quiet): never draw; SIGINT still cancels
   double redraw_interval_s = 0.1;  ///< the bar is redrawn at most this often (and at the end)
   std::string label;               ///< printed before the bar, e.g. "simulate"
+  std::string unit = "steps";      ///< what is counted, after "151/360"
 };
 
 /// Draws "<label> [####----]  42%  151/360 steps  0:12 elapsed  ETA 0:17" on stderr, redrawn
@@ -39,6 +40,10 @@ public:
   TerminalProgress& operator=(const TerminalProgress&) = delete;
 
   void on_step(std::size_t done, std::size_t total) override;
+  /// The same with a fractional count (a sweep: whole sets done plus the running sets' parts);
+  /// the count shown is its whole part. Not thread-safe: callers from several threads must
+  /// serialise their calls, and their cancelled() polls.
+  void on_progress(double done, std::size_t total);
   bool cancelled() const override;
 
   /// Ends the bar's line, if one was drawn, so that later output starts on a fresh line.
@@ -48,7 +53,7 @@ public:
 private:
   using Clock = std::chrono::steady_clock;
 
-  void draw(std::size_t done, std::size_t total, Clock::time_point now);
+  void draw(double done, std::size_t total, Clock::time_point now);
 
   ProgressOptions options_;
   bool drawing_;                          // options_.show and stderr is a terminal

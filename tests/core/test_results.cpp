@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/units.hpp"
 #include "tests/core/mesh_shapes.hpp"
+#include "tests/core/test_support.hpp"
 
 namespace bitsim::core {
 namespace {
@@ -196,21 +197,7 @@ struct RotaryCase {
   }
 };
 
-// A fresh empty folder for one test, removed afterwards.
-class TempDir {
-public:
-  TempDir() {
-    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("bitsim_test_results_" + std::string(test->name()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-
-private:
-  fs::path path_;
-};
+using test::TempDir;
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -2,6 +2,9 @@
 /// @file test_support.hpp
 /// @brief Small helpers shared by the core tests.
 
+#include <filesystem>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "core/bit_design.hpp"
@@ -9,6 +12,25 @@
 #include "core/units.hpp"
 
 namespace bitsim::test {
+
+/// A fresh empty folder for one test, removed afterwards.
+class TempDir {
+public:
+  TempDir() {
+    const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            ("bitsim_test_" + std::string(test->test_suite_name()) + "_" + std::string(test->name()));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() { std::filesystem::remove_all(path_); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+private:
+  std::filesystem::path path_;
+};
 
 /// Component-wise EXPECT_NEAR of two vectors.
 inline void expect_vec_near(const core::Vec3& actual, const core::Vec3& expected, double tolerance) {

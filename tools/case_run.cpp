@@ -1,0 +1,79 @@
+// One case on one engine (case_run.hpp).
+#include "tools/case_run.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+#include "brep/brep_engine.hpp"
+#include "core/bit_file.hpp"
+#include "voxel/voxel_engine.hpp"
+
+namespace bitsim::tools {
+
+using core::seconds_since;
+using Clock = core::WallClock;
+
+EngineKind engine_kind(const std::string& name) {
+  assert(name == "voxel" || name == "brep");
+  return name == "brep" ? EngineKind::brep : EngineKind::voxel;
+}
+
+const char* engine_name(EngineKind kind) { return kind == EngineKind::brep ? "brep" : "voxel"; }
+
+namespace {
+
+std::unique_ptr<core::Engine> make_engine(EngineKind kind, const core::Config& config) {
+  if (kind == EngineKind::brep) return std::make_unique<brep::BrepEngine>(config.brep);
+  return std::make_unique<voxel::VoxelEngine>(config.voxel);
+}
+
+}  // namespace
+
+void check_case(const core::Config& config) {
+  const core::Bit bit = core::load_bit(config.bit);
+  (void)core::make_motion(config.motion, bit);
+}
+
+CaseRun::CaseRun(core::Config config, EngineKind engine, Clock::time_point started)
+    : started_(started),
+      config_(std::move(config)),
+      bit_(core::load_bit(config_.bit)),
+      motion_(core::make_motion(config_.motion, bit_)),
+      engine_(make_engine(engine, config_)) {
+  phases_.emplace_back("setup", seconds_since(started_));
+}
+
+void CaseRun::run(core::ProgressHook* progress) {
+  const Clock::time_point run_start = Clock::now();
+  const core::SimulationInputs inputs{&bit_, motion_.get(), &config_.rock, config_.run,
+                                      config_.motion.build_direction_rad};
+  result_ = core::run_simulation(inputs, *engine_, progress);
+  const double run_s = seconds_since(run_start);
+  const core::RunTimes& times = result_.times;
+  phases_.emplace_back("start", times.start_s);
+  phases_.emplace_back("kinematics", times.kinematics_s);
+  phases_.emplace_back("sweep", result_.work.sweep_s);
+  if (const auto* exact = dynamic_cast<const brep::BrepEngine*>(engine_.get())) {
+    // The exact engine's sweep by phase.
+    const brep::BrepWork& w = exact->brep_work();
+    phases_.emplace_back("sweep: solids", w.sweeps_s);
+    phases_.emplace_back("sweep: removal", w.removal_s);
+    phases_.emplace_back("sweep: chips", w.chips_s);
+    phases_.emplace_back("sweep: rounding", w.settle_s);
+  }
+  phases_.emplace_back("measures", result_.work.measures_s);
+  phases_.emplace_back("forces", times.forces_s);
+  // The progress display and whatever else the phases above do not cover.
+  phases_.emplace_back("other", std::max(0.0, run_s - times.start_s - times.kinematics_s - result_.work.sweep_s -
+                                                  result_.work.measures_s - times.forces_s));
+}
+
+core::ResultsInputs CaseRun::results_inputs() const {
+  return {&config_, &bit_, motion_.get(), &result_, engine_->name(), seconds_since(started_), phases_};
+}
+
+nlohmann::ordered_json CaseRun::write_results(const std::string& folder) const {
+  return core::write_results(folder, results_inputs());
+}
+
+}  // namespace bitsim::tools

@@ -1,0 +1,99 @@
+// The files of a sweep folder (sweep_files.hpp).
+#include "tools/sweep_files.hpp"
+
+#include <fstream>
+
+#include "core/error.hpp"
+#include "core/file_output.hpp"
+#include "tools/sweep.hpp"
+
+namespace bitsim::tools {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+// The loads whose mean, min and max a row gives, as summary.json names them.
+const char* const row_loads[] = {"wob_N",  "tob_Nm",         "side_force_N",  "imbalance_pct",
+                                 "mse_MPa", "aggressiveness", "walk_angle_deg"};
+
+std::vector<std::string> result_columns() {
+  std::vector<std::string> columns{"status", "removed_volume_per_rev_mm3", "removed_volume_mm3", "doc_per_rev_mm"};
+  for (const char* load : row_loads)
+    for (const char* statistic : {"mean", "min", "max"}) columns.push_back(std::string(load) + "_" + statistic);
+  for (const char* column : {"flags", "steps", "wall_time_s", "folder", "error"}) columns.emplace_back(column);
+  return columns;
+}
+
+void number_or_empty(core::CsvWriter& csv, const Json& value) {
+  if (value.is_number())
+    csv.number(value.get<double>());
+  else
+    csv.text("");
+}
+
+}  // namespace
+
+const std::vector<std::string> sweep_result_columns = result_columns();
+
+void write_summary_fields(core::CsvWriter& csv, const Json& summary) {
+  const auto field = [&summary](const char* key) { return summary.is_object() ? summary.value(key, Json()) : Json(); };
+  number_or_empty(csv, field("removed_volume_per_rev_mm3"));
+  number_or_empty(csv, field("removed_volume_mm3"));
+  const Json loads = field("loads");
+  number_or_empty(csv, loads.is_object() ? loads.value("doc_per_rev_mm", Json()) : Json());
+  for (const char* load : row_loads) {
+    const Json statistics = loads.is_object() ? loads.value(load, Json()) : Json();
+    for (const char* statistic : {"mean", "min", "max"})
+      number_or_empty(csv, statistics.is_object() ? statistics.value(statistic, Json()) : Json());
+  }
+  const Json flags = field("flags");
+  if (flags.is_array())
+    csv.count(static_cast<long long>(flags.size()));
+  else
+    csv.text("");
+  number_or_empty(csv, field("steps"));
+  number_or_empty(csv, field("wall_time_s"));
+}
+
+Json read_sweep_definition(const fs::path& folder) {
+  const fs::path path = folder / sweep_definition_name;
+  std::ifstream in(path);
+  if (!in) throw core::InputError(folder.string() + ": not a sweep folder (no " + sweep_definition_name + ")");
+  Json definition = Json::parse(in, nullptr, false);
+  if (definition.is_discarded() || !definition.is_object() || !definition.contains("sweep") ||
+      !definition.contains("shard"))
+    throw core::InputError(path.string() + ": does not read as a sweep definition");
+  return definition;
+}
+
+void claim_sweep_folder(const fs::path& folder, const nlohmann::ordered_json& definition, const core::Shard& shard) {
+  std::error_code ec;
+  if (fs::exists(folder, ec) && !fs::is_directory(folder, ec))
+    throw core::InputError(folder.string() + ": exists and is not a folder; choose another --out");
+  if (fs::exists(folder / sweep_definition_name, ec)) {
+    const Json earlier = read_sweep_definition(folder);
+    const Json now(definition);
+    std::string differs;
+    for (const auto& [key, value] : now.items())
+      if (differs.empty() && (!earlier["sweep"].contains(key) || earlier["sweep"][key] != value)) differs = key;
+    if (earlier["sweep"].size() != now.size() && differs.empty()) differs = "its fields";
+    if (differs.empty() && earlier["shard"] != shard.text()) differs = "the share (" + earlier["shard"].dump() + ")";
+    if (!differs.empty())
+      throw core::InputError(folder.string() + ": holds another sweep (" + differs + " differs from this one's); " +
+                             "choose another --out, or remove the folder to start again");
+    return;
+  }
+  if (fs::exists(folder, ec) && !fs::is_empty(folder, ec))
+    throw core::InputError(folder.string() + ": is not empty and holds no sweep; choose another --out");
+  fs::create_directories(folder, ec);
+  if (ec) throw core::RunError(folder.string() + ": cannot create the sweep folder: " + ec.message());
+  nlohmann::ordered_json content;
+  content["bitsim_version"] = BITSIM_VERSION;
+  content["sweep"] = definition;
+  content["shard"] = shard.text();
+  core::write_file_atomically((folder / sweep_definition_name).string(),
+                              [&content](std::ostream& out) { out << content.dump(2) << "\n"; });
+}
+
+}  // namespace bitsim::tools
