@@ -414,6 +414,7 @@ Config resolve_config(const json& user_in, const std::string& source, const std:
 
   Config c;
   c.source = source;
+  c.base_dir = base_dir;
   c.bit = resolve_bit(r, resolved["bit"], base_dir);
   c.motion = resolve_motion(r, resolved["motion"], base_dir);
   c.rock = resolve_rock(r, resolved["rock"], resolved["models"], base_dir);

@@ -29,6 +29,7 @@ struct BitSource {
 
 struct Config {
   std::string source;          ///< the config file, or "<default case>"
+  std::string base_dir = ".";  ///< the folder its relative file paths (bit.file, ...) are taken from
   nlohmann::json resolved;     ///< every key in config units: what results echo back
   BitSource bit;
   MotionOptions motion;        ///< table samples are loaded for motion.type = table

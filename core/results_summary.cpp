@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <filesystem>
 
 #include "core/results.hpp"
 
@@ -210,6 +211,8 @@ nlohmann::ordered_json summary_json(const ResultsInputs& in) {
   s["bitsim_version"] = BITSIM_VERSION;
   s["engine"] = in.engine;
   s["config"] = Json(in.config->resolved);
+  // Where the config's relative file paths lead, so the result can be rerun (refine) from anywhere.
+  s["config_folder"] = std::filesystem::absolute(in.config->base_dir).lexically_normal().string();
   s["steps"] = run.steps.size();
   s["measured_steps"] = measured.size();
   s["simulated_time_s"] = run.steps.empty() ? 0.0 : run.steps.back().t1_s - run.steps.front().t0_s;

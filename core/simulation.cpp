@@ -35,37 +35,9 @@ StepSpan make_span(const Motion& motion, const Schedule& schedule, std::size_t k
   return span;
 }
 
-// The forces layer on one step's records: velocities, sections, forces, loads. Velocities are
-// taken at mid-step, where the removed chip's centroid lies on average.
-void complete_step(StepResult& step, const Bit& bit, const Motion& motion, const RockOptions& rock,
-                   const LoadContext& context, const std::string& engine) {
-  if (step.interactions.parts.size() != bit.parts.size()) {
-    throw RunError(engine + " engine: step " + std::to_string(step.index) + " returned " +
-                   std::to_string(step.interactions.parts.size()) + " part records for " +
-                   std::to_string(bit.parts.size()) + " parts");
-  }
-  const double t_mid = 0.5 * (step.t0_s + step.t1_s);
-  const Twist twist = motion.twist(t_mid);
-  const Pose pose_mid = motion.pose(t_mid);
-  const Vec3 origin = pose_mid.translation;
-  step.forces.resize(bit.parts.size());
-  for (std::size_t p = 0; p < bit.parts.size(); ++p) {
-    Interaction& record = step.interactions.parts[p];
-    record.part = static_cast<int>(p);
-    const Part& part = bit.parts[p];
-    if (removes_rock(part.role)) {
-      if (record.cut.removed_volume_mm3 <= 0) continue;
-      complete_cut_record(record.cut, twist, origin, step.t1_s - step.t0_s);
-      const RockLayer& layer = layer_at(rock, record.cut.centroid);
-      step.forces[p] = cutting_force(record.cut, bit.cutters.at(part.cutter), layer.cutting);
-    } else {
-      if (record.contact.area_mm2 <= 0) continue;
-      record.contact.velocity_mm_s = twist.velocity_at(record.contact.centroid, origin);
-      const RockLayer& layer = layer_at(rock, record.contact.centroid);
-      step.forces[p] = contact_force(record.contact, layer.contact);
-    }
-  }
-  step.loads = bit_loads(step.forces, pose_mid, context);
+LoadContext load_context(const SimulationInputs& inputs) {
+  return {inputs.bit->diameter_mm, inputs.motion->rop_mm_s(), inputs.motion->spin_rate_rad_s(),
+          inputs.build_direction_rad};
 }
 
 }  // namespace
@@ -74,6 +46,35 @@ void complete_cut_record(CutRecord& record, const Twist& twist, const Vec3& orig
   record.velocity_mm_s = twist.velocity_at(record.centroid, origin);
   const double speed = record.velocity_mm_s.norm();
   record.section_mm2 = (speed > 0 && dt_s > 0) ? record.removed_volume_mm3 / (speed * dt_s) : 0.0;
+}
+
+// Velocities are taken at mid-step, where the removed chip's centroid lies on average.
+void complete_step(StepResult& step, const SimulationInputs& inputs) {
+  const Bit& bit = *inputs.bit;
+  const Motion& motion = *inputs.motion;
+  assert(step.interactions.parts.size() == bit.parts.size());
+  const double t_mid = 0.5 * (step.t0_s + step.t1_s);
+  const Twist twist = motion.twist(t_mid);
+  const Pose pose_mid = motion.pose(t_mid);
+  const Vec3 origin = pose_mid.translation;
+  step.forces.assign(bit.parts.size(), PartForce{});
+  for (std::size_t p = 0; p < bit.parts.size(); ++p) {
+    Interaction& record = step.interactions.parts[p];
+    record.part = static_cast<int>(p);
+    const Part& part = bit.parts[p];
+    if (removes_rock(part.role)) {
+      if (record.cut.removed_volume_mm3 <= 0) continue;
+      complete_cut_record(record.cut, twist, origin, step.t1_s - step.t0_s);
+      const RockLayer& layer = layer_at(*inputs.rock, record.cut.centroid);
+      step.forces[p] = cutting_force(record.cut, bit.cutters.at(part.cutter), layer.cutting);
+    } else {
+      if (record.contact.area_mm2 <= 0) continue;
+      record.contact.velocity_mm_s = twist.velocity_at(record.contact.centroid, origin);
+      const RockLayer& layer = layer_at(*inputs.rock, record.contact.centroid);
+      step.forces[p] = contact_force(record.contact, layer.contact);
+    }
+  }
+  step.loads = bit_loads(step.forces, pose_mid, load_context(inputs));
 }
 
 RunResult run_simulation(const SimulationInputs& inputs, Engine& engine, ProgressHook* progress) {
@@ -90,8 +91,6 @@ RunResult run_simulation(const SimulationInputs& inputs, Engine& engine, Progres
   times.start_s = seconds_since(phase);
 
   const double radius = bit_radius(bit);
-  const LoadContext context{bit.diameter_mm, motion.rop_mm_s(), motion.spin_rate_rad_s(),
-                            inputs.build_direction_rad};
   const std::size_t total = result.schedule.step_count();
   const std::size_t window_steps = std::max<std::size_t>(1, engine.window_steps(motion, result.schedule));
   result.steps.reserve(total);
@@ -125,7 +124,12 @@ RunResult run_simulation(const SimulationInputs& inputs, Engine& engine, Progres
       step.bit_angle_rad = motion.spin_rate_rad_s() * span.t1_s;
       step.pose = span.poses.back();
       step.interactions = std::move(interactions[w]);
-      complete_step(step, bit, motion, *inputs.rock, context, engine.name());
+      if (step.interactions.parts.size() != bit.parts.size()) {
+        throw RunError(engine.name() + " engine: step " + std::to_string(step.index) + " returned " +
+                       std::to_string(step.interactions.parts.size()) + " part records for " +
+                       std::to_string(bit.parts.size()) + " parts");
+      }
+      complete_step(step, inputs);
       result.steps.push_back(std::move(step));
     }
     times.forces_s += seconds_since(phase);

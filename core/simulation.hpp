@@ -62,6 +62,12 @@ struct RunResult {
 ///        run is cancelled through `progress`.
 RunResult run_simulation(const SimulationInputs& inputs, Engine& engine, ProgressHook* progress = nullptr);
 
+/// The forces layer on one step's interaction records, as run_simulation applies it after each
+/// engine call: velocities, sections, part forces (step.forces) and bit loads (step.loads).
+/// For records changed afterwards (refine puts the exact engine's in place of the voxel ones).
+/// `step.interactions.parts` must hold one record per part of inputs.bit.
+void complete_step(StepResult& step, const SimulationInputs& inputs);
+
 /// Fills the velocity of `record` (from `twist` at bit origin `origin`) and the cut section
 /// removed_volume / (|v| dt). Shared by every engine's records.
 void complete_cut_record(CutRecord& record, const Twist& twist, const Vec3& origin, double dt_s);

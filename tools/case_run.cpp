@@ -43,11 +43,22 @@ CaseRun::CaseRun(core::Config config, EngineKind engine, Clock::time_point start
   phases_.emplace_back("setup", seconds_since(started_));
 }
 
+CaseRun::CaseRun(core::Config config, const brep::RegionOfInterest& region)
+    : started_(Clock::now()),
+      config_(std::move(config)),
+      bit_(core::load_bit(config_.bit)),
+      motion_(core::make_motion(config_.motion, bit_)),
+      engine_(std::make_unique<brep::BrepEngine>(config_.brep, region)) {
+  phases_.emplace_back("setup", seconds_since(started_));
+}
+
+core::SimulationInputs CaseRun::simulation_inputs() const {
+  return {&bit_, motion_.get(), &config_.rock, config_.run, config_.motion.build_direction_rad};
+}
+
 void CaseRun::run(core::ProgressHook* progress) {
   const Clock::time_point run_start = Clock::now();
-  const core::SimulationInputs inputs{&bit_, motion_.get(), &config_.rock, config_.run,
-                                      config_.motion.build_direction_rad};
-  result_ = core::run_simulation(inputs, *engine_, progress);
+  result_ = core::run_simulation(simulation_inputs(), *engine_, progress);
   const double run_s = seconds_since(run_start);
   const core::RunTimes& times = result_.times;
   phases_.emplace_back("start", times.start_s);

@@ -5,6 +5,7 @@
 /// results folder (core/results.hpp).
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "core/results.hpp"
 #include "core/simulation.hpp"
 #include "core/wall_clock.hpp"
+#include "brep/brep_engine.hpp"
 
 namespace bitsim::tools {
 
@@ -37,6 +39,8 @@ public:
   /// command began (the summary's wall time counts from it).
   /// @throw InputError for a bit or motion the config's values do not allow.
   CaseRun(core::Config config, EngineKind engine, core::WallClock::time_point started = core::WallClock::now());
+  /// The exact engine run only in `region` (brep::RegionOfInterest).
+  CaseRun(core::Config config, const brep::RegionOfInterest& region);
 
   /// Runs the whole schedule; each phase's wall time is added to phases().
   /// @throw RunError if the engine fails or `progress` cancels the run.
@@ -48,14 +52,18 @@ public:
   /// Writes the results folder (core::write_results) and returns the summary written.
   nlohmann::ordered_json write_results(const std::string& folder) const;
 
+  /// What write_results writes from: to write another run of the same case (refine's, with
+  /// records replaced), point `run` elsewhere.
+  core::ResultsInputs results_inputs() const;
+  /// The bit, motion and rock of the case, for core::complete_step.
+  core::SimulationInputs simulation_inputs() const;
+
   const core::Config& config() const { return config_; }
   const core::Bit& bit() const { return bit_; }
   const core::Engine& engine() const { return *engine_; }
   const core::RunResult& result() const { return result_; }
 
 private:
-  core::ResultsInputs results_inputs() const;
-
   core::WallClock::time_point started_;
   core::Config config_;
   core::Bit bit_;

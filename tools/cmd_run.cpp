@@ -1,6 +1,6 @@
-// The subcommands that use results or run an engine: simulate, sweep and compare (each in its own
-// cmd_*.cpp), refine and report. The last two check their input in full; what they need beyond
-// that is not part of this build yet, and they say so instead of pretending to run.
+// The subcommands that use results or run an engine: simulate, sweep, refine and compare (each in
+// its own cmd_*.cpp), and report, which checks its input in full; plotting is not part of this
+// build yet, and it says so instead of pretending to run.
 #include <filesystem>
 #include <iostream>
 
@@ -27,17 +27,7 @@ void require_folder(const std::string& path) {
 void register_run_commands(CLI::App& app) {
   register_simulate_command(app);
   register_sweep_command(app);
-  {
-    auto result = std::make_shared<std::string>();
-    auto out = std::make_shared<std::string>();
-    auto* command = app.add_subcommand("refine", "re-run the flagged regions of a result on the exact engine");
-    command->add_option("result_dir", *result, "a simulate or sweep results folder")->required();
-    command->add_option("--out", *out, "output folder (default: the result folder)");
-    command->callback([result]() {
-      require_folder(*result);
-      not_in_this_build("refine", "the exact engine (brep)");
-    });
-  }
+  register_refine_command(app);
   register_compare_command(app);
   {
     auto result = std::make_shared<std::string>();

@@ -1,0 +1,42 @@
+# `bitsim refine` on a shallow straight cut, which the voxel engine flags as a thin chip: the
+# exact engine re-runs the flag's box and window, refined.json puts both volumes side by side,
+# and the refined run's loads follow the exact records (one cutter: its forces scale with the
+# volume it removes, so the WOB scales as the exact volume over the voxel one).
+source "$(dirname "$0")/lib.bash"
+
+case_args=("$SOURCE_DIR/examples/linear-2mm.json" --set voxel.size=0.25 --set motion.depth=0.3mm
+           --set motion.length=4mm --set run.step_mm=0.5)
+"$BITSIM" simulate "${case_args[@]}" --out "$WORK/thin" --quiet
+grep -q '"reason": "thin_chip"' "$WORK/thin/summary.json" || fail "the shallow cut raised no thin-chip flag"
+"$BITSIM" refine "$WORK/thin" --out "$WORK/refined" > "$WORK/refine.txt"
+json="$WORK/refined/refined.json"
+[ -s "$json" ] || fail "no refined.json"
+[ -s "$WORK/refined/refined/summary.json" ] || fail "no refined results folder"
+grep -q '"engine": "voxel+brep"' "$WORK/refined/refined/summary.json" || fail "refined folder not labelled voxel+brep"
+grep -q '"matches": true' "$json" || fail "the voxel rerun differs from the stored result"
+
+# The flag's volumes: both engines remove rock, within 15 % of each other at this depth (a
+# 0.3 mm chip is just over a voxel thick: why it was flagged).
+flag_value() {  # ENGINE KEY: of the first flag
+  sed -n "/\"$1\": {/,/}/p" "$json" | head -n 6 | sed -n "s/^ *\"$2\": \\([-0-9.eE+]*\\),\\{0,1\\}\$/\\1/p" | head -n 1
+}
+voxel="$(flag_value voxel removed_volume_mm3)"
+exact="$(flag_value exact removed_volume_mm3)"
+grep -q '"real": true' "$json" || fail "the exact engine found no cut: $(cat "$json")"
+awk -v v="$voxel" -v e="$exact" 'BEGIN { d = (v - e) / e; if (d < 0) d = -d; exit !(e > 0 && d < 0.15) }' ||
+  fail "flag volumes: voxel $voxel, exact $exact"
+
+# WOB before and after, as the summary line prints them, against the volume ratio.
+line="$(grep "refined.json: " "$WORK/refine.txt")"
+before="$(echo "$line" | sed -n 's/.*mean WOB \([-0-9.eE+]*\) -> .*/\1/p')"
+after="$(echo "$line" | sed -n 's/.*mean WOB [-0-9.eE+]* -> \([-0-9.eE+]*\) N.*/\1/p')"
+awk -v b="$before" -v a="$after" -v v="$voxel" -v e="$exact" \
+  'BEGIN { r = (a / b) / (e / v); exit !(b > 0 && r > 0.97 && r < 1.03) }' ||
+  fail "refined WOB $after vs voxel $before does not follow the volumes $exact / $voxel: $line"
+
+# Only voxel results are refined; a folder that is no result is named.
+expect_exit 2 "a voxel\+brep result; refine re-runs the flags of voxel results" -- \
+  "$BITSIM" refine "$WORK/refined/refined" --out "$WORK/again"
+mkdir "$WORK/empty"
+expect_exit 2 "empty: not a results folder" -- "$BITSIM" refine "$WORK/empty"
+echo "1 passed, 0 failed"

@@ -1,0 +1,274 @@
+// `bitsim refine`: every flag of a voxel result re-run on the exact engine in the flag's box and
+// time window; refined.json puts the voxel and exact values side by side, and a results folder
+// holds the run with the flagged parts' records replaced by the exact ones and the loads
+// recomputed from them.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <set>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/config.hpp"
+#include "core/csv.hpp"
+#include "core/error.hpp"
+#include "core/file_output.hpp"
+#include "core/results.hpp"
+#include "core/wall_clock.hpp"
+#include "tools/case_run.hpp"
+#include "tools/commands.hpp"
+#include "tools/progress.hpp"
+#include "tools/sweep_files.hpp"
+
+namespace bitsim::tools {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+using OrderedJson = nlohmann::ordered_json;
+
+// A contact the exact engine finds this deep is real (the accuracy study's threshold).
+constexpr double real_penetration_mm = 0.01;
+// What the label "engine" of the refined results folder says.
+const char* const refined_engine_name = "voxel+brep";
+
+struct RefineArguments {
+  std::string result;  ///< a simulate or sweep results folder
+  std::string out;     ///< "" = the result folder itself
+  bool quiet = false;
+};
+
+// A part's interaction over a flag's window: sums of what accumulates, maxima of the rest.
+struct WindowValues {
+  double removed_volume_mm3 = 0;
+  double contact_volume_mm3 = 0;   ///< largest overlap volume of a step
+  double contact_area_mm2 = 0;     ///< largest contact area of a step
+  double max_penetration_mm = 0;
+};
+
+bool overlaps(const core::StepResult& step, double t0_s, double t1_s) { return step.t1_s > t0_s && step.t0_s < t1_s; }
+
+WindowValues window_values(const core::RunResult& run, std::size_t part, double t0_s, double t1_s) {
+  WindowValues v;
+  for (const core::StepResult& step : run.steps) {
+    if (!overlaps(step, t0_s, t1_s)) continue;
+    const core::Interaction& record = step.interactions.parts.at(part);
+    v.removed_volume_mm3 += record.cut.removed_volume_mm3;
+    v.contact_volume_mm3 = std::max(v.contact_volume_mm3, record.contact.overlap_volume_mm3);
+    v.contact_area_mm2 = std::max(v.contact_area_mm2, record.contact.area_mm2);
+    v.max_penetration_mm = std::max(v.max_penetration_mm, record.contact.max_penetration_mm);
+  }
+  return v;
+}
+
+OrderedJson values_json(const WindowValues& v) {
+  return {{"removed_volume_mm3", v.removed_volume_mm3},
+          {"contact_volume_mm3", v.contact_volume_mm3},
+          {"contact_area_mm2", v.contact_area_mm2},
+          {"max_penetration_mm", v.max_penetration_mm}};
+}
+
+// The flag's box, padded so that what the voxel engine saw at its edge (a voxel or two off the
+// exact surface) lies inside.
+brep::RegionOfInterest flag_region(const Json& flag, double margin_mm) {
+  const Json& b = flag.at("box_mm");
+  brep::RegionOfInterest region;
+  region.box.extend(core::Vec3(b.at(0), b.at(1), b.at(2)) - core::Vec3::Constant(margin_mm));
+  region.box.extend(core::Vec3(b.at(3), b.at(4), b.at(5)) + core::Vec3::Constant(margin_mm));
+  region.t0_s = flag.at("t0_s");
+  region.t1_s = flag.at("t1_s");
+  return region;
+}
+
+std::size_t part_index(const core::Bit& bit, const std::string& name, const fs::path& result) {
+  for (std::size_t p = 0; p < bit.parts.size(); ++p)
+    if (bit.parts[p].name == name) return p;
+  throw core::InputError((result / "summary.json").string() + ": flag of part '" + name +
+                         "', which the result's bit does not have");
+}
+
+Json read_summary(const fs::path& folder) {
+  const fs::path path = folder / "summary.json";
+  std::ifstream in(path);
+  if (!in) throw core::InputError(folder.string() + ": not a results folder (no summary.json, no sweep.json)");
+  Json summary = Json::parse(in, nullptr, false);
+  if (summary.is_discarded() || !summary.is_object() || !summary.contains("config") || !summary.contains("flags"))
+    throw core::InputError(path.string() + ": does not read as a results summary");
+  if (summary.value("engine", "") != "voxel")
+    throw core::InputError(path.string() + ": a " + summary.value("engine", std::string("?")) +
+                           " result; refine re-runs the flags of voxel results");
+  return summary;
+}
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return text;
+}
+
+// Refines one results folder into `out`: refined.json and refined/ (the run with exact records).
+// Returns the number of flags and of those that are real.
+std::pair<std::size_t, std::size_t> refine_result(const fs::path& result, const fs::path& out, bool quiet) {
+  const Json summary = read_summary(result);
+  const std::string folder_of_config = summary.value("config_folder", std::string("."));
+  core::Config config =
+      core::resolve_config(summary.at("config"), (result / "summary.json").string(), {}, folder_of_config);
+  const double margin_mm = std::max(1.0, 2 * config.voxel.size_mm);
+
+  // The voxel run again, for every part's records at every step (the files keep fewer).
+  CaseRun voxel(config, EngineKind::voxel);
+  {
+    ProgressOptions options;
+    options.show = !quiet;
+    options.label = "refine: voxel";
+    TerminalProgress progress(options);
+    voxel.run(&progress);
+  }
+  core::RunResult refined = voxel.result();
+  const OrderedJson voxel_summary = core::summary_json(voxel.results_inputs());
+  const double stored = summary.value("removed_volume_mm3", 0.0);
+  const double rerun = voxel_summary.value("removed_volume_mm3", 0.0);
+
+  const Json& flags = summary.at("flags");
+  OrderedJson flag_rows = OrderedJson::array();
+  std::set<std::size_t> changed_steps;
+  std::size_t real_count = 0;
+  for (std::size_t f = 0; f < flags.size(); ++f) {
+    const Json& flag = flags[f];
+    const std::string part_name = flag.at("part").get<std::string>();
+    const std::size_t part = part_index(voxel.bit(), part_name, result);
+    const brep::RegionOfInterest region = flag_region(flag, margin_mm);
+    CaseRun exact(config, region);
+    {
+      ProgressOptions options;
+      options.show = !quiet;
+      options.label = "refine: flag " + std::to_string(f + 1) + "/" + std::to_string(flags.size()) + " " +
+                      part_name + " " + flag.at("reason").get<std::string>();
+      TerminalProgress progress(options);
+      exact.run(&progress);
+    }
+    const core::RunResult& exact_run = exact.result();
+    if (exact_run.steps.size() != refined.steps.size())
+      throw core::RunError("refine: the exact run has " + std::to_string(exact_run.steps.size()) +
+                           " steps, the voxel run " + std::to_string(refined.steps.size()));
+    const WindowValues voxel_values = window_values(voxel.result(), part, region.t0_s, region.t1_s);
+    const WindowValues exact_values = window_values(exact_run, part, region.t0_s, region.t1_s);
+    const bool cuts = core::removes_rock(voxel.bit().parts[part].role);
+    const bool real = cuts ? exact_values.removed_volume_mm3 > 0 : exact_values.max_penetration_mm >= real_penetration_mm;
+    real_count += real;
+    // The exact records replace the voxel ones for this part over the window.
+    for (std::size_t k = 0; k < refined.steps.size(); ++k) {
+      if (!overlaps(refined.steps[k], region.t0_s, region.t1_s)) continue;
+      refined.steps[k].interactions.parts[part] = exact_run.steps[k].interactions.parts[part];
+      changed_steps.insert(k);
+    }
+    OrderedJson row;
+    for (const char* key : {"part", "reason", "t0_s", "t1_s", "box_mm", "value"})
+      if (flag.contains(key)) row[key] = flag[key];
+    row["region_mm"] = {region.box.min.x(), region.box.min.y(), region.box.min.z(),
+                        region.box.max.x(), region.box.max.y(), region.box.max.z()};
+    row["voxel"] = values_json(voxel_values);
+    row["exact"] = values_json(exact_values);
+    row["real"] = real;
+    row["exact_wall_time_s"] = exact_run.times.start_s + exact_run.times.engine_s + exact_run.times.kinematics_s +
+                               exact_run.times.forces_s;
+    flag_rows.push_back(row);
+    if (!quiet) {
+      std::cout << "flag " << f + 1 << "/" << flags.size() << " " << part_name << " " << flag.at("reason").get<std::string>()
+                << ": " << (cuts ? "removed " + number(voxel_values.removed_volume_mm3) + " -> " +
+                                       number(exact_values.removed_volume_mm3) + " mm3"
+                                 : "penetration " + number(voxel_values.max_penetration_mm) + " -> " +
+                                       number(exact_values.max_penetration_mm) + " mm, volume " +
+                                       number(voxel_values.contact_volume_mm3) + " -> " +
+                                       number(exact_values.contact_volume_mm3) + " mm3")
+                << (real ? " (real)" : " (not real)") << "\n";
+    }
+  }
+  const core::SimulationInputs inputs = voxel.simulation_inputs();
+  for (const std::size_t k : changed_steps) core::complete_step(refined.steps[k], inputs);
+
+  core::ResultsInputs refined_inputs = voxel.results_inputs();
+  refined_inputs.run = &refined;
+  refined_inputs.engine = refined_engine_name;
+  const OrderedJson refined_summary = core::write_results((out / "refined").string(), refined_inputs);
+
+  OrderedJson content;
+  content["bitsim_version"] = BITSIM_VERSION;
+  content["result"] = fs::absolute(result).lexically_normal().string();
+  content["voxel_rerun"] = {{"removed_volume_mm3", rerun},
+                            {"stored_removed_volume_mm3", stored},
+                            {"matches", std::abs(rerun - stored) <= 1e-9 * std::max(1.0, std::abs(stored))}};
+  content["flags"] = flag_rows;
+  content["real_flags"] = real_count;
+  content["loads"] = {{"voxel", voxel_summary.at("loads")}, {"refined", refined_summary.at("loads")}};
+  content["refined_folder"] = "refined";
+  core::write_file_atomically((out / "refined.json").string(),
+                              [&content](std::ostream& stream) { stream << content.dump(2) << "\n"; });
+  if (!quiet) {
+    const auto mean = [](const OrderedJson& loads, const char* key) { return number(loads.at(key).at("mean")); };
+    const OrderedJson& before = voxel_summary.at("loads");
+    const OrderedJson& after = refined_summary.at("loads");
+    std::cout << (out / "refined.json").string() << ": " << flags.size() << " flags, " << real_count
+              << " real; mean WOB " << mean(before, "wob_N") << " -> " << mean(after, "wob_N") << " N, mean TOB "
+              << mean(before, "tob_Nm") << " -> " << mean(after, "tob_Nm") << " N·m\n";
+  }
+  return {flags.size(), real_count};
+}
+
+void refine(const RefineArguments& arguments) {
+  const fs::path result(arguments.result);
+  const fs::path out = arguments.out.empty() ? result : fs::path(arguments.out);
+  if (!fs::exists(result / sweep_definition_name)) {
+    refine_result(result, out, arguments.quiet);
+    return;
+  }
+  // A sweep: each complete set into out/<its folder>.
+  const core::CsvTable table = core::read_csv_file((result / sweep_table_name).string());
+  const int set_column = table.column("set"), status_column = table.column("status"),
+            folder_column = table.column("folder");
+  if (set_column < 0 || status_column < 0 || folder_column < 0)
+    throw core::InputError((result / sweep_table_name).string() + ": not a sweep table");
+  OrderedJson sets = OrderedJson::array();
+  for (const std::vector<std::string>& row : table.rows) {
+    if (row[static_cast<std::size_t>(status_column)] != "ok") continue;
+    const std::string& folder = row[static_cast<std::size_t>(folder_column)];
+    if (!arguments.quiet) std::cout << "set " << row[static_cast<std::size_t>(set_column)] << " (" << folder << ")\n";
+    const auto [flag_count, real_count] = refine_result(result / folder, out / folder, arguments.quiet);
+    sets.push_back({{"set", std::stoul(row[static_cast<std::size_t>(set_column)])},
+                    {"refined", (fs::path(folder) / "refined.json").string()},
+                    {"flags", flag_count},
+                    {"real_flags", real_count}});
+  }
+  OrderedJson content;
+  content["bitsim_version"] = BITSIM_VERSION;
+  content["sweep"] = fs::absolute(result).lexically_normal().string();
+  content["sets"] = sets;
+  core::write_file_atomically((out / "refined.json").string(),
+                              [&content](std::ostream& stream) { stream << content.dump(2) << "\n"; });
+}
+
+}  // namespace
+
+void register_refine_command(CLI::App& app) {
+  auto arguments = std::make_shared<RefineArguments>();
+  auto* command = app.add_subcommand(
+      "refine", "re-run every flag of a voxel result on the exact engine in its box and time window");
+  command->add_option("result_dir", arguments->result, "a simulate or sweep results folder")->required();
+  command->add_option("--out", arguments->out,
+                      "where refined.json and refined/ (the run with the exact records) go "
+                      "(default: the result folder)")
+      ->type_name("DIR");
+  command->add_flag("-q,--quiet", arguments->quiet, "no progress bars and no summary on stdout");
+  command->callback([arguments]() {
+    if (!fs::is_directory(arguments->result))
+      throw core::InputError(arguments->result + ": no such results folder");
+    refine(*arguments);
+  });
+}
+
+}  // namespace bitsim::tools
