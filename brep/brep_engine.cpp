@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -58,6 +59,13 @@ double window_growth(std::size_t window) {
   const double turn = double(window) * 0.6180339887498949;
   return window_growth_unit * (1 + (turn - std::floor(turn)));
 }
+
+// A sweep whose removal fails (its chip not a 2-manifold: where the sweep's surface meets the
+// rock's along an edge, as a table built into a steady hole's facets can at the first window of
+// a whirl) is swept again from the piece grown by more than any window's growth, which makes
+// the touch a thin overlap; the removed volume changes by some 1e-8 of itself.
+double nudged_growth(std::size_t window) { return window_growth(window) + 2.5 * window_growth_unit; }
+static_assert(4.5 * window_growth_unit < step_sweep_growth, "the steps' sweeps must contain the nudged ones");
 
 struct CutterPiece {
   SweptPart part;   ///< convex, frame B
@@ -382,25 +390,50 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
       plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, sweeps, work);
       work.sweeps += sweeps.size();
       work.sweeps_s += seconds_since(phase);
+      const std::string what = steps + ", " + part + ": removing its sweep";
       for (const Sweep& sweep : sweeps) {
-        const core::Box reach = sweep.solid.bounding_box();
-        if (!m.in_region(reach)) {
+        if (!m.in_region(sweep.solid.bounding_box())) {
           ++work.skipped_sweeps;
           continue;
         }
-        phase = WallClock::now();
-        ExactSolid chip = m.rock->remove(sweep.solid, steps + ", " + part + ": removing its sweep");
-        work.removal_s += seconds_since(phase);
-        // Rounded after every removal, not once a window: removals chained on the same rock in
-        // exact arithmetic pile constructions on constructions (the many cutters a window sweeps
-        // through a small region of interest made numbers of thousands of digits).
-        phase = WallClock::now();
-        work.exact_vertices = m.rock->settle(reach);
-        work.settle_s += seconds_since(phase);
+        // What each sweep removed: this one's, or if it fails, those of the nudged sweeps.
+        std::vector<Sweep> nudged;
+        std::vector<std::pair<const Sweep*, ExactSolid>> removed;
+        const auto take = [&](const Sweep& taken) {
+          WallClock::time_point step_phase = WallClock::now();
+          removed.emplace_back(&taken, m.rock->remove(taken.solid, what));
+          work.removal_s += seconds_since(step_phase);
+          // Rounded after every removal, not once a window: removals chained on the same rock
+          // in exact arithmetic pile constructions on constructions (the many cutters a window
+          // sweeps through a small region of interest made numbers of thousands of digits).
+          step_phase = WallClock::now();
+          work.exact_vertices = m.rock->settle(taken.solid.bounding_box());
+          work.settle_s += seconds_since(step_phase);
+        };
+        try {
+          take(sweep);
+        } catch (const core::RunError& failure) {
+          // remove() left the rock as it was.
+          phase = WallClock::now();
+          const SweptPart grown{scaled(piece.part.mesh, nudged_growth(work.windows)), piece.part.regions};
+          plan_sweeps(grown, poses, step_end, sweep.first, sweep.last, nudged, work);
+          work.sweeps_s += seconds_since(phase);
+          ++work.nudged_sweeps;
+          try {
+            for (const Sweep& again : nudged) take(again);
+          } catch (const core::RunError& again_failure) {
+            char growth[32];
+            std::snprintf(growth, sizeof growth, "%.2g", nudged_growth(work.windows));
+            throw core::RunError(std::string(failure.what()) + "; swept again grown by " + growth +
+                                 " of its size: " + again_failure.what());
+          }
+        }
         if (replay) continue;
-        phase = WallClock::now();
-        m.split_chip(chip, piece, sweep, poses, step_end, window, chips, part);
-        work.chips_s += seconds_since(phase);
+        for (auto& [taken, chip] : removed) {
+          phase = WallClock::now();
+          m.split_chip(chip, piece, *taken, poses, step_end, window, chips, part);
+          work.chips_s += seconds_since(phase);
+        }
       }
     }
     for (std::size_t k = 0; k < window.size(); ++k)

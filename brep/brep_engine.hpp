@@ -36,6 +36,7 @@ struct BrepWork {
   std::vector<double> window_s;         ///< wall time of each window
   std::size_t exact_vertices = 0;       ///< rock vertices the last rounding left exact
   std::size_t skipped_sweeps = 0;       ///< sweeps (or pieces' whole windows) clear of the region of interest
+  std::size_t nudged_sweeps = 0;        ///< sweeps whose removal failed and that were swept again, grown
 };
 
 /// Where and when a run is wanted: a world-frame box over a time window (a flag's, for

@@ -3,6 +3,9 @@
 #include "brep/exact_solid.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -11,6 +14,7 @@
 #include <boost/optional.hpp>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
@@ -69,16 +73,19 @@ Kernel::Iso_cuboid_3 cuboid(const core::Box& box, double margin) {
           ExactPoint(box.max.x() + margin, box.max.y() + margin, box.max.z() + margin)};
 }
 
+CGAL::Bbox_3 face_box(const ExactMesh& mesh, Face f) {
+  CGAL::Bbox_3 b;
+  for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) b += mesh.point(v).bbox();
+  return b;
+}
+
 // The faces with a vertex inside `box`, or crossing it: the only ones an operation confined to
 // the box can have changed.
 std::vector<Face> faces_meeting(const ExactMesh& mesh, const core::Box& box) {
   const CGAL::Bbox_3 region(box.min.x(), box.min.y(), box.min.z(), box.max.x(), box.max.y(), box.max.z());
   std::vector<Face> out;
-  for (const Face f : mesh.faces()) {
-    CGAL::Bbox_3 b;
-    for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) b += mesh.point(v).bbox();
-    if (CGAL::do_overlap(b, region)) out.push_back(f);
-  }
+  for (const Face f : mesh.faces())
+    if (CGAL::do_overlap(face_box(mesh, f), region)) out.push_back(f);
   return out;
 }
 
@@ -104,25 +111,84 @@ core::Box box_of(const ExactMesh& mesh) {
   return box;
 }
 
+// A point's interval approximation, read without building a lazy number per coordinate (as
+// p.x() does: perf on the default bit put a third of the exact engine's time in building and
+// freeing those, from the rounding's reads of every point it checks).
+const CGAL::Simple_cartesian<CGAL::Interval_nt<false>>::Point_3& approximation(const ExactPoint& p) {
+  return CGAL::approx(p);
+}
+
+// Whether the point is a double: its interval (which holds the exact value) is one number.
+bool is_double(const ExactPoint& p) {
+  const auto& a = approximation(p);
+  return a.x().is_point() && a.y().is_point() && a.z().is_point();
+}
+
+// Reads a vertex's point as doubles, for the predicates-only kernel: exact where the point is
+// a double, as rounded ones are.
+struct DoublePoints {
+  using key_type = Vertex;
+  using value_type = CheckKernel::Point_3;
+  using reference = value_type;
+  using category = boost::readable_property_map_tag;
+  const ExactMesh* mesh;
+  friend value_type get(const DoublePoints& map, Vertex v) {
+    const auto& a = approximation(map.mesh->point(v));
+    return {a.x().inf(), a.y().inf(), a.z().inf()};
+  }
+};
+
+bool has_double_corners(const ExactMesh& mesh, Face f) {
+  for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+    if (!is_double(mesh.point(v))) return false;
+  return true;
+}
+
 // Whether every face around `v` lies in one plane and faces one way: `v` is inside a flat
 // region, not on its rim. Faces of different labels are not merged, so the label of every
-// point of the surface stays what it was.
-bool inside_flat_region(ExactMesh& mesh, Vertex v) {
-  const FaceLabels labels = face_labels(mesh);
-  Kernel::Vector_3 first(0, 0, 0);
-  int label = 0;
+// point of the surface stays what it was. Where every corner is a double (as rounding leaves
+// most), decided by the predicates-only kernel, exactly, without building lazy vectors (those
+// were a fifth of the default bit's time).
+bool inside_flat_region(const ExactMesh& mesh, const FaceLabels& labels, Vertex v) {
+  std::vector<Face> around;
+  bool doubles = true;
   for (const auto f : CGAL::faces_around_target(mesh.halfedge(v), mesh)) {
     if (f == ExactMesh::null_face()) return false;
+    if (!around.empty() && labels[f] != labels[around.front()]) return false;
+    around.push_back(f);
+    doubles = doubles && has_double_corners(mesh, f);
+  }
+  const auto corners = [&mesh](Face f) {
     const auto h = mesh.halfedge(f);
-    const ExactPoint &a = mesh.point(mesh.source(h)), &b = mesh.point(mesh.target(h)),
-                     &c = mesh.point(mesh.target(mesh.next(h)));
+    return std::array<Vertex, 3>{mesh.source(h), mesh.target(h), mesh.target(mesh.next(h))};
+  };
+  if (doubles) {
+    const DoublePoints points{&mesh};
+    const auto [i, j, k] = corners(around.front());
+    const CheckKernel::Point_3 a = get(points, i), b = get(points, j), c = get(points, k);
+    // A point off the plane (the approximate normal from a), to tell the faces' facing by.
+    const CheckKernel::Point_3 off = a + CGAL::cross_product(b - a, c - a);
+    const CGAL::Orientation side = CGAL::orientation(a, b, c, off);
+    if (side != CGAL::COPLANAR) {
+      for (const Face f : around) {
+        const auto [p, q, r] = corners(f);
+        const CheckKernel::Point_3 fp = get(points, p), fq = get(points, q), fr = get(points, r);
+        if (CGAL::orientation(a, b, c, fp) != CGAL::COPLANAR || CGAL::orientation(a, b, c, fq) != CGAL::COPLANAR ||
+            CGAL::orientation(a, b, c, fr) != CGAL::COPLANAR || CGAL::orientation(fp, fq, fr, off) != side)
+          return false;
+      }
+      return true;
+    }
+  }
+  Kernel::Vector_3 first(0, 0, 0);
+  for (const Face f : around) {
+    const auto [i, j, k] = corners(f);
+    const ExactPoint &a = mesh.point(i), &b = mesh.point(j), &c = mesh.point(k);
     const Kernel::Vector_3 normal = CGAL::cross_product(b - a, c - a);
     if (first == CGAL::NULL_VECTOR) {
       first = normal;
-      label = labels[f];
       continue;
     }
-    if (labels[f] != label) return false;
     if (CGAL::cross_product(first, normal) != CGAL::NULL_VECTOR || first * normal <= 0) return false;
   }
   return true;
@@ -144,14 +210,15 @@ struct SameLabel : PMP::Triangulate_faces::Default_visitor<ExactMesh> {
 void merge_flat_regions(ExactMesh& mesh, const core::Box& box) {
   const Kernel::Iso_cuboid_3 region = cuboid(box, 0);
   std::vector<Vertex> flat;
+  const FaceLabels mesh_labels = face_labels(mesh);
   for (const Vertex v : mesh.vertices())
-    if (!region.has_on_unbounded_side(mesh.point(v)) && inside_flat_region(mesh, v)) flat.push_back(v);
+    if (!region.has_on_unbounded_side(mesh.point(v)) && inside_flat_region(mesh, mesh_labels, v)) flat.push_back(v);
   if (flat.empty()) return;
   ExactMesh merged = mesh;
   FaceLabels labels = face_labels(merged);
   for (const Vertex v : flat) {
     // A neighbour's removal leaves the faces around v in the same plane, but check again.
-    if (merged.is_removed(v) || !inside_flat_region(merged, v)) continue;
+    if (merged.is_removed(v) || !inside_flat_region(merged, labels, v)) continue;
     const int label = labels[merged.face(merged.halfedge(v))];
     const auto h = CGAL::Euler::remove_center_vertex(merged.halfedge(v), merged);
     labels[merged.face(h)] = label;
@@ -163,45 +230,51 @@ void merge_flat_regions(ExactMesh& mesh, const core::Box& box) {
   if (result_defect(merged).empty()) mesh = std::move(merged);
 }
 
-// Reads a vertex's point as doubles, for the predicates-only kernel: exact where the point is
-// a double, as rounded ones are.
-struct DoublePoints {
-  using key_type = Vertex;
-  using value_type = CheckKernel::Point_3;
-  using reference = value_type;
-  using category = boost::readable_property_map_tag;
-  const ExactMesh* mesh;
-  friend value_type get(const DoublePoints& map, Vertex v) {
-    const ExactPoint& p = map.mesh->point(v);
-    return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-  }
-};
-
-bool is_double(const ExactPoint& p) {
-  for (int i = 0; i < 3; ++i) {
-    const std::pair<double, double> bounds = CGAL::to_interval(p[i]);  // holds the exact value
-    if (bounds.first != bounds.second) return false;
-  }
-  return true;
-}
-
-// The pairs of `faces` that intersect. Where every corner is a double (what rounding leaves),
-// asked of the predicates-only kernel, which answers as the exact one does without building
-// lazy triangles for every pair it tests.
+// The pairs of `faces` that intersect. Pairs of faces whose corners are doubles (what rounding
+// leaves) are asked of the predicates-only kernel, which answers as the exact one does without
+// building lazy triangles for every pair it tests; only the few faces with an exact corner (a
+// rounding undone) and those whose boxes meet theirs go to the exact kernel. (Asking the exact
+// kernel for all of them whenever one face had an exact corner was a quarter of the default
+// bit's time.)
 std::vector<std::pair<Face, Face>> crossing_pairs(const ExactMesh& mesh, const std::vector<Face>& faces) {
-  bool doubles = true;
-  for (const Face f : faces)
-    for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) doubles = doubles && is_double(mesh.point(v));
+  std::vector<Face> doubles, exact;
+  for (const Face f : faces) (has_double_corners(mesh, f) ? doubles : exact).push_back(f);
   std::vector<std::pair<Face, Face>> out;
-  if (doubles)
-    PMP::self_intersections(faces, mesh, std::back_inserter(out),
-                            CGAL::parameters::vertex_point_map(DoublePoints{&mesh}).geom_traits(CheckKernel()));
-  else
-    PMP::self_intersections(faces, mesh, std::back_inserter(out));
+  PMP::self_intersections(doubles, mesh, std::back_inserter(out),
+                          CGAL::parameters::vertex_point_map(DoublePoints{&mesh}).geom_traits(CheckKernel()));
+  if (exact.empty()) return out;
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, Face>;
+  std::vector<Box> exact_boxes, all_boxes;
+  for (const Face f : exact) exact_boxes.emplace_back(face_box(mesh, f), f);
+  for (const Face f : faces) all_boxes.emplace_back(face_box(mesh, f), f);
+  std::vector<Face> near = exact;
+  CGAL::box_intersection_d(exact_boxes.begin(), exact_boxes.end(), all_boxes.begin(), all_boxes.end(),
+                           [&near](const Box&, const Box& other) { near.push_back(other.info()); });
+  std::sort(near.begin(), near.end());
+  near.erase(std::unique(near.begin(), near.end()), near.end());
+  std::vector<std::pair<Face, Face>> exact_pairs;
+  PMP::self_intersections(near, mesh, std::back_inserter(exact_pairs));
+  // Pairs of double faces among `near` were found twice.
+  const auto ordered = [](std::pair<Face, Face> p) { return p.first < p.second ? p : std::make_pair(p.second, p.first); };
+  std::vector<std::pair<Face, Face>> seen;
+  for (const auto& pair : out) seen.push_back(ordered(pair));
+  std::sort(seen.begin(), seen.end());
+  for (const auto& pair : exact_pairs)
+    if (!std::binary_search(seen.begin(), seen.end(), ordered(pair))) out.push_back(pair);
   return out;
 }
 
+// A double point within a few ulps of `p`: the middle of its interval where that is that tight
+// (as corefinement's constructions are), else the nearest double, which evaluates the exact
+// number (perf: a sixth of the default bit's time went to GMP's gcd for it). A double point
+// is kept as it is, without the history of its construction.
 ExactPoint rounded(const ExactPoint& p) {
+  const auto& a = approximation(p);
+  const auto middle = [](const CGAL::Interval_nt<false>& i) { return i.inf() + 0.5 * (i.sup() - i.inf()); };
+  const auto tight = [](const CGAL::Interval_nt<false>& i) {
+    return i.sup() - i.inf() <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(i.inf()));
+  };
+  if (tight(a.x()) && tight(a.y()) && tight(a.z())) return {middle(a.x()), middle(a.y()), middle(a.z())};
   return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
 }
 
@@ -217,7 +290,7 @@ std::size_t round_coordinates(ExactMesh& mesh, const core::Box& box) {
     // Told by its interval, not by comparing it with its rounding, which would evaluate the
     // exact number of every point a boolean constructed.
     if (!is_double(p)) moved.emplace_back(v, p);
-    mesh.point(v) = rounded(p);  // a double point loses the history of its construction
+    mesh.point(v) = rounded(p);
   }
   if (moved.empty()) return 0;
   std::vector<Vertex> exact;  // vertices given back their exact point
@@ -326,16 +399,24 @@ ExactSolid ExactSolid::remove(const ExactSolid& tool, const std::string& what) {
   removed->mesh = labelled_empty();
   removed->kept_exact = true;
   const std::array<boost::optional<ExactMesh*>, 4> outputs{boost::none, &removed->mesh, &impl_->mesh, boost::none};
-  const std::array<bool, 4> manifold = corefined(what, [&] {
-    return PMP::corefine_and_compute_boolean_operations(impl_->mesh, cutter, outputs,
-                                                        CGAL::parameters::visitor(LabelVisitor()),
-                                                        CGAL::parameters::default_values());
-  });
-  // In place, the difference leaves the faces it took out as garbage, which later booleans
-  // would carry along.
-  impl_->mesh.collect_garbage();
-  check_output(impl_->mesh, manifold[PMP::Corefinement::TM1_MINUS_TM2], what, "what is left");
-  check_output(removed->mesh, manifold[PMP::Corefinement::INTERSECTION], what, "what is removed");
+  // Corefinement works in place; the copy puts the solid back when the removal fails (a copy
+  // of the points' handles, small beside the boolean).
+  ExactMesh before = impl_->mesh;
+  try {
+    const std::array<bool, 4> manifold = corefined(what, [&] {
+      return PMP::corefine_and_compute_boolean_operations(impl_->mesh, cutter, outputs,
+                                                          CGAL::parameters::visitor(LabelVisitor()),
+                                                          CGAL::parameters::default_values());
+    });
+    // In place, the difference leaves the faces it took out as garbage, which later booleans
+    // would carry along.
+    impl_->mesh.collect_garbage();
+    check_output(impl_->mesh, manifold[PMP::Corefinement::TM1_MINUS_TM2], what, "what is left");
+    check_output(removed->mesh, manifold[PMP::Corefinement::INTERSECTION], what, "what is removed");
+  } catch (const core::RunError&) {
+    impl_->mesh = std::move(before);
+    throw;
+  }
   // Pieces of what is removed that touch at a vertex only (where the tool grazes the rock's
   // edge) share it; given a vertex each, they are solids of their own (pieces()).
   PMP::duplicate_non_manifold_vertices(removed->mesh);

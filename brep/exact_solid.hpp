@@ -48,7 +48,7 @@ public:
   /// that is checked for them). What is removed gets a vertex for each of its pieces where they
   /// touch at one (pieces()). `what` names the operation in errors.
   /// @throw core::RunError "<what>: ..." when the boolean fails or its result is not such a
-  /// solid; this solid is then unusable.
+  /// solid; this solid is then left as it was, so the caller may try another tool.
   ExactSolid remove(const ExactSolid& tool, const std::string& what);
 
   /// Removes `tool`, settles the result (settle(), over the tool's box) and returns the volume

@@ -14,8 +14,19 @@ namespace {
 
 // The solid swept by the closed (r, z) polygon `profile` turning about Z in `segments` facets;
 // the polygon runs with the solid on its right (clockwise, r to the right and z up), and its
-// points with r = 0 lie on the axis.
+// points with r = 0 lie on the axis. Each ring's corners lie at k r, k = sqrt(a / sin a) for
+// facets of angle a, so that a ring's polygon has the area of its circle: the facets lie
+// inside the true surface of revolution in their middles (by 1/6 (pi/segments)^2 r) and outside
+// it at their corners (by twice that), no nearer the axis on average. With the corners on the
+// circle, the whole hole was narrower than the cutters make it by up to the sagitta: on the
+// default bit at a 0.05 mm tolerance every gauge pad pressed 0.049 mm into the wall (47 mm3 of
+// overlap each, where the voxel engine found none) and the gauge cutters cut the sliver (+4 %
+// removed volume over the first tenth of a revolution); with the corners outside it
+// (facets tangent in their middles) the hole was as much too wide (-16 %: the gauge cutters'
+// chips, seen across the wall, are a few tenths of a millimetre thick).
 core::TriangleMesh revolved(const std::vector<core::Vec2>& profile, int segments) {
+  const double facet_angle = 2 * core::pi / segments;
+  const double corner_scale = std::sqrt(facet_angle / std::sin(facet_angle));
   core::TriangleMesh mesh;
   std::vector<std::uint32_t> first;  // first vertex of each profile point's ring
   for (const core::Vec2& p : profile) {
@@ -23,7 +34,8 @@ core::TriangleMesh revolved(const std::vector<core::Vec2>& profile, int segments
     const int count = p.x() > 0 ? segments : 1;
     for (int j = 0; j < count; ++j) {
       const double a = 2 * core::pi * j / segments;
-      mesh.vertices.emplace_back(p.x() * std::cos(a), p.x() * std::sin(a), p.y());
+      const double r = p.x() * corner_scale;
+      mesh.vertices.emplace_back(r * std::cos(a), r * std::sin(a), p.y());
     }
   }
   const auto ring = [&](std::size_t i, int j) {

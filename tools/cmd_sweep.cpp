@@ -1,4 +1,6 @@
 // `bitsim sweep`: its options; the work is in sweep_run.cpp and sweep_merge.cpp.
+#include <memory>
+
 #include <CLI/CLI.hpp>
 
 #include "core/error.hpp"

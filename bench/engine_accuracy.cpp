@@ -1,0 +1,261 @@
+// How far can the voxel engine be trusted? The same cases on the exact engine and on the voxel
+// engine at several voxel sizes, compared step by step and part by part:
+//   - removed volume: in all, and per cutter (mean and largest |error| over the cutters that
+//     remove at least 0.1 % of the total);
+//   - contacts: volume and area over every (part, step) in contact, as the summed |difference|
+//     over the summed exact value;
+//   - contact recall: of the (part, step) pairs where the exact engine finds a penetration of
+//     at least 0.01 mm, the share the voxel engine found in contact or flagged (target 100 %);
+//   - false flags: of the voxel engine's flags (part, step, reason), the share the exact engine
+//     contradicts (a contact flag where it finds no penetration of 0.01 mm, a chip or sliver
+//     flag where the part removed nothing);
+//   - the time ratio exact / voxel.
+// Usage: bitsim_engine_accuracy [--csv FILE] [--sizes 0.5,0.25,0.1] [CASE...]
+//   cases: cut0, cut20 (straight cuts, no rake and 20 deg), single (single-cutter helix),
+//          helix, build, motor, whirl (the default bit on examples/<case>.json, a tenth of a
+//          revolution from a steady hole). Default: all.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "brep/brep_engine.hpp"
+#include "core/bit_file.hpp"
+#include "core/config.hpp"
+#include "core/csv.hpp"
+#include "core/huge_pages.hpp"
+#include "core/simulation.hpp"
+#include "voxel/voxel_engine.hpp"
+
+namespace {
+
+using namespace bitsim;
+
+constexpr double real_penetration_mm = 0.01;  // the exact engine's contact, as refine counts it
+
+struct Case {
+  std::string name;
+  std::string config;  ///< an example config (examples/), or "" for the default case
+  std::vector<std::string> overrides;
+};
+
+std::string example(const char* name) { return std::string(BITSIM_SOURCE_DIR) + "/examples/" + name; }
+
+// The exact engine at its default sagitta (brep.tolerance 0.01 mm): its steady hole's facets then
+// press flush parts into the wall by at most 0.0033 mm, below the 0.01 mm a contact must reach
+// to count.
+const std::vector<std::string> exact_settings = {};
+
+std::vector<Case> all_cases() {
+  const std::vector<std::string> cut = {"bit.template=single-cutter", "bit.cutter.chamfer=0", "motion.type=linear",
+                                        "motion.depth=2",             "motion.length=20",     "rock.initial=flat",
+                                        "run.step_mm=0.5"};
+  auto with = [](std::vector<std::string> base, std::initializer_list<const char*> more) {
+    base.insert(base.end(), more.begin(), more.end());
+    return base;
+  };
+  const std::vector<std::string> tenth = {"run.warmup_revolutions=0", "run.revolutions=0.1", "run.step_deg=6"};
+  return {
+      {"cut0", "", with(cut, {"bit.cutter.back_rake=0"})},
+      {"cut20", "", with(cut, {"bit.cutter.back_rake=20"})},
+      {"single", example("single-cutter-helix.json"), {"run.step_deg=6"}},
+      {"helix", example("helix.json"), tenth},
+      {"build", example("build.json"), tenth},
+      {"motor", example("motor.json"), with(tenth, {"bit.template=pdc-8.5in-6blade"})},
+      {"whirl", example("whirl.json"), tenth},
+  };
+}
+
+struct Run {
+  core::Config config;
+  core::Bit bit;
+  core::RunResult result;
+  double seconds = 0;
+};
+
+Run simulate(const Case& c, const std::string& engine_name, const std::vector<std::string>& settings) {
+  std::vector<std::string> overrides = c.overrides;
+  overrides.insert(overrides.end(), settings.begin(), settings.end());
+  Run r;
+  r.config = core::load_config(c.config, overrides);
+  r.bit = core::load_bit(r.config.bit);
+  const auto motion = core::make_motion(r.config.motion, r.bit);
+  std::unique_ptr<core::Engine> engine;
+  if (engine_name == "brep")
+    engine = std::make_unique<brep::BrepEngine>(r.config.brep);
+  else
+    engine = std::make_unique<voxel::VoxelEngine>(r.config.voxel);
+  const auto t0 = std::chrono::steady_clock::now();
+  r.result = core::run_simulation({&r.bit, motion.get(), &r.config.rock, r.config.run, 0}, *engine);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+struct Row {
+  std::string name;
+  double size_mm = 0;
+  double volume_error = 0;               // relative, signed
+  double cutter_error_mean = 0, cutter_error_max = 0;
+  double contact_volume_error = NAN, contact_area_error = NAN;
+  std::size_t exact_contacts = 0, recalled = 0;
+  std::size_t flags = 0, false_flags = 0;
+  double voxel_s = 0, exact_s = 0;
+};
+
+bool contact_reason(const std::string& reason) {
+  return reason == "thin_contact" || reason == "near_miss" || reason == "deep_contact";
+}
+
+Row compare(const std::string& name, double size, const Run& voxel, const Run& exact) {
+  Row row;
+  row.name = name;
+  row.size_mm = size;
+  row.voxel_s = voxel.seconds;
+  row.exact_s = exact.seconds;
+  const std::vector<core::StepResult>& vs = voxel.result.steps;
+  const std::vector<core::StepResult>& es = exact.result.steps;
+  if (vs.size() != es.size()) {
+    std::fprintf(stderr, "%s: %zu voxel steps, %zu exact\n", name.c_str(), vs.size(), es.size());
+    std::exit(1);
+  }
+  const std::size_t parts = voxel.bit.parts.size();
+  std::vector<double> voxel_cut(parts, 0), exact_cut(parts, 0);
+  double contact_volume_difference = 0, contact_volume = 0, contact_area_difference = 0, contact_area = 0;
+  for (std::size_t k = 0; k < vs.size(); ++k) {
+    if (!vs[k].measured) continue;
+    // Which parts the voxel engine flagged at this step, by reason.
+    std::map<int, std::set<std::string>> flagged;
+    for (const core::Flag& flag : vs[k].interactions.flags) flagged[flag.part].insert(flag.reason);
+    for (std::size_t p = 0; p < parts; ++p) {
+      const core::Interaction& v = vs[k].interactions.parts[p];
+      const core::Interaction& e = es[k].interactions.parts[p];
+      if (core::removes_rock(voxel.bit.parts[p].role)) {
+        voxel_cut[p] += v.cut.removed_volume_mm3;
+        exact_cut[p] += e.cut.removed_volume_mm3;
+      } else {
+        contact_volume_difference += std::abs(v.contact.overlap_volume_mm3 - e.contact.overlap_volume_mm3);
+        contact_volume += e.contact.overlap_volume_mm3;
+        contact_area_difference += std::abs(v.contact.area_mm2 - e.contact.area_mm2);
+        contact_area += e.contact.area_mm2;
+        if (e.contact.max_penetration_mm >= real_penetration_mm) {
+          ++row.exact_contacts;
+          row.recalled += v.contact.area_mm2 > 0 || flagged.count(static_cast<int>(p)) > 0;
+        }
+      }
+      const auto it = flagged.find(static_cast<int>(p));
+      if (it == flagged.end()) continue;
+      for (const std::string& reason : it->second) {
+        ++row.flags;
+        const bool confirmed = contact_reason(reason) ? e.contact.max_penetration_mm >= real_penetration_mm
+                                                      : e.cut.removed_volume_mm3 > 0;
+        row.false_flags += !confirmed;
+      }
+    }
+  }
+  double voxel_total = 0, exact_total = 0;
+  for (std::size_t p = 0; p < parts; ++p) {
+    voxel_total += voxel_cut[p];
+    exact_total += exact_cut[p];
+  }
+  row.volume_error = exact_total > 0 ? voxel_total / exact_total - 1 : NAN;
+  int counted = 0;
+  for (std::size_t p = 0; p < parts; ++p) {
+    if (exact_cut[p] < 1e-3 * exact_total) continue;
+    const double error = std::abs(voxel_cut[p] / exact_cut[p] - 1);
+    row.cutter_error_mean += error;
+    row.cutter_error_max = std::max(row.cutter_error_max, error);
+    ++counted;
+  }
+  if (counted > 0) row.cutter_error_mean /= counted;
+  if (contact_volume > 0) row.contact_volume_error = contact_volume_difference / contact_volume;
+  if (contact_area > 0) row.contact_area_error = contact_area_difference / contact_area;
+  return row;
+}
+
+std::string percent(double value) {
+  if (std::isnan(value)) return "–";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", 100 * value);
+  return text;
+}
+
+std::string ratio(std::size_t part, std::size_t whole) {
+  if (whole == 0) return "–";
+  char text[48];
+  std::snprintf(text, sizeof text, "%.1f (%zu/%zu)", 100.0 * part / whole, part, whole);
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  core::restart_with_huge_pages(argv);
+  std::string csv_path;
+  std::vector<double> sizes = {0.5, 0.25, 0.1};
+  std::vector<std::string> names;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--csv") == 0 && i + 1 < argc) {
+      csv_path = argv[++i];
+    } else if (std::strcmp(argv[i], "--sizes") == 0 && i + 1 < argc) {
+      sizes.clear();
+      for (char* token = std::strtok(argv[++i], ","); token; token = std::strtok(nullptr, ",")) sizes.push_back(std::atof(token));
+    } else {
+      names.emplace_back(argv[i]);
+    }
+  }
+  std::vector<Case> cases;
+  for (const Case& c : all_cases())
+    if (names.empty() || std::find(names.begin(), names.end(), c.name) != names.end()) cases.push_back(c);
+  if (cases.empty() || sizes.empty()) {
+    std::fprintf(stderr, "usage: bitsim_engine_accuracy [--csv FILE] [--sizes 0.5,0.25,0.1] [CASE...]\n");
+    return 2;
+  }
+
+  std::vector<Row> rows;
+  std::printf("| case | voxel mm | volume err %% | cutter err mean / max %% | contact vol err %% | contact area err %% "
+              "| recall %% | false flags %% | voxel s | exact s | exact/voxel |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  int failed = 0;
+  for (const Case& c : cases) {
+    Run exact;
+    try {
+      exact = simulate(c, "brep", exact_settings);
+    } catch (const std::exception& e) {
+      std::printf("| %s | – | exact engine failed: %s |\n", c.name.c_str(), e.what());
+      ++failed;
+      continue;
+    }
+    for (const double size : sizes) {
+      const Run voxel = simulate(c, "voxel", {"voxel.size=" + std::to_string(size)});
+      const Row row = compare(c.name, size, voxel, exact);
+      std::printf("| %s | %.2f | %s | %s / %s | %s | %s | %s | %s | %.2f | %.1f | %.0f |\n", row.name.c_str(), size,
+                  percent(row.volume_error).c_str(), percent(row.cutter_error_mean).c_str(),
+                  percent(row.cutter_error_max).c_str(), percent(row.contact_volume_error).c_str(),
+                  percent(row.contact_area_error).c_str(), ratio(row.recalled, row.exact_contacts).c_str(),
+                  ratio(row.false_flags, row.flags).c_str(), row.voxel_s, row.exact_s, row.exact_s / row.voxel_s);
+      std::fflush(stdout);
+      rows.push_back(row);
+    }
+  }
+  if (!csv_path.empty()) {
+    std::ofstream out(csv_path);
+    core::CsvWriter csv(out, {"case", "voxel_mm", "volume_error", "cutter_error_mean", "cutter_error_max",
+                              "contact_volume_error", "contact_area_error", "exact_contacts", "recalled", "flags",
+                              "false_flags", "voxel_s", "exact_s"});
+    for (const Row& r : rows) {
+      csv.text(r.name).number(r.size_mm).number(r.volume_error).number(r.cutter_error_mean).number(r.cutter_error_max);
+      csv.number(r.contact_volume_error).number(r.contact_area_error);
+      csv.count(static_cast<long long>(r.exact_contacts)).count(static_cast<long long>(r.recalled));
+      csv.count(static_cast<long long>(r.flags)).count(static_cast<long long>(r.false_flags));
+      csv.number(r.voxel_s).number(r.exact_s);
+      csv.end_row();
+    }
+  }
+  return failed == 0 ? 0 : 1;
+}
