@@ -5,7 +5,8 @@
 //   - contacts: volume and area over every (part, step) in contact, as the summed |difference|
 //     over the summed exact value;
 //   - contact recall: of the (part, step) pairs where the exact engine finds a penetration of
-//     at least 0.01 mm, the share the voxel engine found in contact or flagged (target 100 %);
+//     at least 0.01 mm (0.4 brep.tolerance where that is more: contact_threshold), the share
+//     the voxel engine found in contact or flagged (target 100 %);
 //   - false flags: of the voxel engine's flags (part, step, reason), the share the exact engine
 //     contradicts (a contact flag where it finds no penetration of 0.01 mm, a chip or sliver
 //     flag where the part removed nothing);
@@ -13,7 +14,7 @@
 // Usage: bitsim_engine_accuracy [--csv FILE] [--sizes 0.5,0.25,0.1] [CASE...]
 //   cases: cut0, cut20 (straight cuts, no rake and 20 deg), single (single-cutter helix),
 //          helix, build, motor, whirl (the default bit on examples/<case>.json, a tenth of a
-//          revolution from a steady hole). Default: all.
+//          revolution from a steady hole, the exact engine at brep.tolerance 0.05). Default: all.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -44,14 +45,15 @@ struct Case {
   std::string name;
   std::string config;  ///< an example config (examples/), or "" for the default case
   std::vector<std::string> overrides;
+  double exact_tolerance_mm = 0.01;  ///< brep.tolerance of the exact run
 };
 
 std::string example(const char* name) { return std::string(BITSIM_SOURCE_DIR) + "/examples/" + name; }
 
-// The exact engine at its default sagitta (brep.tolerance 0.01 mm): its steady hole's facets then
-// press flush parts into the wall by at most 0.0033 mm, below the 0.01 mm a contact must reach
-// to count.
-const std::vector<std::string> exact_settings = {};
+// The depth a contact must reach, in the exact run, to count: 0.01 mm, or more where the exact
+// engine's steady hole is faceted so coarsely that parts flush with its wall press into the
+// facets' middles deeper than that (by a third of the tolerance; 0.0033 mm at the default 0.01).
+double contact_threshold(double exact_tolerance_mm) { return std::max(real_penetration_mm, 0.4 * exact_tolerance_mm); }
 
 std::vector<Case> all_cases() {
   const std::vector<std::string> cut = {"bit.template=single-cutter", "bit.cutter.chamfer=0", "motion.type=linear",
@@ -66,10 +68,12 @@ std::vector<Case> all_cases() {
       {"cut0", "", with(cut, {"bit.cutter.back_rake=0"})},
       {"cut20", "", with(cut, {"bit.cutter.back_rake=20"})},
       {"single", example("single-cutter-helix.json"), {"run.step_deg=6"}},
-      {"helix", example("helix.json"), tenth},
-      {"build", example("build.json"), tenth},
-      {"motor", example("motor.json"), with(tenth, {"bit.template=pdc-8.5in-6blade"})},
-      {"whirl", example("whirl.json"), tenth},
+      // The whole bit at the default 0.01 mm took over a quarter of an hour a case (corefinement
+      // on the finer rock); 0.05 mm keeps each to a minute or two.
+      {"helix", example("helix.json"), tenth, 0.05},
+      {"build", example("build.json"), tenth, 0.05},
+      {"motor", example("motor.json"), with(tenth, {"bit.template=pdc-8.5in-6blade"}), 0.05},
+      {"whirl", example("whirl.json"), tenth, 0.05},
   };
 }
 
@@ -113,7 +117,7 @@ bool contact_reason(const std::string& reason) {
   return reason == "thin_contact" || reason == "near_miss" || reason == "deep_contact";
 }
 
-Row compare(const std::string& name, double size, const Run& voxel, const Run& exact) {
+Row compare(const std::string& name, double size, const Run& voxel, const Run& exact, double threshold_mm) {
   Row row;
   row.name = name;
   row.size_mm = size;
@@ -144,7 +148,7 @@ Row compare(const std::string& name, double size, const Run& voxel, const Run& e
         contact_volume += e.contact.overlap_volume_mm3;
         contact_area_difference += std::abs(v.contact.area_mm2 - e.contact.area_mm2);
         contact_area += e.contact.area_mm2;
-        if (e.contact.max_penetration_mm >= real_penetration_mm) {
+        if (e.contact.max_penetration_mm >= threshold_mm) {
           ++row.exact_contacts;
           row.recalled += v.contact.area_mm2 > 0 || flagged.count(static_cast<int>(p)) > 0;
         }
@@ -153,7 +157,7 @@ Row compare(const std::string& name, double size, const Run& voxel, const Run& e
       if (it == flagged.end()) continue;
       for (const std::string& reason : it->second) {
         ++row.flags;
-        const bool confirmed = contact_reason(reason) ? e.contact.max_penetration_mm >= real_penetration_mm
+        const bool confirmed = contact_reason(reason) ? e.contact.max_penetration_mm >= threshold_mm
                                                       : e.cut.removed_volume_mm3 > 0;
         row.false_flags += !confirmed;
       }
@@ -225,7 +229,7 @@ int main(int argc, char** argv) {
   for (const Case& c : cases) {
     Run exact;
     try {
-      exact = simulate(c, "brep", exact_settings);
+      exact = simulate(c, "brep", {"brep.tolerance=" + std::to_string(c.exact_tolerance_mm)});
     } catch (const std::exception& e) {
       std::printf("| %s | – | exact engine failed: %s |\n", c.name.c_str(), e.what());
       ++failed;
@@ -233,7 +237,7 @@ int main(int argc, char** argv) {
     }
     for (const double size : sizes) {
       const Run voxel = simulate(c, "voxel", {"voxel.size=" + std::to_string(size)});
-      const Row row = compare(c.name, size, voxel, exact);
+      const Row row = compare(c.name, size, voxel, exact, contact_threshold(c.exact_tolerance_mm));
       std::printf("| %s | %.2f | %s | %s / %s | %s | %s | %s | %s | %.2f | %.1f | %.0f |\n", row.name.c_str(), size,
                   percent(row.volume_error).c_str(), percent(row.cutter_error_mean).c_str(),
                   percent(row.cutter_error_max).c_str(), percent(row.contact_volume_error).c_str(),
