@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cassert>
+#include <filesystem>
 
 #include "brep/brep_engine.hpp"
 #include "core/bit_file.hpp"
+#include "core/error.hpp"
 #include "voxel/voxel_engine.hpp"
 
 namespace bitsim::tools {
@@ -28,6 +30,17 @@ std::unique_ptr<core::Engine> make_engine(EngineKind kind, const core::Config& c
 }
 
 }  // namespace
+
+std::string default_results_folder(const std::string& config, const std::string& suffix) {
+  const std::string stem = config.empty() ? "default" : std::filesystem::path(config).stem().string();
+  return (std::filesystem::path("results") / (stem + suffix)).string();
+}
+
+void check_results_folder(const std::string& folder) {
+  std::error_code error;
+  if (std::filesystem::exists(folder, error) && !std::filesystem::is_directory(folder, error))
+    throw core::InputError(folder + ": exists and is not a folder; choose another --out");
+}
 
 void check_case(const core::Config& config) {
   const core::Bit bit = core::load_bit(config.bit);

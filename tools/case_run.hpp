@@ -28,6 +28,14 @@ enum class EngineKind { voxel, brep };
 EngineKind engine_kind(const std::string& name);  ///< "voxel" or "brep"; asserts on others
 const char* engine_name(EngineKind kind);
 
+/// The results folder a command writes by default: results/<config file's stem><suffix>, or
+/// results/default<suffix> for the embedded default case ("" config).
+std::string default_results_folder(const std::string& config, const std::string& suffix = "");
+
+/// Checked before a run, so that a folder that cannot hold its results does not waste it.
+/// @throw InputError when `folder` exists and is not a folder.
+void check_results_folder(const std::string& folder);
+
 /// Builds the bit and motion of `config` and drops them: the checks a run would make of its
 /// input, for commands that check many cases before running any.
 /// @throw InputError as CaseRun's constructor.

@@ -154,15 +154,12 @@ Json run_engine(const core::Config& config, EngineKind engine, const fs::path& f
 void compare(const CompareArguments& arguments) {
   const core::Config config = core::load_config(arguments.case_arguments.config, arguments.case_arguments.overrides);
   check_case(config);
-  const std::string& config_path = arguments.case_arguments.config;
-  const fs::path folder = !arguments.out.empty() ? fs::path(arguments.out)
-                          : fs::path("results") / ((config_path.empty() ? std::string("default")
-                                                                        : fs::path(config_path).stem().string()) +
-                                                   "-compare");
-  std::error_code ec;
-  if (fs::exists(folder, ec) && !fs::is_directory(folder, ec))
-    throw core::InputError(folder.string() + ": exists and is not a folder; choose another --out");
+  const fs::path folder = arguments.out.empty()
+                              ? default_results_folder(arguments.case_arguments.config, "-compare")
+                              : arguments.out;
+  check_results_folder(folder.string());
   // An older comparison must not pass for this one while the engines run.
+  std::error_code ec;
   fs::remove(folder / "compare.json", ec);
 
   const Json voxel = run_engine(config, EngineKind::voxel, folder / "voxel", arguments.quiet);

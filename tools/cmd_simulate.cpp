@@ -37,19 +37,6 @@ struct SimulateArguments {
 };
 
 
-std::string results_folder(const SimulateArguments& arguments) {
-  if (!arguments.out.empty()) return arguments.out;
-  const std::string& config = arguments.case_arguments.config;
-  return (fs::path("results") / (config.empty() ? fs::path("default") : fs::path(config).stem())).string();
-}
-
-// Checked before the run, so a folder that cannot hold the results does not waste it.
-void check_results_folder(const std::string& folder) {
-  std::error_code error;
-  if (fs::exists(folder, error) && !fs::is_directory(folder, error))
-    throw core::InputError(folder + ": exists and is not a folder; choose another --out");
-}
-
 // Export files may go into folders that do not exist yet (e.g. the results folder).
 void make_parent_folder(const std::string& path) {
   const fs::path folder = fs::path(path).parent_path();
@@ -153,7 +140,9 @@ void simulate(const SimulateArguments& arguments) {
   auto progress = std::make_unique<TerminalProgress>(progress_options);
 
   core::Config config = core::load_config(arguments.case_arguments.config, arguments.case_arguments.overrides);
-  const std::string folder = results_folder(arguments);
+  const std::string folder = arguments.out.empty()
+                                 ? default_results_folder(arguments.case_arguments.config)
+                                 : arguments.out;
   check_results_folder(folder);
   check_hole_path(arguments.hole, arguments.engine);
   CaseRun run(std::move(config), engine_kind(arguments.engine), command_start);

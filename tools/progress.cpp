@@ -19,7 +19,12 @@ extern "C" void on_interrupt(int) { interrupted.store(true, std::memory_order_re
 
 constexpr int bar_cells = 24;
 
-// "m:ss", or "h:mm:ss" from an hour on; whole seconds, truncated.
+double seconds_between(std::chrono::steady_clock::time_point from, std::chrono::steady_clock::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
+
+}  // namespace
+
 std::string clock_text(double seconds) {
   const long total = static_cast<long>(std::max(0.0, seconds));
   char text[32];
@@ -29,12 +34,6 @@ std::string clock_text(double seconds) {
     std::snprintf(text, sizeof text, "%ld:%02ld", total / 60, total % 60);
   return text;
 }
-
-double seconds_between(std::chrono::steady_clock::time_point from, std::chrono::steady_clock::time_point to) {
-  return std::chrono::duration<double>(to - from).count();
-}
-
-}  // namespace
 
 TerminalProgress::TerminalProgress(ProgressOptions options)
     : options_(std::move(options)),

@@ -13,6 +13,9 @@
 
 namespace bitsim::tools {
 
+/// "m:ss", or "h:mm:ss" from an hour on; whole seconds, truncated.
+std::string clock_text(double seconds);
+
 struct ProgressOptions {
   bool show = true;                ///< false (--quiet): never draw; SIGINT still cancels
   double redraw_interval_s = 0.1;  ///< the bar is redrawn at most this often (and at the end)

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/file_output.hpp"
+#include "tools/case_run.hpp"
 #include "tools/sweep.hpp"
 
 namespace bitsim::tools {
@@ -68,9 +69,8 @@ Json read_sweep_definition(const fs::path& folder) {
 }
 
 void claim_sweep_folder(const fs::path& folder, const nlohmann::ordered_json& definition, const core::Shard& shard) {
+  check_results_folder(folder.string());
   std::error_code ec;
-  if (fs::exists(folder, ec) && !fs::is_directory(folder, ec))
-    throw core::InputError(folder.string() + ": exists and is not a folder; choose another --out");
   if (fs::exists(folder / sweep_definition_name, ec)) {
     const Json earlier = read_sweep_definition(folder);
     const Json now(definition);

@@ -71,10 +71,9 @@ SweepPlan plan_sweep(const SweepArguments& arguments) {
 }
 
 std::string default_folder(const SweepArguments& arguments, const core::Shard& shard, bool sharded) {
-  const std::string& config = arguments.case_arguments.config;
-  std::string name = (config.empty() ? std::string("default") : fs::path(config).stem().string()) + "-sweep";
-  if (sharded) name += "-shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count);
-  return (fs::path("results") / name).string();
+  std::string suffix = "-sweep";
+  if (sharded) suffix += "-shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count);
+  return default_results_folder(arguments.case_arguments.config, suffix);
 }
 
 enum class SetStatus { complete_before, ok, failed, not_run };
@@ -221,13 +220,6 @@ void write_table(const fs::path& path, const std::vector<std::string>& keys, con
       csv.end_row();
     }
   });
-}
-
-std::string clock_text(double seconds) {
-  char text[32];
-  const long s = static_cast<long>(seconds + 0.5);
-  std::snprintf(text, sizeof text, "%ld:%02ld", s / 60, s % 60);
-  return text;
 }
 
 }  // namespace
