@@ -5,7 +5,8 @@
 //   - contacts: volume and area over every (part, step) in contact, as the summed |difference|
 //     over the summed exact value;
 //   - contact recall: of the (part, step) pairs where the exact engine finds a penetration of
-//     at least 0.01 mm (0.4 brep.tolerance where that is more: contact_threshold), the share
+//     at least 0.01 mm (0.4 brep.tolerance where that is more, as refine counts a contact real:
+//     brep::real_contact_penetration_mm), the share
 //     the voxel engine found in contact or flagged (target 100 %);
 //   - false flags: of the voxel engine's flags (part, step, reason), the share the exact engine
 //     contradicts (a contact flag where it finds no penetration of 0.01 mm, a chip or sliver
@@ -39,7 +40,6 @@ namespace {
 
 using namespace bitsim;
 
-constexpr double real_penetration_mm = 0.01;  // the exact engine's contact, as refine counts it
 
 struct Case {
   std::string name;
@@ -50,10 +50,6 @@ struct Case {
 
 std::string example(const char* name) { return std::string(BITSIM_SOURCE_DIR) + "/examples/" + name; }
 
-// The depth a contact must reach, in the exact run, to count: 0.01 mm, or more where the exact
-// engine's steady hole is faceted so coarsely that parts flush with its wall press into the
-// facets' middles deeper than that (by a third of the tolerance; 0.0033 mm at the default 0.01).
-double contact_threshold(double exact_tolerance_mm) { return std::max(real_penetration_mm, 0.4 * exact_tolerance_mm); }
 
 std::vector<Case> all_cases() {
   const std::vector<std::string> cut = {"bit.template=single-cutter", "bit.cutter.chamfer=0", "motion.type=linear",
@@ -237,7 +233,7 @@ int main(int argc, char** argv) {
     }
     for (const double size : sizes) {
       const Run voxel = simulate(c, "voxel", {"voxel.size=" + std::to_string(size)});
-      const Row row = compare(c.name, size, voxel, exact, contact_threshold(c.exact_tolerance_mm));
+      const Row row = compare(c.name, size, voxel, exact, brep::real_contact_penetration_mm(c.exact_tolerance_mm));
       std::printf("| %s | %.2f | %s | %s / %s | %s | %s | %s | %s | %.2f | %.1f | %.0f |\n", row.name.c_str(), size,
                   percent(row.volume_error).c_str(), percent(row.cutter_error_mean).c_str(),
                   percent(row.cutter_error_max).c_str(), percent(row.contact_volume_error).c_str(),

@@ -12,6 +12,7 @@
 /// then cut at the steps' poses into the steps' chips, each measured exactly. Contact parts are
 /// measured at the end of every step against the rock as the window leaves it.
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,6 +39,12 @@ struct BrepWork {
   std::size_t skipped_sweeps = 0;       ///< sweeps (or pieces' whole windows) clear of the region of interest
   std::size_t nudged_sweeps = 0;        ///< sweeps whose removal failed and that were swept again, grown
 };
+
+/// The penetration (mm) from which the exact engine's contact is taken as real: 0.01 mm, or more
+/// where `tolerance_mm` (brep.tolerance) facets the steady hole so coarsely that parts flush with
+/// its wall press into the facets' middles deeper than that (by a third of the tolerance:
+/// initial_rock.cpp), so that faceting never passes for contact.
+inline double real_contact_penetration_mm(double tolerance_mm) { return std::max(0.01, 0.4 * tolerance_mm); }
 
 /// Where and when a run is wanted: a world-frame box over a time window (a flag's, for
 /// `refine`). The run then keeps only the rock in the box, sweeps only the parts whose sweeps

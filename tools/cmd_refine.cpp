@@ -32,8 +32,6 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 using OrderedJson = nlohmann::ordered_json;
 
-// A contact the exact engine finds this deep is real (the accuracy study's threshold).
-constexpr double real_penetration_mm = 0.01;
 // What the label "engine" of the refined results folder says.
 const char* const refined_engine_name = "voxel+brep";
 
@@ -159,7 +157,8 @@ std::pair<std::size_t, std::size_t> refine_result(const fs::path& result, const 
     const WindowValues voxel_values = window_values(voxel.result(), part, region.t0_s, region.t1_s);
     const WindowValues exact_values = window_values(exact_run, part, region.t0_s, region.t1_s);
     const bool cuts = core::removes_rock(voxel.bit().parts[part].role);
-    const bool real = cuts ? exact_values.removed_volume_mm3 > 0 : exact_values.max_penetration_mm >= real_penetration_mm;
+    const bool real = cuts ? exact_values.removed_volume_mm3 > 0
+                           : exact_values.max_penetration_mm >= brep::real_contact_penetration_mm(config.brep.tolerance_mm);
     real_count += real;
     // The exact records replace the voxel ones for this part over the window.
     for (std::size_t k = 0; k < refined.steps.size(); ++k) {
