@@ -34,6 +34,15 @@ awk -v b="$before" -v a="$after" -v v="$voxel" -v e="$exact" \
   'BEGIN { r = (a / b) / (e / v); exit !(b > 0 && r > 0.97 && r < 1.03) }' ||
   fail "refined WOB $after vs voxel $before does not follow the volumes $exact / $voxel: $line"
 
+# A sweep folder: every set refined into its own folder, listed in the top refined.json.
+"$BITSIM" sweep "${case_args[@]}" --grid motion.depth=0.3mm,0.4mm --out "$WORK/sweep" --quiet
+"$BITSIM" refine "$WORK/sweep" --out "$WORK/sweep-refined" --quiet
+for set in 001 002; do
+  [ -s "$WORK/sweep-refined/sets/$set/refined.json" ] || fail "set $set not refined"
+  [ -s "$WORK/sweep-refined/sets/$set/refined/summary.json" ] || fail "set $set has no refined results"
+done
+[ "$(grep -c '"set":' "$WORK/sweep-refined/refined.json")" -eq 2 ] || fail "top refined.json: $(cat "$WORK/sweep-refined/refined.json")"
+
 # Only voxel results are refined; a folder that is no result is named.
 expect_exit 2 "a voxel\+brep result; refine re-runs the flags of voxel results" -- \
   "$BITSIM" refine "$WORK/refined/refined" --out "$WORK/again"
