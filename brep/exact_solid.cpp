@@ -144,54 +144,47 @@ bool has_double_corners(const ExactMesh& mesh, Face f) {
   return true;
 }
 
+// Whether the triangles `around` (corner triples, read by `point`) lie in one plane and face
+// one way. Orientation predicates only: on rounded points (CheckKernel), exact without building
+// anything; on the exact kernel's, filtered, evaluated exactly only where the intervals cannot
+// tell, i.e. where a corner is in the plane or nearly. So the first face's own corners are not
+// asked about its plane: each such test is an exact evaluation of the points a boolean
+// constructed, and every vertex tried after a removal would pay it (as comparing cross
+// products of lazy vectors did).
+template <class PointOf>
+bool flat_and_one_way(const std::vector<std::array<Vertex, 3>>& around, PointOf point) {
+  const std::array<Vertex, 3>& first = around.front();
+  const auto a = point(first[0]), b = point(first[1]), c = point(first[2]);
+  // A point off the plane (the approximate normal from a), to tell the faces' facing by.
+  const auto off = a + CGAL::cross_product(b - a, c - a);
+  const CGAL::Orientation side = CGAL::orientation(a, b, c, off);
+  if (side == CGAL::COPLANAR) return false;  // a degenerate face: left as it is
+  for (const std::array<Vertex, 3>& f : around)
+    for (const Vertex u : f)
+      if (std::find(first.begin(), first.end(), u) == first.end() && CGAL::orientation(a, b, c, point(u)) != CGAL::COPLANAR)
+        return false;
+  for (const std::array<Vertex, 3>& f : around)
+    if (CGAL::orientation(point(f[0]), point(f[1]), point(f[2]), off) != side) return false;
+  return true;
+}
+
 // Whether every face around `v` lies in one plane and faces one way: `v` is inside a flat
 // region, not on its rim. Faces of different labels are not merged, so the label of every
-// point of the surface stays what it was. Where every corner is a double (as rounding leaves
-// most), decided by the predicates-only kernel, exactly, without building lazy vectors (those
-// were a fifth of the default bit's time).
+// point of the surface stays what it was.
 bool inside_flat_region(const ExactMesh& mesh, const FaceLabels& labels, Vertex v) {
-  std::vector<Face> around;
+  std::vector<std::array<Vertex, 3>> around;
+  Face first = ExactMesh::null_face();
   bool doubles = true;
   for (const auto f : CGAL::faces_around_target(mesh.halfedge(v), mesh)) {
     if (f == ExactMesh::null_face()) return false;
-    if (!around.empty() && labels[f] != labels[around.front()]) return false;
-    around.push_back(f);
+    if (first == ExactMesh::null_face()) first = f;
+    if (labels[f] != labels[first]) return false;
+    const auto h = mesh.halfedge(f);
+    around.push_back({mesh.source(h), mesh.target(h), mesh.target(mesh.next(h))});
     doubles = doubles && has_double_corners(mesh, f);
   }
-  const auto corners = [&mesh](Face f) {
-    const auto h = mesh.halfedge(f);
-    return std::array<Vertex, 3>{mesh.source(h), mesh.target(h), mesh.target(mesh.next(h))};
-  };
-  if (doubles) {
-    const DoublePoints points{&mesh};
-    const auto [i, j, k] = corners(around.front());
-    const CheckKernel::Point_3 a = get(points, i), b = get(points, j), c = get(points, k);
-    // A point off the plane (the approximate normal from a), to tell the faces' facing by.
-    const CheckKernel::Point_3 off = a + CGAL::cross_product(b - a, c - a);
-    const CGAL::Orientation side = CGAL::orientation(a, b, c, off);
-    if (side != CGAL::COPLANAR) {
-      for (const Face f : around) {
-        const auto [p, q, r] = corners(f);
-        const CheckKernel::Point_3 fp = get(points, p), fq = get(points, q), fr = get(points, r);
-        if (CGAL::orientation(a, b, c, fp) != CGAL::COPLANAR || CGAL::orientation(a, b, c, fq) != CGAL::COPLANAR ||
-            CGAL::orientation(a, b, c, fr) != CGAL::COPLANAR || CGAL::orientation(fp, fq, fr, off) != side)
-          return false;
-      }
-      return true;
-    }
-  }
-  Kernel::Vector_3 first(0, 0, 0);
-  for (const Face f : around) {
-    const auto [i, j, k] = corners(f);
-    const ExactPoint &a = mesh.point(i), &b = mesh.point(j), &c = mesh.point(k);
-    const Kernel::Vector_3 normal = CGAL::cross_product(b - a, c - a);
-    if (first == CGAL::NULL_VECTOR) {
-      first = normal;
-      continue;
-    }
-    if (CGAL::cross_product(first, normal) != CGAL::NULL_VECTOR || first * normal <= 0) return false;
-  }
-  return true;
+  if (doubles) return flat_and_one_way(around, [points = DoublePoints{&mesh}](Vertex u) { return get(points, u); });
+  return flat_and_one_way(around, [&mesh](Vertex u) { return mesh.point(u); });
 }
 
 // Gives the triangles a polygon is cut into the polygon's label.
@@ -230,6 +223,27 @@ void merge_flat_regions(ExactMesh& mesh, const core::Box& box) {
   if (result_defect(merged).empty()) mesh = std::move(merged);
 }
 
+using FaceBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, Face>;
+
+// `faces` and the faces of `others` whose boxes come within `margin` of theirs.
+std::vector<Face> with_box_neighbours(const ExactMesh& mesh, const std::vector<Face>& faces,
+                                      const std::vector<Face>& others, double margin = 0) {
+  std::vector<FaceBox> boxes, other_boxes;
+  for (const Face f : faces) {
+    const CGAL::Bbox_3 b = face_box(mesh, f);
+    boxes.emplace_back(CGAL::Bbox_3(b.xmin() - margin, b.ymin() - margin, b.zmin() - margin, b.xmax() + margin,
+                                    b.ymax() + margin, b.zmax() + margin),
+                       f);
+  }
+  for (const Face f : others) other_boxes.emplace_back(face_box(mesh, f), f);
+  std::vector<Face> out = faces;
+  CGAL::box_intersection_d(boxes.begin(), boxes.end(), other_boxes.begin(), other_boxes.end(),
+                           [&out](const FaceBox&, const FaceBox& other) { out.push_back(other.info()); });
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 // The pairs of `faces` that intersect. Pairs of faces whose corners are doubles (what rounding
 // leaves) are asked of the predicates-only kernel, which answers as the exact one does without
 // building lazy triangles for every pair it tests; only the few faces with an exact corner (a
@@ -243,18 +257,9 @@ std::vector<std::pair<Face, Face>> crossing_pairs(const ExactMesh& mesh, const s
   PMP::self_intersections(doubles, mesh, std::back_inserter(out),
                           CGAL::parameters::vertex_point_map(DoublePoints{&mesh}).geom_traits(CheckKernel()));
   if (exact.empty()) return out;
-  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, Face>;
-  std::vector<Box> exact_boxes, all_boxes;
-  for (const Face f : exact) exact_boxes.emplace_back(face_box(mesh, f), f);
-  for (const Face f : faces) all_boxes.emplace_back(face_box(mesh, f), f);
-  std::vector<Face> near = exact;
-  CGAL::box_intersection_d(exact_boxes.begin(), exact_boxes.end(), all_boxes.begin(), all_boxes.end(),
-                           [&near](const Box&, const Box& other) { near.push_back(other.info()); });
-  std::sort(near.begin(), near.end());
-  near.erase(std::unique(near.begin(), near.end()), near.end());
   std::vector<std::pair<Face, Face>> exact_pairs;
-  PMP::self_intersections(near, mesh, std::back_inserter(exact_pairs));
-  // Pairs of double faces among `near` were found twice.
+  PMP::self_intersections(with_box_neighbours(mesh, exact, faces), mesh, std::back_inserter(exact_pairs));
+  // Pairs of double faces among the exact ones' neighbours were found twice.
   const auto ordered = [](std::pair<Face, Face> p) { return p.first < p.second ? p : std::make_pair(p.second, p.first); };
   std::vector<std::pair<Face, Face>> seen;
   for (const auto& pair : out) seen.push_back(ordered(pair));
@@ -294,12 +299,24 @@ std::size_t round_coordinates(ExactMesh& mesh, const core::Box& box) {
   }
   if (moved.empty()) return 0;
   std::vector<Vertex> exact;  // vertices given back their exact point
-  // A rounding moves a point by at most an ulp: the faces it can bring together lie in the box.
+  // Only a face with a moved corner can have come to meet another: the solid was free of
+  // self-intersections before (a boolean's exact result, or settled), and the faces whose
+  // corners stayed are as they were. A rounding moves a point by at most an ulp, so what such
+  // a face can meet lies in the box and its box meets the face's.
   core::Box near = box;
   near.min -= core::Vec3::Constant(1e-6);
   near.max += core::Vec3::Constant(1e-6);
+  std::vector<Face> rounded_faces;
+  for (const auto& [v, p] : moved)
+    for (const Face f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+      if (f != ExactMesh::null_face()) rounded_faces.push_back(f);
+  std::sort(rounded_faces.begin(), rounded_faces.end());
+  rounded_faces.erase(std::unique(rounded_faces.begin(), rounded_faces.end()), rounded_faces.end());
+  // (With a margin: the rounds below give some corners their exact points back, which moves
+  // their faces by an ulp.)
+  const std::vector<Face> check = with_box_neighbours(mesh, rounded_faces, faces_meeting(mesh, near), 1e-6);
   for (int round = 0; round < 8; ++round) {
-    const std::vector<std::pair<Face, Face>> crossing = crossing_pairs(mesh, faces_meeting(mesh, near));
+    const std::vector<std::pair<Face, Face>> crossing = crossing_pairs(mesh, check);
     if (crossing.empty()) return exact.size();
     for (const auto& [f, g] : crossing)
       for (const Face face : {f, g})

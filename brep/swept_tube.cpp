@@ -132,33 +132,92 @@ void untangle_silhouette(const core::TriangleMesh& part, std::vector<int>& sides
   }
 }
 
+// A flat region of a part: edge-connected triangles in one plane, facing one way (the two
+// triangles of a table side's quad, the fan of its face).
+struct FlatRegion {
+  std::vector<std::size_t> faces;
+  std::vector<std::uint32_t> corners;
+  core::Vec3 normal;  ///< unit
+  core::Vec3 centre;  ///< area-weighted
+};
+
+// The part's flat regions. A flat region is given one side as a whole: the triangles of a
+// flat quad nearly tangent to its motion, each given the side of its own centre, can fall on
+// opposite sides, and the tube's front and back then cross along their diagonal (the tube of
+// 12 of the default bit's 32 tables intersected itself there, over a substep of any length).
+std::vector<FlatRegion> flat_regions(const core::TriangleMesh& part) {
+  const std::size_t n = part.triangles.size();
+  std::vector<core::Vec3> normal(n);
+  for (std::size_t t = 0; t < n; ++t) normal[t] = core::triangle_normal(part, t).normalized();
+  std::vector<std::size_t> parent(n);
+  for (std::size_t t = 0; t < n; ++t) parent[t] = t;
+  const auto root = [&parent](std::size_t t) {
+    while (parent[t] != t) t = parent[t] = parent[parent[t]];
+    return t;
+  };
+  const std::unordered_map<std::uint64_t, std::size_t> face_of_edge = faces_of_edges(part);
+  constexpr double flat_cosine = 1 - 1e-12;
+  for (std::size_t t = 0; t < n; ++t)
+    for (int e = 0; e < 3; ++e) {
+      const auto twin = face_of_edge.find(edge_key(part.triangles[t][(e + 1) % 3], part.triangles[t][e]));
+      if (twin == face_of_edge.end() || normal[t].dot(normal[twin->second]) < flat_cosine) continue;
+      parent[root(t)] = root(twin->second);
+    }
+  std::vector<FlatRegion> regions;
+  std::vector<std::size_t> region_of(n, n);
+  std::vector<double> area;
+  for (std::size_t t = 0; t < n; ++t) {
+    std::size_t& r = region_of[root(t)];
+    if (r == n) {
+      r = regions.size();
+      regions.push_back({{}, {}, normal[root(t)], core::Vec3::Zero()});
+      area.push_back(0);
+    }
+    const auto& c = part.triangles[t];
+    const double a = core::triangle_normal(part, t).norm();
+    regions[r].faces.push_back(t);
+    regions[r].corners.insert(regions[r].corners.end(), c.begin(), c.end());
+    regions[r].centre += a * (part.vertices[c[0]] + part.vertices[c[1]] + part.vertices[c[2]]) / 3;
+    area[r] += a;
+  }
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    regions[r].centre /= area[r] > 0 ? area[r] : 1;
+    std::sort(regions[r].corners.begin(), regions[r].corners.end());
+    regions[r].corners.erase(std::unique(regions[r].corners.begin(), regions[r].corners.end()), regions[r].corners.end());
+  }
+  return regions;
+}
+
 }  // namespace
 
 std::vector<int> face_sides(const core::TriangleMesh& part, const std::vector<core::Pose>& poses) {
+  const std::vector<FlatRegion> regions = flat_regions(part);
   std::vector<int> sides(part.triangles.size(), 0);
   std::vector<double> lean(part.triangles.size(), 0), spread(part.triangles.size(), 0);
-  for (std::size_t t = 0; t < part.triangles.size(); ++t) {
-    const auto& c = part.triangles[t];
-    const core::Vec3 centre = (part.vertices[c[0]] + part.vertices[c[1]] + part.vertices[c[2]]) / 3;
-    const core::Vec3 normal = core::triangle_normal(part, t);
+  for (const FlatRegion& region : regions) {
     bool forward = false, backward = false;
+    double region_lean = 0, region_spread = 0;
     for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
       // The normal half way through the substep, and the cosine between it and the motion of `x`.
-      const core::Vec3 turned = poses[i].rotate(normal) + poses[i + 1].rotate(normal);
+      const core::Vec3 turned = poses[i].rotate(region.normal) + poses[i + 1].rotate(region.normal);
       const auto cosine = [&](const core::Vec3& x) {
         const core::Vec3 moved = poses[i + 1].apply(x) - poses[i].apply(x);
         const double scale = moved.norm() * turned.norm();
         return scale > 0 ? moved.dot(turned) / scale : 0.0;
       };
-      const double at_centre = cosine(centre);
+      const double at_centre = cosine(region.centre);
       // A face moving in its own plane sweeps nothing beyond its edges: a back face, also when
       // rounding leaves it a hair in front (the sides of a table moving along its axis).
       (at_centre > parallel_tolerance ? forward : backward) = true;
-      lean[t] = std::max(lean[t], std::abs(at_centre));
-      for (int k = 0; k < 3; ++k)
-        spread[t] = std::max(spread[t], std::abs(cosine(part.vertices[c[k]]) - at_centre));
+      region_lean = std::max(region_lean, std::abs(at_centre));
+      for (const std::uint32_t v : region.corners)
+        region_spread = std::max(region_spread, std::abs(cosine(part.vertices[v]) - at_centre));
     }
-    sides[t] = forward == backward ? 0 : (forward ? 1 : -1);
+    for (const std::size_t t : region.faces) {
+      sides[t] = forward == backward ? 0 : (forward ? 1 : -1);
+      lean[t] = region_lean;
+      spread[t] = region_spread;
+    }
   }
   if (std::find(sides.begin(), sides.end(), 0) == sides.end()) untangle_silhouette(part, sides, lean, spread);
   return sides;

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <map>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -104,29 +106,45 @@ std::vector<int> silhouette_edges_at_vertices(const core::TriangleMesh& part, co
   return count;
 }
 
-// The default bit's tables turning with the bit: the triangles of their chamfers' and sides'
-// flat quads, nearly tangent to their motion, fall on opposite sides at their centres (near the
-// axis, where the motion's direction varies most across a face); the sides are chosen so that
-// no vertex has more than two silhouette edges, and the tube over a window is then a solid.
-TEST(SweptTube, UnsettledFacesDoNotPinchTheSilhouette) {
+// Whether every two triangles of `part` that share an edge and lie in one plane are on one side.
+bool flat_neighbours_alike(const core::TriangleMesh& part, const std::vector<int>& sides) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::size_t> face_of;
+  for (std::size_t t = 0; t < part.triangles.size(); ++t)
+    for (int e = 0; e < 3; ++e) face_of[{part.triangles[t][e], part.triangles[t][(e + 1) % 3]}] = t;
+  for (const auto& [edge, t] : face_of) {
+    const std::size_t u = face_of.at({edge.second, edge.first});
+    const Vec3 a = core::triangle_normal(part, t).normalized(), b = core::triangle_normal(part, u).normalized();
+    if (a.dot(b) > 1 - 1e-12 && sides[t] != sides[u]) return false;
+  }
+  return true;
+}
+
+// The default bit's tables turning with the bit, over a 36-degree window: their chamfers' and
+// sides' flat quads are nearly tangent to their motion, and near the axis the motion's direction
+// varies across a face. A flat quad takes one side as a whole (its two triangles, each taken by
+// its own centre, fell on opposite sides, and the tube's front and back crossed along the
+// diagonal: 12 of the 32 tubes intersected themselves), no vertex has more than two silhouette
+// edges, and the tube is a solid for every table but the one nearest the axis (cutter_b1_01,
+// 6.4 mm out, whose chamfer's neighbouring quads take opposite sides: it is swept by hulls).
+TEST(SweptTube, TablesTurningWithTheBitSweepTubesThatAreSolids) {
   const core::Config config = core::resolve_config(nlohmann::json::object(), "test", {});
   const core::Bit bit = core::load_bit(config.bit);
   const auto motion = core::make_motion(config.motion, bit);
   std::vector<core::Pose> window;
   for (int i = 0; i <= 36; ++i) window.push_back(motion->pose(i * core::deg / motion->spin_rate_rad_s()));
   int tables = 0;
+  std::vector<std::string> folding;
   for (const core::Part& part : bit.parts) {
     if (!core::removes_rock(part.role)) continue;
     ++tables;
     const std::vector<int> sides = face_sides(part.mesh, window);
     for (const int n : silhouette_edges_at_vertices(part.mesh, sides))
       EXPECT_TRUE(n == 0 || n == 2) << part.name << ": a vertex with " << n << " silhouette edges";
-    if (part.name == "cutter_b1_02") {
-      std::string why;
-      EXPECT_TRUE(swept_tube({part.mesh, part.triangle_regions}, sides, window, face_label::sweep_front, &why)) << why;
-    }
+    EXPECT_TRUE(flat_neighbours_alike(part.mesh, sides)) << part.name;
+    if (!swept_tube({part.mesh, part.triangle_regions}, sides, window, face_label::sweep_front)) folding.push_back(part.name);
   }
-  EXPECT_GT(tables, 20);
+  EXPECT_EQ(tables, 32);
+  EXPECT_EQ(folding, std::vector<std::string>{"cutter_b1_01"});
 }
 
 }  // namespace
