@@ -31,10 +31,11 @@ struct SweptPart {
 
 /// Which way each face of `part` moves over `poses` (each mapping the part's frame into the
 /// world): +1 always along its outward normal (front), -1 never (back: also a face that moves
-/// in its own plane, to rounding), 0 both (it turns over). Faces whose side is not settled (in
-/// a turning motion, a face nearly tangent to its motion moves forward at one end and backward
-/// at the other) are given the side that keeps the silhouette one simple loop, where the
-/// centres' sides would pinch it at a vertex.
+/// in its own plane, to rounding), 0 both (it turns over). A flat region (edge-connected
+/// triangles in one plane) takes the side of its area-weighted centre as a whole. Faces whose
+/// side is not settled (in a turning motion, a face nearly tangent to its motion moves forward
+/// at one end and backward at the other) are given the side that keeps the silhouette one
+/// simple loop, where the centres' sides would pinch it at a vertex.
 std::vector<int> face_sides(const core::TriangleMesh& part, const std::vector<core::Pose>& poses);
 
 /// The solid `part` sweeps over `poses` (at least two) with the faces on the sides `sides`
