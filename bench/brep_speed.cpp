@@ -127,7 +127,8 @@ int main(int argc, char** argv) {
     std::printf("| %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %zu | %zu (%zu) | %.1f | %zu / %zu / %zu | "
                 "%.2f / %.2f / %.2f |\n",
                 c.c_str(), med(&Run::wall_s), med(&Run::solids_s), med(&Run::removal_s), med(&Run::chips_s),
-                med(&Run::rounding_s), med(&Run::contacts_s), w.windows, w.sweeps, w.hull_sweeps, med(&Run::volume_per_rev),
+                med(&Run::rounding_s), med(&Run::contacts_s), w.windows, w.sweeps, w.hull_sweeps,
+                med(&Run::volume_per_rev),
                 w.rock_faces.front(), w.rock_faces.back(), most_faces, w.window_s.front(), w.window_s.back(), most_s);
     std::fflush(stdout);
     if (!windows_file.empty()) {

@@ -161,7 +161,8 @@ bool flat_and_one_way(const std::vector<std::array<Vertex, 3>>& around, PointOf 
   if (side == CGAL::COPLANAR) return false;  // a degenerate face: left as it is
   for (const std::array<Vertex, 3>& f : around)
     for (const Vertex u : f)
-      if (std::find(first.begin(), first.end(), u) == first.end() && CGAL::orientation(a, b, c, point(u)) != CGAL::COPLANAR)
+      if (std::find(first.begin(), first.end(), u) == first.end() &&
+          CGAL::orientation(a, b, c, point(u)) != CGAL::COPLANAR)
         return false;
   for (const std::array<Vertex, 3>& f : around)
     if (CGAL::orientation(point(f[0]), point(f[1]), point(f[2]), off) != side) return false;

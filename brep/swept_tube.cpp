@@ -182,8 +182,9 @@ std::vector<FlatRegion> flat_regions(const core::TriangleMesh& part) {
   }
   for (std::size_t r = 0; r < regions.size(); ++r) {
     regions[r].centre /= area[r] > 0 ? area[r] : 1;
-    std::sort(regions[r].corners.begin(), regions[r].corners.end());
-    regions[r].corners.erase(std::unique(regions[r].corners.begin(), regions[r].corners.end()), regions[r].corners.end());
+    std::vector<std::uint32_t>& corners = regions[r].corners;
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
   }
   return regions;
 }

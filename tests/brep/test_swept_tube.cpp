@@ -141,7 +141,8 @@ TEST(SweptTube, TablesTurningWithTheBitSweepTubesThatAreSolids) {
     for (const int n : silhouette_edges_at_vertices(part.mesh, sides))
       EXPECT_TRUE(n == 0 || n == 2) << part.name << ": a vertex with " << n << " silhouette edges";
     EXPECT_TRUE(flat_neighbours_alike(part.mesh, sides)) << part.name;
-    if (!swept_tube({part.mesh, part.triangle_regions}, sides, window, face_label::sweep_front)) folding.push_back(part.name);
+    if (!swept_tube({part.mesh, part.triangle_regions}, sides, window, face_label::sweep_front))
+      folding.push_back(part.name);
   }
   EXPECT_EQ(tables, 32);
   EXPECT_EQ(folding, std::vector<std::string>{"cutter_b1_01"});
