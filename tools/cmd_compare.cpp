@@ -141,10 +141,7 @@ void print_table(std::ostream& out, const std::vector<Row>& rows, double voxel_s
 // Runs `config` on `engine` and writes its results folder; returns the summary.
 Json run_engine(const core::Config& config, EngineKind engine, const fs::path& folder, bool quiet) {
   const core::WallClock::time_point started = core::WallClock::now();
-  ProgressOptions options;
-  options.show = !quiet;
-  options.label = std::string("compare: ") + engine_name(engine);
-  TerminalProgress progress(options);
+  TerminalProgress progress(ProgressOptions::of(std::string("compare: ") + engine_name(engine), quiet));
   CaseRun run(config, engine, started);
   run.run(&progress);
   progress.finish();

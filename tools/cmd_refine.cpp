@@ -121,10 +121,7 @@ std::pair<std::size_t, std::size_t> refine_result(const fs::path& result, const 
   // The voxel run again, for every part's records at every step (the files keep fewer).
   CaseRun voxel(config, EngineKind::voxel);
   {
-    ProgressOptions options;
-    options.show = !quiet;
-    options.label = "refine: voxel";
-    TerminalProgress progress(options);
+    TerminalProgress progress(ProgressOptions::of("refine: voxel", quiet));
     voxel.run(&progress);
   }
   core::RunResult refined = voxel.result();
@@ -143,11 +140,10 @@ std::pair<std::size_t, std::size_t> refine_result(const fs::path& result, const 
     const brep::RegionOfInterest region = flag_region(flag, margin_mm);
     CaseRun exact(config, region);
     {
-      ProgressOptions options;
-      options.show = !quiet;
-      options.label = "refine: flag " + std::to_string(f + 1) + "/" + std::to_string(flags.size()) + " " +
-                      part_name + " " + flag.at("reason").get<std::string>();
-      TerminalProgress progress(options);
+      TerminalProgress progress(ProgressOptions::of("refine: flag " + std::to_string(f + 1) + "/" +
+                                                        std::to_string(flags.size()) + " " + part_name + " " +
+                                                        flag.at("reason").get<std::string>(),
+                                                    quiet));
       exact.run(&progress);
     }
     const core::RunResult& exact_run = exact.result();

@@ -134,10 +134,7 @@ void simulate(const SimulateArguments& arguments) {
   const Clock::time_point command_start = Clock::now();
   // First thing, so that Ctrl-C at any point stops the run cleanly (progress.hpp) rather than
   // ending the process: the loop notices it before its next step.
-  ProgressOptions progress_options;
-  progress_options.show = !arguments.quiet;
-  progress_options.label = "simulate";
-  auto progress = std::make_unique<TerminalProgress>(progress_options);
+  auto progress = std::make_unique<TerminalProgress>(ProgressOptions::of("simulate", arguments.quiet));
 
   core::Config config = core::load_config(arguments.case_arguments.config, arguments.case_arguments.overrides);
   const std::string folder = arguments.out.empty()

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstddef>
 #include <string>
+#include <utility>
 
 #include "core/simulation.hpp"
 
@@ -21,6 +22,15 @@ struct ProgressOptions {
   double redraw_interval_s = 0.1;  ///< the bar is redrawn at most this often (and at the end)
   std::string label;               ///< printed before the bar, e.g. "simulate"
   std::string unit = "steps";      ///< what is counted, after "151/360"
+
+  /// The options of a command's bar: labelled `label`, drawn unless `quiet`.
+  static ProgressOptions of(std::string label, bool quiet, std::string unit = "steps") {
+    ProgressOptions options;
+    options.show = !quiet;
+    options.label = std::move(label);
+    options.unit = std::move(unit);
+    return options;
+  }
 };
 
 /// Draws "<label> [####----]  42%  151/360 steps  0:12 elapsed  ETA 0:17" on stderr, redrawn

@@ -226,11 +226,8 @@ void write_table(const fs::path& path, const std::vector<std::string>& keys, con
 
 void run_sweep(const SweepArguments& arguments) {
   const core::WallClock::time_point started = core::WallClock::now();
-  ProgressOptions progress_options;  // first, so Ctrl-C is a request to stop from here on
-  progress_options.show = !arguments.quiet;
-  progress_options.label = "sweep";
-  progress_options.unit = "sets";
-  TerminalProgress bar(progress_options);
+  // First, so Ctrl-C is a request to stop from here on.
+  TerminalProgress bar(ProgressOptions::of("sweep", arguments.quiet, "sets"));
 
   const SweepPlan plan = plan_sweep(arguments);
   const bool sharded = !arguments.shard.empty();
