@@ -87,6 +87,14 @@ CutterPiece cutter_piece(const core::TriangleMesh& mesh, const std::vector<core:
 // mm), a touch is no contact, as its penetration (zero) says.
 constexpr double contact_part_shrink = 1e-10;
 
+// The box a region of interest cuts the rock out with, in squares this wide. Its walls are
+// flat, and every sweep that crosses them leaves its section there: cut only at its corners, a
+// wall would be triangulated as a fan of slivers from them to the section's points, each
+// sliver's box meeting most of the others', and the rounding after every removal would test
+// all those pairs (on the default case's flag, 4 of 5 million pairs a removal). The grid keeps
+// them small (settle() leaves its points be: brep/exact_solid.cpp).
+constexpr double clip_cell_mm = 1.0;
+
 struct ContactState {
   int part = -1;
   core::TriangleMesh mesh;          ///< the part's, shrunk by contact_part_shrink, frame B
@@ -331,8 +339,9 @@ void BrepEngine::start(const core::Bit& bit, const core::RockOptions& rock, cons
   m.rock = ExactSolid::from_mesh(
       surface, rock.initial == core::InitialRock::mesh ? rock.mesh_file + ": rock mesh" : "brep engine: initial rock");
   if (m.region) {
-    const ExactSolid box = ExactSolid::from_mesh(core::box_mesh(m.region->box.min, m.region->box.max),
-                                                 "region of interest", std::vector<int>(12, face_label::clip));
+    const core::TriangleMesh grid = core::gridded_box_mesh(m.region->box.min, m.region->box.max, clip_cell_mm);
+    const ExactSolid box = ExactSolid::from_mesh(grid, "region of interest",
+                                                 std::vector<int>(grid.triangles.size(), face_label::clip));
     m.rock = m.rock->intersection(box, "region of interest: the rock in its box");
   }
 }

@@ -25,6 +25,7 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include "brep/exact_mesh.hpp"
+#include "brep/face_labels.hpp"
 #include "core/error.hpp"
 
 namespace bitsim::brep {
@@ -171,7 +172,8 @@ bool flat_and_one_way(const std::vector<std::array<Vertex, 3>>& around, PointOf 
 
 // Whether every face around `v` lies in one plane and faces one way: `v` is inside a flat
 // region, not on its rim. Faces of different labels are not merged, so the label of every
-// point of the surface stays what it was.
+// point of the surface stays what it was; nor are a region of interest's clip faces, whose
+// grid keeps them small (brep_engine.cpp, clip_cell_mm).
 bool inside_flat_region(const ExactMesh& mesh, const FaceLabels& labels, Vertex v) {
   std::vector<std::array<Vertex, 3>> around;
   Face first = ExactMesh::null_face();
@@ -179,7 +181,7 @@ bool inside_flat_region(const ExactMesh& mesh, const FaceLabels& labels, Vertex 
   for (const auto f : CGAL::faces_around_target(mesh.halfedge(v), mesh)) {
     if (f == ExactMesh::null_face()) return false;
     if (first == ExactMesh::null_face()) first = f;
-    if (labels[f] != labels[first]) return false;
+    if (labels[f] != labels[first] || labels[f] == face_label::clip) return false;
     const auto h = mesh.halfedge(f);
     around.push_back({mesh.source(h), mesh.target(h), mesh.target(mesh.next(h))});
     doubles = doubles && has_double_corners(mesh, f);
@@ -245,28 +247,56 @@ std::vector<Face> with_box_neighbours(const ExactMesh& mesh, const std::vector<F
   return out;
 }
 
-// The pairs of `faces` that intersect. Pairs of faces whose corners are doubles (what rounding
-// leaves) are asked of the predicates-only kernel, which answers as the exact one does without
-// building lazy triangles for every pair it tests; only the few faces with an exact corner (a
-// rounding undone) and those whose boxes meet theirs go to the exact kernel. (Asking the exact
-// kernel for all of them whenever one face had an exact corner was a quarter of the default
-// bit's time.)
-std::vector<std::pair<Face, Face>> crossing_pairs(const ExactMesh& mesh, const std::vector<Face>& faces) {
-  std::vector<Face> doubles, exact;
-  for (const Face f : faces) (has_double_corners(mesh, f) ? doubles : exact).push_back(f);
+// A face's corners, in order.
+std::array<Vertex, 3> corners(const ExactMesh& mesh, Face f) {
+  const auto h = mesh.halfedge(f);
+  return {mesh.source(h), mesh.target(h), mesh.target(mesh.next(h))};
+}
+
+// Whether faces `f` and `g` meet other than where the surface joins them, their corners read by
+// `point` in kernel K (as CGAL's self-intersection test decides it). Faces joined along an edge
+// cross when they lie in one plane and overlap there, their third corners on one side of the
+// edge; faces joined at a corner, where the edge of either opposite that corner meets the other.
+template <class K, class PointOf>
+bool faces_cross(const ExactMesh& mesh, Face f, Face g, PointOf point) {
+  for (const auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+    if (mesh.face(mesh.opposite(h)) == g) {
+      const auto a = point(mesh.source(h)), b = point(mesh.target(h));
+      const auto c = point(mesh.target(mesh.next(h))), d = point(mesh.target(mesh.next(mesh.opposite(h))));
+      return CGAL::coplanar(a, b, c, d) && CGAL::coplanar_orientation(a, b, c, d) == CGAL::POSITIVE;
+    }
+  const std::array<Vertex, 3> fv = corners(mesh, f), gv = corners(mesh, g);
+  const typename K::Triangle_3 tf(point(fv[0]), point(fv[1]), point(fv[2]));
+  const typename K::Triangle_3 tg(point(gv[0]), point(gv[1]), point(gv[2]));
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (fv[i] == gv[j])
+        return CGAL::do_intersect(tf, typename K::Segment_3(point(gv[(j + 1) % 3]), point(gv[(j + 2) % 3]))) ||
+               CGAL::do_intersect(tg, typename K::Segment_3(point(fv[(i + 1) % 3]), point(fv[(i + 2) % 3])));
+  return CGAL::do_intersect(tf, tg);
+}
+
+// The pairs of `faces` that cross with at least one face `changed` (indexed by face): the
+// others are as the solid had them, free of crossings. Pairs of faces whose corners are doubles
+// (what rounding leaves) are asked of the predicates-only kernel, which answers as the exact one
+// does without building lazy triangles; only pairs with an exact corner (a rounding undone, or
+// a vertex an earlier rounding left exact) go to the exact kernel. (CGAL's self_intersections
+// tests every pair of a range; around the vertices earlier roundings left exact, in the
+// coplanar faces a chain of removals leaves, those pairs' exact tests were nine tenths of a
+// region of interest's time.)
+std::vector<std::pair<Face, Face>> crossing_pairs(const ExactMesh& mesh, const std::vector<Face>& faces,
+                                                  const std::vector<char>& changed) {
+  std::vector<FaceBox> boxes;
+  for (const Face f : faces) boxes.emplace_back(face_box(mesh, f), f);
   std::vector<std::pair<Face, Face>> out;
-  PMP::self_intersections(doubles, mesh, std::back_inserter(out),
-                          CGAL::parameters::vertex_point_map(DoublePoints{&mesh}).geom_traits(CheckKernel()));
-  if (exact.empty()) return out;
-  std::vector<std::pair<Face, Face>> exact_pairs;
-  PMP::self_intersections(with_box_neighbours(mesh, exact, faces), mesh, std::back_inserter(exact_pairs));
-  // Pairs of double faces among the exact ones' neighbours were found twice.
-  const auto ordered = [](std::pair<Face, Face> p) { return p.first < p.second ? p : std::make_pair(p.second, p.first); };
-  std::vector<std::pair<Face, Face>> seen;
-  for (const auto& pair : out) seen.push_back(ordered(pair));
-  std::sort(seen.begin(), seen.end());
-  for (const auto& pair : exact_pairs)
-    if (!std::binary_search(seen.begin(), seen.end(), ordered(pair))) out.push_back(pair);
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const FaceBox& a, const FaceBox& b) {
+    const Face f = a.info(), g = b.info();
+    if (!changed[f.idx()] && !changed[g.idx()]) return;
+    const bool cross = has_double_corners(mesh, f) && has_double_corners(mesh, g)
+                           ? faces_cross<CheckKernel>(mesh, f, g, [&](Vertex v) { return get(DoublePoints{&mesh}, v); })
+                           : faces_cross<Kernel>(mesh, f, g, [&](Vertex v) { return mesh.point(v); });
+    if (cross) out.emplace_back(f, g);
+  });
   return out;
 }
 
@@ -284,22 +314,47 @@ ExactPoint rounded(const ExactPoint& p) {
   return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
 }
 
+// Marks the vertices a rounding left exact, so that the next one leaves them be until a boolean
+// puts a new point beside them (rounding them again would fail the same way, and its checks,
+// exact tests of the faces around them, would be paid after every removal).
+using KeptExact = ExactMesh::Property_map<Vertex, char>;
+KeptExact kept_exact_marks(ExactMesh& mesh) { return mesh.add_property_map<Vertex, char>("v:kept_exact", 0).first; }
+
 // Rounds the coordinates of the vertices in `box` to double, then undoes the rounding at the
 // vertices of every face pair that intersects because of it, until none does. Returns how many
-// vertices keep exact coordinates.
+// vertices in the box keep exact coordinates.
 std::size_t round_coordinates(ExactMesh& mesh, const core::Box& box) {
   const Kernel::Iso_cuboid_3 region = cuboid(box, 0);
-  std::vector<std::pair<Vertex, ExactPoint>> moved;
+  KeptExact kept = kept_exact_marks(mesh);
+  // Told by its interval, not by comparing it with its rounding, which would evaluate the exact
+  // number of every point a boolean constructed.
+  const auto fresh = [&](Vertex v) { return !kept[v] && !is_double(mesh.point(v)); };
+  struct Moved {
+    Vertex v;
+    ExactPoint exact;
+    bool restored = false;
+  };
+  std::vector<Moved> moved;
+  std::size_t left = 0;  // vertices left exact by earlier roundings, nothing new beside them
   for (const Vertex v : mesh.vertices()) {
     const ExactPoint& p = mesh.point(v);
-    if (region.has_on_unbounded_side(p)) continue;
-    // Told by its interval, not by comparing it with its rounding, which would evaluate the
-    // exact number of every point a boolean constructed.
-    if (!is_double(p)) moved.emplace_back(v, p);
-    mesh.point(v) = rounded(p);
+    if (is_double(p) || region.has_on_unbounded_side(p)) continue;
+    if (kept[v]) {
+      const auto around = CGAL::vertices_around_target(mesh.halfedge(v), mesh);
+      if (std::none_of(around.begin(), around.end(), fresh)) {
+        ++left;
+        continue;
+      }
+    }
+    moved.push_back({v, p});
   }
-  if (moved.empty()) return 0;
-  std::vector<Vertex> exact;  // vertices given back their exact point
+  if (moved.empty()) return left;
+  std::vector<int> moved_at(mesh.num_vertices(), -1);
+  for (std::size_t i = 0; i < moved.size(); ++i) {
+    moved_at[moved[i].v.idx()] = static_cast<int>(i);
+    mesh.point(moved[i].v) = rounded(moved[i].exact);
+    kept[moved[i].v] = 0;
+  }
   // Only a face with a moved corner can have come to meet another: the solid was free of
   // self-intersections before (a boolean's exact result, or settled), and the faces whose
   // corners stayed are as they were. A rounding moves a point by at most an ulp, so what such
@@ -308,29 +363,41 @@ std::size_t round_coordinates(ExactMesh& mesh, const core::Box& box) {
   near.min -= core::Vec3::Constant(1e-6);
   near.max += core::Vec3::Constant(1e-6);
   std::vector<Face> rounded_faces;
-  for (const auto& [v, p] : moved)
-    for (const Face f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+  for (const Moved& m : moved)
+    for (const Face f : CGAL::faces_around_target(mesh.halfedge(m.v), mesh))
       if (f != ExactMesh::null_face()) rounded_faces.push_back(f);
   std::sort(rounded_faces.begin(), rounded_faces.end());
   rounded_faces.erase(std::unique(rounded_faces.begin(), rounded_faces.end()), rounded_faces.end());
   // (With a margin: the rounds below give some corners their exact points back, which moves
   // their faces by an ulp.)
   const std::vector<Face> check = with_box_neighbours(mesh, rounded_faces, faces_meeting(mesh, near), 1e-6);
+  std::size_t restored = 0;
   for (int round = 0; round < 8; ++round) {
-    const std::vector<std::pair<Face, Face>> crossing = crossing_pairs(mesh, check);
-    if (crossing.empty()) return exact.size();
+    std::vector<char> changed(mesh.num_faces(), 0);  // faces with a corner still rounded
+    for (const Moved& m : moved)
+      if (!m.restored)
+        for (const Face f : CGAL::faces_around_target(mesh.halfedge(m.v), mesh))
+          if (f != ExactMesh::null_face()) changed[f.idx()] = 1;
+    const std::vector<std::pair<Face, Face>> crossing = crossing_pairs(mesh, check, changed);
+    if (crossing.empty()) return left + restored;
     for (const auto& [f, g] : crossing)
       for (const Face face : {f, g})
         for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(face), mesh)) {
-          const auto m = std::find_if(moved.begin(), moved.end(), [&](const auto& e) { return e.first == v; });
-          if (m == moved.end() || mesh.point(v) == m->second) continue;
-          mesh.point(v) = m->second;
-          exact.push_back(v);
+          if (moved_at[v.idx()] < 0) continue;
+          Moved& m = moved[moved_at[v.idx()]];
+          if (m.restored) continue;
+          mesh.point(v) = m.exact;
+          m.restored = true;
+          kept[v] = 1;
+          ++restored;
         }
   }
   // Still intersecting: undo all of it.
-  for (const auto& [v, p] : moved) mesh.point(v) = p;
-  return moved.size();
+  for (const Moved& m : moved) {
+    mesh.point(m.v) = m.exact;
+    kept[m.v] = 1;
+  }
+  return left + moved.size();
 }
 
 // A labelled empty mesh for corefinement's outputs.

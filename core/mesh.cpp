@@ -1,5 +1,7 @@
 #include "core/mesh.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <tuple>
@@ -62,6 +64,45 @@ TriangleMesh box_mesh(const Vec3& min, const Vec3& max) {
     mesh.vertices.emplace_back(i & 1 ? max.x() : min.x(), i & 2 ? max.y() : min.y(), i & 4 ? max.z() : min.z());
   mesh.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
                     {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  return mesh;
+}
+
+TriangleMesh gridded_box_mesh(const Vec3& min, const Vec3& max, double cell_mm) {
+  std::array<int, 3> cells{};
+  for (int a = 0; a < 3; ++a) cells[a] = std::max(1, static_cast<int>(std::ceil((max[a] - min[a]) / cell_mm)));
+  TriangleMesh mesh;
+  // A grid point by its integer coordinates (0 .. cells[a] along axis a), each made once: the
+  // faces meet along the box's edges in the same vertices.
+  std::map<std::array<int, 3>, std::uint32_t> index;
+  const auto vertex = [&](const std::array<int, 3>& at) {
+    const auto [it, added] = index.emplace(at, static_cast<std::uint32_t>(mesh.vertices.size()));
+    if (added) {
+      Vec3 p;
+      for (int a = 0; a < 3; ++a) p[a] = at[a] == cells[a] ? max[a] : min[a] + (max[a] - min[a]) * at[a] / cells[a];
+      mesh.vertices.push_back(p);
+    }
+    return it->second;
+  };
+  for (int a = 0; a < 3; ++a) {
+    // u x v = the axis a: counter-clockwise in (u, v) faces out of the box's max side.
+    const int u = (a + 1) % 3, v = (a + 2) % 3;
+    for (const bool at_max : {false, true})
+      for (int i = 0; i < cells[u]; ++i)
+        for (int j = 0; j < cells[v]; ++j) {
+          std::array<std::uint32_t, 4> quad;
+          const int corner[4][2] = {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}};
+          for (int c = 0; c < 4; ++c) {
+            std::array<int, 3> at{};
+            at[a] = at_max ? cells[a] : 0;
+            at[u] = corner[c][0];
+            at[v] = corner[c][1];
+            quad[c] = vertex(at);
+          }
+          if (!at_max) std::swap(quad[1], quad[3]);
+          mesh.triangles.push_back({quad[0], quad[1], quad[2]});
+          mesh.triangles.push_back({quad[0], quad[2], quad[3]});
+        }
+  }
   return mesh;
 }
 

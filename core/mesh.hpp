@@ -49,6 +49,9 @@ Vec3 triangle_normal(const TriangleMesh& mesh, std::size_t t);
 
 /// The axis-aligned box [min, max] as 8 vertices and 12 outward triangles.
 TriangleMesh box_mesh(const Vec3& min, const Vec3& max);
+/// The same box with each face cut into a grid of squares no wider than `cell_mm` (at least one
+/// per face), two outward triangles each.
+TriangleMesh gridded_box_mesh(const Vec3& min, const Vec3& max, double cell_mm);
 /// The mesh with every vertex mapped through `pose`.
 TriangleMesh transformed(const TriangleMesh& mesh, const Pose& pose);
 /// Appends `other` to `into`, re-indexing its triangles.

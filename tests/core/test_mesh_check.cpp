@@ -30,6 +30,18 @@ TEST(MeshCheck, ClosedCubePassesWithExactVolume) {
   EXPECT_EQ(box.volume_mm3, 2.0 * 3.0 * 4.5);
 }
 
+// A gridded box: the same closed solid, its faces in squares no wider than the cell; counted by
+// Euler's formula (V - E + F = 2 for a closed sphere-like surface, E = 3F/2).
+TEST(MeshCheck, GriddedBoxIsClosedWithTheBoxsVolumeAndCells) {
+  const TriangleMesh grid = gridded_box_mesh({-1.25, 5, 2}, {0.75, 8, 6.5}, 1.0);  // 2 x 3 x 5 cells
+  const MeshReport report = check_mesh(grid);
+  EXPECT_TRUE(report.ok()) << report.describe();
+  EXPECT_NEAR(report.volume_mm3, 2.0 * 3.0 * 4.5, 1e-12);
+  EXPECT_EQ(grid.triangles.size(), 2u * 2 * (2 * 3 + 3 * 5 + 2 * 5));
+  EXPECT_EQ(grid.vertices.size(), 2 + grid.triangles.size() / 2);
+  EXPECT_EQ(bounding_box(grid).max, Vec3(0.75, 8, 6.5));
+}
+
 TEST(MeshCheck, IcosahedronPassesWithClosedFormVolume) {
   const MeshReport report = check_mesh(test::icosahedron());
   EXPECT_TRUE(report.ok()) << report.describe();
