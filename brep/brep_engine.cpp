@@ -8,6 +8,7 @@
 
 #include "brep/exact_solid.hpp"
 #include "brep/face_labels.hpp"
+#include "brep/indexed_solid.hpp"
 #include "brep/initial_rock.hpp"
 #include "brep/measures.hpp"
 #include "brep/swept_hull.hpp"
@@ -97,7 +98,7 @@ constexpr double clip_cell_mm = 1.0;
 
 struct ContactState {
   int part = -1;
-  core::TriangleMesh mesh;          ///< the part's, shrunk by contact_part_shrink, frame B
+  ExactSolid solid;                 ///< the part's, shrunk by contact_part_shrink, frame B
   std::vector<core::Vec3> corners;  ///< of the part's box in B
 };
 
@@ -295,10 +296,15 @@ void BrepEngine::start(const core::Bit& bit, const core::RockOptions& rock, cons
       }
       m.cutters.push_back(std::move(s));
     } else {
-      // Checked here so that a broken part is an input error at the start, not a run error later.
-      ExactSolid::from_mesh(part.mesh, "brep engine: part '" + part.name + "'");
+      // Checked here so that a broken part is an input error at the start, not a run error later;
+      // the shrunk one is checked too, and moved exactly from then on (ExactSolid::transformed).
+      const std::string name = "brep engine: part '" + part.name + "'";
+      ExactSolid::from_mesh(part.mesh, name);
       const core::Box b = core::bounding_box(part.mesh);
-      ContactState s{static_cast<int>(p), scaled(part.mesh, -contact_part_shrink), {}};
+      ContactState s{static_cast<int>(p),
+                     ExactSolid::from_mesh(scaled(part.mesh, -contact_part_shrink), name + ", shrunk",
+                                           std::vector<int>(part.mesh.triangles.size(), face_label::part)),
+                     {}};
       for (int corner = 0; corner < 8; ++corner)
         s.corners.emplace_back(corner & 1 ? b.max.x() : b.min.x(), corner & 2 ? b.max.y() : b.min.y(),
                                corner & 4 ? b.max.z() : b.min.z());
@@ -459,17 +465,15 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
     box.min -= core::Vec3::Constant(1.0);
     box.max += core::Vec3::Constant(1.0);
     const std::string name = "part '" + part.name + "'";
-    const ExactSolid local = m.rock->intersection(
+    const IndexedSolid local(m.rock->intersection(
         ExactSolid::from_mesh(core::box_mesh(box.min, box.max), "contact box",
                               std::vector<int>(12, face_label::clip)),
-        steps + ", " + name + ": the rock around it");
-    if (local.empty()) continue;
-    const std::vector<int> labels(part.mesh.triangles.size(), face_label::part);
+        steps + ", " + name + ": the rock around it"));
+    if (local.solid().empty()) continue;
     for (std::size_t k = 0; k < window.size(); ++k) {
       const core::Pose& pose = window[k].poses.back();
-      if (!local.surface_meets(moved_box(contact.corners, pose))) continue;
-      const ExactSolid placed = ExactSolid::from_mesh(core::transformed(contact.mesh, pose), name, labels);
-      const ExactSolid overlap = local.intersection(placed, step_name(window, k) + ", " + name + ": its overlap");
+      const ExactSolid overlap = local.intersection(contact.solid.transformed(pose),
+                                                    step_name(window, k) + ", " + name + ": its overlap");
       if (!overlap.empty()) out[k].parts[contact.part].contact = contact_record(overlap.labelled_mesh());
     }
   }

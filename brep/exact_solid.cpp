@@ -538,6 +538,18 @@ ExactSolid ExactSolid::intersection(const ExactSolid& other, const std::string& 
   return ExactSolid(std::move(common));
 }
 
+ExactSolid ExactSolid::transformed(const core::Pose& pose) const {
+  const core::Mat3 r = pose.matrix();
+  const core::Vec3& t = pose.translation;
+  const Kernel::Aff_transformation_3 map(r(0, 0), r(0, 1), r(0, 2), t.x(), r(1, 0), r(1, 1), r(1, 2), t.y(), r(2, 0),
+                                         r(2, 1), r(2, 2), t.z());
+  if (!(map.is_even())) throw core::RunError("exact solid: a pose whose rotation turns the solid inside out");
+  auto moved = std::make_unique<Impl>(*impl_);
+  for (const Vertex v : moved->mesh.vertices()) moved->mesh.point(v) = map.transform(moved->mesh.point(v));
+  moved->kept_exact = true;
+  return ExactSolid(std::move(moved));
+}
+
 void ExactSolid::relabel(int first, int count, int to) {
   FaceLabels labels = face_labels(impl_->mesh);
   for (const Face f : impl_->mesh.faces())

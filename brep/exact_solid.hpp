@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/mesh.hpp"
+#include "core/pose.hpp"
 
 namespace bitsim::brep {
 
@@ -91,9 +92,17 @@ public:
   /// The surface with coordinates rounded to double, and the faces' labels.
   LabelledMesh labelled_mesh() const;
 
+  /// The image of this solid by `pose`, in exact arithmetic: the rotation's matrix and the
+  /// translation, as doubles, define an affine map that is one to one and keeps orientation, so
+  /// the image is a solid as this one is, with nothing to check again (a copy moved in doubles
+  /// would have to be: rounding can fold a surface).
+  ExactSolid transformed(const core::Pose& pose) const;
+
   struct Impl;  ///< exact_mesh.hpp
-  /// For brep's own translation units, which build solids from exact meshes (exact_mesh.hpp).
+  /// For brep's own translation units, which build solids from exact meshes or read them
+  /// (exact_mesh.hpp).
   explicit ExactSolid(std::unique_ptr<Impl> impl);
+  const Impl& impl() const { return *impl_; }
 
 private:
   std::unique_ptr<Impl> impl_;

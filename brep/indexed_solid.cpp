@@ -1,0 +1,123 @@
+// IndexedSolid: the boxes of a solid's faces, for telling whether another surface meets it, and
+// a point-location tree for telling on which side it lies when not (indexed_solid.hpp).
+#include "brep/indexed_solid.hpp"
+
+#include <array>
+#include <utility>
+#include <vector>
+
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+
+#include "brep/exact_mesh.hpp"
+
+namespace bitsim::brep {
+
+using Face = ExactMesh::Face_index;
+using FaceBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, Face>;
+
+struct IndexedSolid::Tree {
+  std::vector<FaceBox> faces;
+  CGAL::Bbox_3 box;
+  // Builds its AABB tree at the first query (CGAL's Side_of_triangle_mesh), which most parts,
+  // their surfaces meeting this one's or their boxes clear of it, never ask.
+  CGAL::Side_of_triangle_mesh<ExactMesh, Kernel> side;
+  explicit Tree(const ExactMesh& mesh) : side(mesh) {}
+};
+
+namespace {
+
+CGAL::Bbox_3 face_box(const ExactMesh& mesh, Face f) {
+  CGAL::Bbox_3 b;
+  for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) b += mesh.point(v).bbox();
+  return b;
+}
+
+Kernel::Triangle_3 triangle(const ExactMesh& mesh, Face f) {
+  const auto h = mesh.halfedge(f);
+  return {mesh.point(mesh.source(h)), mesh.point(mesh.target(h)), mesh.point(mesh.target(mesh.next(h)))};
+}
+
+using Approximate = CGAL::Simple_cartesian<CGAL::Interval_nt<false>>::Point_3;
+
+std::array<Approximate, 3> approximate_corners(const ExactMesh& mesh, Face f) {
+  const auto h = mesh.halfedge(f);
+  return {CGAL::approx(mesh.point(mesh.source(h))), CGAL::approx(mesh.point(mesh.target(h))),
+          CGAL::approx(mesh.point(mesh.target(mesh.next(h))))};
+}
+
+// Whether the corners of `b` lie, surely, strictly on one side of the plane of `a`, told from
+// the intervals that hold the exact points. Where it cannot tell (a corner near the plane, or a
+// sliver whose plane the intervals leave loose) the exact test decides. (On the default case's
+// flagged region a blade's faces and the rock's made up to 800,000 pairs a step; the exact test
+// went to exact arithmetic on the 1 in 60 whose rock face was a sliver with exact corners, and
+// that was nine tenths of the run.)
+bool surely_on_one_side(const std::array<Approximate, 3>& a, const std::array<Approximate, 3>& b) {
+  CGAL::Sign first = CGAL::ZERO;
+  for (const Approximate& q : b) {
+    const auto side = CGAL::orientation(a[0], a[1], a[2], q);
+    if (!CGAL::is_certain(side) || side == CGAL::ZERO) return false;
+    if (first == CGAL::ZERO) first = side;
+    if (side != first) return false;
+  }
+  return true;
+}
+
+bool contains(const CGAL::Bbox_3& outer, const CGAL::Bbox_3& inner) {
+  return outer.xmin() <= inner.xmin() && outer.ymin() <= inner.ymin() && outer.zmin() <= inner.zmin() &&
+         inner.xmax() <= outer.xmax() && inner.ymax() <= outer.ymax() && inner.zmax() <= outer.zmax();
+}
+
+ExactSolid nothing() {
+  auto impl = std::make_unique<ExactSolid::Impl>();
+  face_labels(impl->mesh);
+  return ExactSolid(std::move(impl));
+}
+
+}  // namespace
+
+IndexedSolid::IndexedSolid(ExactSolid solid) : solid_(std::move(solid)) {
+  const ExactMesh& mesh = solid_.impl().mesh;
+  if (mesh.is_empty()) return;
+  tree_ = std::make_unique<Tree>(mesh);
+  for (const Face f : mesh.faces()) {
+    tree_->faces.emplace_back(face_box(mesh, f), f);
+    tree_->box += tree_->faces.back().bbox();
+  }
+}
+IndexedSolid::IndexedSolid(IndexedSolid&&) noexcept = default;
+IndexedSolid& IndexedSolid::operator=(IndexedSolid&&) noexcept = default;
+IndexedSolid::~IndexedSolid() = default;
+
+ExactSolid IndexedSolid::intersection(const ExactSolid& part, const std::string& what) const {
+  const ExactMesh& mesh = solid_.impl().mesh;
+  const ExactMesh& other = part.impl().mesh;
+  if (!tree_ || other.is_empty()) return nothing();
+  std::vector<FaceBox> part_faces;
+  CGAL::Bbox_3 part_box;
+  for (const Face f : other.faces()) {
+    part_faces.emplace_back(face_box(other, f), f);
+    part_box += part_faces.back().bbox();
+  }
+  if (!CGAL::do_overlap(part_box, tree_->box)) return nothing();
+  // The faces near the part, then the pairs whose boxes meet, each asked exactly (the boxes hold
+  // the exact points: a pair whose boxes miss does not meet).
+  std::vector<FaceBox> near;
+  for (const FaceBox& b : tree_->faces)
+    if (CGAL::do_overlap(b.bbox(), part_box)) near.push_back(b);
+  bool meet = false;
+  CGAL::box_intersection_d(part_faces.begin(), part_faces.end(), near.begin(), near.end(),
+                           [&](const FaceBox& a, const FaceBox& b) {
+                             if (meet) return;
+                             const auto p = approximate_corners(other, a.info()), q = approximate_corners(mesh, b.info());
+                             if (surely_on_one_side(p, q) || surely_on_one_side(q, p)) return;
+                             meet = CGAL::do_intersect(triangle(other, a.info()), triangle(mesh, b.info()));
+                           });
+  if (meet) return solid_.intersection(part, what);
+  // The surfaces do not meet: each solid lies wholly inside the other or outside it.
+  if (tree_->side(other.point(*other.vertices_begin())) == CGAL::ON_BOUNDED_SIDE) return part;
+  if (contains(part_box, tree_->box)) return solid_.intersection(part, what);
+  return nothing();
+}
+
+}  // namespace bitsim::brep

@@ -1,0 +1,37 @@
+#pragma once
+/// @file indexed_solid.hpp
+/// @brief A solid met by many small solids in turn — the rock a window leaves, by a contact
+/// part at every step — with its faces in a search tree built once. A part whose surface meets
+/// none of the solid's faces is then told inside or outside by one query; a boolean would find
+/// the same by building that tree again for every part (perf: a quarter of the first window of
+/// a region of interest went to it, three in four of the default bit's overlaps being empty).
+
+#include <memory>
+#include <string>
+
+#include "brep/exact_solid.hpp"
+
+namespace bitsim::brep {
+
+class IndexedSolid {
+public:
+  explicit IndexedSolid(ExactSolid solid);
+  IndexedSolid(IndexedSolid&&) noexcept;
+  IndexedSolid& operator=(IndexedSolid&&) noexcept;
+  ~IndexedSolid();
+
+  const ExactSolid& solid() const { return solid_; }
+
+  /// solid() ∩ `part`, as ExactSolid::intersection gives it: from that boolean when the two
+  /// surfaces meet; else `part` itself when it lies inside, and nothing when it lies outside
+  /// (the boolean again in the rare case where solid() might lie inside `part`).
+  /// @throw core::RunError as ExactSolid::intersection.
+  ExactSolid intersection(const ExactSolid& part, const std::string& what) const;
+
+private:
+  ExactSolid solid_;
+  struct Tree;
+  std::unique_ptr<Tree> tree_;
+};
+
+}  // namespace bitsim::brep
