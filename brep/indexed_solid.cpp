@@ -105,15 +105,19 @@ ExactSolid IndexedSolid::intersection(const ExactSolid& part, const std::string&
   std::vector<FaceBox> near;
   for (const FaceBox& b : tree_->faces)
     if (CGAL::do_overlap(b.bbox(), part_box)) near.push_back(b);
-  bool meet = false;
-  CGAL::box_intersection_d(part_faces.begin(), part_faces.end(), near.begin(), near.end(),
-                           [&](const FaceBox& a, const FaceBox& b) {
-                             if (meet) return;
-                             const auto p = approximate_corners(other, a.info()), q = approximate_corners(mesh, b.info());
-                             if (surely_on_one_side(p, q) || surely_on_one_side(q, p)) return;
-                             meet = CGAL::do_intersect(triangle(other, a.info()), triangle(mesh, b.info()));
-                           });
-  if (meet) return solid_.intersection(part, what);
+  // The first pair that meets ends the search (CGAL's box intersection has no other way out).
+  struct Met {};
+  try {
+    CGAL::box_intersection_d(part_faces.begin(), part_faces.end(), near.begin(), near.end(),
+                             [&](const FaceBox& a, const FaceBox& b) {
+                               const auto p = approximate_corners(other, a.info());
+                               const auto q = approximate_corners(mesh, b.info());
+                               if (surely_on_one_side(p, q) || surely_on_one_side(q, p)) return;
+                               if (CGAL::do_intersect(triangle(other, a.info()), triangle(mesh, b.info()))) throw Met{};
+                             });
+  } catch (const Met&) {
+    return solid_.intersection(part, what);
+  }
   // The surfaces do not meet: each solid lies wholly inside the other or outside it.
   if (tree_->side(other.point(*other.vertices_begin())) == CGAL::ON_BOUNDED_SIDE) return part;
   if (contains(part_box, tree_->box)) return solid_.intersection(part, what);
