@@ -120,47 +120,22 @@ std::vector<core::Pose> pose_range(const std::vector<core::Pose>& poses, std::si
   return {poses.begin() + static_cast<std::ptrdiff_t>(first), poses.begin() + static_cast<std::ptrdiff_t>(last) + 1};
 }
 
-// How far the piece's vertices at poses first < i < last stray from the chords between their
-// positions at first and last, scaled to what their paths may stray between the poses: the
-// farthest a path strays lies within half a substep of a pose, and a path curving evenly
-// strays there at least 1 - 1/k^2 of its most over k substeps. What the hull of the piece at
-// those poses takes beyond its sweep is at most that: its points lie on the chords' side.
-double hull_sagitta(const core::TriangleMesh& piece, const std::vector<core::Pose>& poses, std::size_t first,
-                    std::size_t last) {
-  double worst = 0;
-  for (const core::Vec3& v : piece.vertices) {
-    const core::Vec3 a = poses[first].apply(v), chord = poses[last].apply(v) - a;
-    const double length2 = chord.squaredNorm();
-    for (std::size_t i = first + 1; i < last; ++i) {
-      const core::Vec3 p = poses[i].apply(v) - a;
-      const double t = length2 > 0 ? std::clamp(p.dot(chord) / length2, 0.0, 1.0) : 0.0;
-      worst = std::max(worst, (t * chord - p).norm());
-    }
-  }
-  const double k = double(last - first);
-  return worst / (1 - 1 / (k * k));
-}
-
 // The solids `piece` sweeps over poses [first, last]: one tube when no face turns over and the
 // tube is a valid solid, else the run split in two (at a step's end when one is inside it), down
-// to single substeps, which a face cannot turn over within. Where the tube folds (a table
-// reaching across the bit's axis, whose faces there move one way at one end and the other way
-// at the other), the hull of the piece at the run's poses when it keeps within the tolerance,
-// at the latest over a single substep: the default bit's cutter_b1_01, 6.4 mm from the axis,
-// was swept as one hull per substep, 18 of the 49 sweeps of a tenth of a revolution.
+// to single substeps, which a face cannot turn over within and which fall back on the hull of
+// their two poses when their tube folds.
 void plan_sweeps(const SweptPart& piece, const std::vector<core::Pose>& poses, const std::vector<std::size_t>& step_end,
-                 std::size_t first, std::size_t last, double tolerance_mm, std::vector<Sweep>& out, BrepWork& work) {
+                 std::size_t first, std::size_t last, std::vector<Sweep>& out, BrepWork& work) {
   const std::vector<core::Pose> run = pose_range(poses, first, last);
   std::vector<int> sides = face_sides(piece.mesh, run);
-  const bool turns_over = std::find(sides.begin(), sides.end(), 0) != sides.end();
-  if (!turns_over) {
+  if (std::find(sides.begin(), sides.end(), 0) == sides.end()) {
     if (std::optional<ExactSolid> tube = swept_tube(piece, sides, run, face_label::sweep_front)) {
       out.push_back({first, last, std::move(sides), std::move(*tube)});
       return;
     }
   }
-  if (last - first == 1 || (!turns_over && hull_sagitta(piece.mesh, poses, first, last) <= tolerance_mm)) {
-    out.push_back({first, last, {}, hull_at_poses(piece.mesh, run, "the hull of a run of substeps")});
+  if (last - first == 1) {
+    out.push_back({first, last, {}, hull_at_poses(piece.mesh, run, "substep hull")});
     ++work.hull_sweeps;
     return;
   }
@@ -173,8 +148,8 @@ void plan_sweeps(const SweptPart& piece, const std::vector<core::Pose>& poses, c
       middle = end;
       at_step_end = true;
     }
-  plan_sweeps(piece, poses, step_end, first, middle, tolerance_mm, out, work);
-  plan_sweeps(piece, poses, step_end, middle, last, tolerance_mm, out, work);
+  plan_sweeps(piece, poses, step_end, first, middle, out, work);
+  plan_sweeps(piece, poses, step_end, middle, last, out, work);
 }
 
 // A chip's sums and front, gathered over a cutter's pieces and sweeps within one step.
@@ -222,13 +197,13 @@ std::vector<StepCut> steps_of(const Sweep& sweep, const std::vector<std::size_t>
 }
 
 // The grown piece's sweep over `run`, a sub-run of `sweep`'s poses (the faces keep the sides
-// they have over the whole sweep): a tube, or a hull when `sweep` is one (its sub-runs keep
-// within its tolerance) or when a single substep's tube folds.
+// they have over the whole sweep): a tube, or the hull of a single substep's two poses when
+// its tube folds.
 ExactSolid step_sweep(const CutterPiece& piece, const Sweep& sweep, const std::vector<core::Pose>& run,
                       const std::string& what) {
   std::optional<ExactSolid> tube;
   if (!sweep.sides.empty()) tube = swept_tube(piece.grown, sweep.sides, run, face_label::step_front);
-  if (!tube && (sweep.sides.empty() || run.size() == 2)) tube = hull_at_poses(piece.grown.mesh, run, what);
+  if (!tube && run.size() == 2) tube = hull_at_poses(piece.grown.mesh, run, what);
   if (!tube) throw core::RunError(what + ": the piece's sweep over the step is not a valid solid");
   return std::move(*tube);
 }
@@ -427,7 +402,7 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
           continue;
         }
       }
-      plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, m.options.tolerance_mm, sweeps, work);
+      plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, sweeps, work);
       work.sweeps += sweeps.size();
       work.sweeps_s += seconds_since(phase);
       const std::string what = steps + ", " + part + ": removing its sweep";
@@ -456,7 +431,7 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
           // remove() left the rock as it was.
           phase = WallClock::now();
           const SweptPart grown{scaled(piece.part.mesh, nudged_growth(work.windows)), piece.part.regions};
-          plan_sweeps(grown, poses, step_end, sweep.first, sweep.last, m.options.tolerance_mm, nudged, work);
+          plan_sweeps(grown, poses, step_end, sweep.first, sweep.last, nudged, work);
           work.sweeps_s += seconds_since(phase);
           ++work.nudged_sweeps;
           try {
@@ -497,12 +472,13 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
     if (local.solid().empty()) continue;
     // A part that overlapped the rock at the last step most likely still does: straight to the
     // boolean, which the indexed rock would come to after finding a pair of faces that meet
-    // (the single cutter's substrate, always rubbing, paid a fifth more for that search).
+    // (the single cutter's substrate, always rubbing: contacts 2.8 -> 2.6 s over 0.3 rev).
     bool overlapped = false;
     for (std::size_t k = 0; k < window.size(); ++k) {
       const ExactSolid placed = contact.solid.transformed(window[k].poses.back());
       const std::string what = step_name(window, k) + ", " + name + ": its overlap";
-      const ExactSolid overlap = overlapped ? local.solid().intersection(placed, what) : local.intersection(placed, what);
+      const ExactSolid overlap =
+          overlapped ? local.solid().intersection(placed, what) : local.intersection(placed, what);
       overlapped = !overlap.empty();
       if (overlapped) out[k].parts[contact.part].contact = contact_record(overlap.labelled_mesh());
     }

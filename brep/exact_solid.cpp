@@ -74,12 +74,6 @@ Kernel::Iso_cuboid_3 cuboid(const core::Box& box, double margin) {
           ExactPoint(box.max.x() + margin, box.max.y() + margin, box.max.z() + margin)};
 }
 
-CGAL::Bbox_3 face_box(const ExactMesh& mesh, Face f) {
-  CGAL::Bbox_3 b;
-  for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) b += mesh.point(v).bbox();
-  return b;
-}
-
 // The faces with a vertex inside `box`, or crossing it: the only ones an operation confined to
 // the box can have changed.
 std::vector<Face> faces_meeting(const ExactMesh& mesh, const core::Box& box) {

@@ -27,12 +27,6 @@ struct IndexedSolid::Tree {
 
 namespace {
 
-CGAL::Bbox_3 face_box(const ExactMesh& mesh, Face f) {
-  CGAL::Bbox_3 b;
-  for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) b += mesh.point(v).bbox();
-  return b;
-}
-
 Kernel::Triangle_3 triangle(const ExactMesh& mesh, Face f) {
   const auto h = mesh.halfedge(f);
   return {mesh.point(mesh.source(h)), mesh.point(mesh.target(h)), mesh.point(mesh.target(mesh.next(h)))};
