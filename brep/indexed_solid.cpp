@@ -16,13 +16,13 @@ namespace bitsim::brep {
 using Face = ExactMesh::Face_index;
 using FaceBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, Face>;
 
-struct IndexedSolid::Tree {
+struct IndexedSolid::Index {
   std::vector<FaceBox> faces;
   CGAL::Bbox_3 box;
-  // Builds its AABB tree at the first query (CGAL's Side_of_triangle_mesh), which most parts,
-  // their surfaces meeting this one's or their boxes clear of it, never ask.
+  // Builds its AABB tree at the first query (CGAL's Side_of_triangle_mesh): not at all in a
+  // window where every part's surface meets the rock's or its box keeps clear of it.
   CGAL::Side_of_triangle_mesh<ExactMesh, Kernel> side;
-  explicit Tree(const ExactMesh& mesh) : side(mesh) {}
+  explicit Index(const ExactMesh& mesh) : side(mesh) {}
 };
 
 namespace {
@@ -73,10 +73,10 @@ ExactSolid nothing() {
 IndexedSolid::IndexedSolid(ExactSolid solid) : solid_(std::move(solid)) {
   const ExactMesh& mesh = solid_.impl().mesh;
   if (mesh.is_empty()) return;
-  tree_ = std::make_unique<Tree>(mesh);
+  index_ = std::make_unique<Index>(mesh);
   for (const Face f : mesh.faces()) {
-    tree_->faces.emplace_back(face_box(mesh, f), f);
-    tree_->box += tree_->faces.back().bbox();
+    index_->faces.emplace_back(face_box(mesh, f), f);
+    index_->box += index_->faces.back().bbox();
   }
 }
 IndexedSolid::IndexedSolid(IndexedSolid&&) noexcept = default;
@@ -86,18 +86,18 @@ IndexedSolid::~IndexedSolid() = default;
 ExactSolid IndexedSolid::intersection(const ExactSolid& part, const std::string& what) const {
   const ExactMesh& mesh = solid_.impl().mesh;
   const ExactMesh& other = part.impl().mesh;
-  if (!tree_ || other.is_empty()) return nothing();
+  if (!index_ || other.is_empty()) return nothing();
   std::vector<FaceBox> part_faces;
   CGAL::Bbox_3 part_box;
   for (const Face f : other.faces()) {
     part_faces.emplace_back(face_box(other, f), f);
     part_box += part_faces.back().bbox();
   }
-  if (!CGAL::do_overlap(part_box, tree_->box)) return nothing();
+  if (!CGAL::do_overlap(part_box, index_->box)) return nothing();
   // The faces near the part, then the pairs whose boxes meet, each asked exactly (the boxes hold
   // the exact points: a pair whose boxes miss does not meet).
   std::vector<FaceBox> near;
-  for (const FaceBox& b : tree_->faces)
+  for (const FaceBox& b : index_->faces)
     if (CGAL::do_overlap(b.bbox(), part_box)) near.push_back(b);
   // The first pair that meets ends the search (CGAL's box intersection has no other way out).
   struct Met {};
@@ -113,8 +113,8 @@ ExactSolid IndexedSolid::intersection(const ExactSolid& part, const std::string&
     return solid_.intersection(part, what);
   }
   // The surfaces do not meet: each solid lies wholly inside the other or outside it.
-  if (tree_->side(other.point(*other.vertices_begin())) == CGAL::ON_BOUNDED_SIDE) return part;
-  if (contains(part_box, tree_->box)) return solid_.intersection(part, what);
+  if (index_->side(other.point(*other.vertices_begin())) == CGAL::ON_BOUNDED_SIDE) return part;
+  if (contains(part_box, index_->box)) return solid_.intersection(part, what);
   return nothing();
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 /// @file indexed_solid.hpp
 /// @brief A solid met by many small solids in turn — the rock a window leaves, by a contact
-/// part at every step — with its faces in a search tree built once. A part whose surface meets
-/// none of the solid's faces is then told inside or outside by one query; a boolean would find
-/// the same by building that tree again for every part (perf: a quarter of the first window of
-/// a region of interest went to it, three in four of the default bit's overlaps being empty).
+/// part at every step — with its faces' boxes taken once and a point-location tree built at
+/// the first need. A part whose surface meets none of the solid's faces is then told inside or
+/// outside by one query; a boolean would find the same by building such a tree again for every
+/// part (perf: a quarter of the first window of a region of interest went to it; four in five
+/// of the default bit's overlaps are empty).
 
 #include <memory>
 #include <string>
@@ -30,8 +31,8 @@ public:
 
 private:
   ExactSolid solid_;
-  struct Tree;
-  std::unique_ptr<Tree> tree_;
+  struct Index;
+  std::unique_ptr<Index> index_;
 };
 
 }  // namespace bitsim::brep
