@@ -228,7 +228,10 @@ struct BrepEngine::Impl {
                   const std::vector<core::Pose>& poses, const std::vector<std::size_t>& step_end,
                   const std::vector<core::StepSpan>& window, std::vector<StepChip>& steps, const std::string& part) {
     const std::vector<StepCut> cuts = steps_of(sweep, step_end);
-    if (!cuts.empty()) bisect(chip, piece, sweep, poses, window, cuts, 0, cuts.size() - 1, steps, part);
+    if (cuts.empty()) return;
+    ExactSolid rounded = chip;
+    if (cuts.size() > 1) rounded.settle(rounded.bounding_box());
+    bisect(rounded, piece, sweep, poses, window, cuts, 0, cuts.size() - 1, steps, part);
   }
 
   // Adds to `steps` the chips of cuts[first..last] in `chip`, the rock of the sweep first
@@ -236,7 +239,11 @@ struct BrepEngine::Impl {
   // what the piece's sweep from cuts[first]'s start to there covers (first reached up to that
   // end, since none of it was before) and the rest (first reached after), and each half is cut
   // again. Exact for any motion, and the booleans halve in size as they go down, where cutting
-  // the whole chip once per step would carry all of it every time.
+  // the whole chip once per step would carry all of it every time. A piece to be cut again is
+  // first rounded as the rock is after every removal (settle()): cut on the points the last
+  // boolean constructed, every level would make constructions of constructions, and most of
+  // the time goes to deciding corefinement's degenerate tests on them exactly (the single
+  // cutter's chips over 0.3 rev: 8.6 -> 7.2 s, the same volumes).
   void bisect(const ExactSolid& chip, const CutterPiece& piece, const Sweep& sweep,
               const std::vector<core::Pose>& poses, const std::vector<core::StepSpan>& window,
               const std::vector<StepCut>& cuts, std::size_t first, std::size_t last, std::vector<StepChip>& steps,
@@ -252,6 +259,8 @@ struct BrepEngine::Impl {
     const ExactSolid cutter = step_sweep(piece, sweep, pose_range(poses, cuts[first].from, cuts[middle].to), what);
     for (ExactSolid lump : chip.pieces()) {
       ExactSolid before = lump.remove(cutter, what);
+      if (middle > first) before.settle(before.bounding_box());
+      if (last > middle + 1) lump.settle(lump.bounding_box());
       // The cut is the later half's start, not its front.
       lump.relabel(face_label::step_front, core::cutter_region_count, face_label::step_back);
       bisect(before, piece, sweep, poses, window, cuts, first, middle, steps, part);
