@@ -100,6 +100,14 @@ struct ContactState {
   int part = -1;
   ExactSolid solid;                 ///< the part's, shrunk by contact_part_shrink, frame B
   std::vector<core::Vec3> corners;  ///< of the part's box in B
+
+  // The part at `pose`: moved in doubles and checked when `rounded` (transformed_to_doubles),
+  // else moved exactly, also when the moved copy fails its check.
+  ExactSolid placed(const core::Pose& pose, bool rounded) const {
+    if (rounded)
+      if (std::optional<ExactSolid> moved = solid.transformed_to_doubles(pose)) return std::move(*moved);
+    return solid.transformed(pose);
+  }
 };
 
 // One solid a piece sweeps over poses [first, last] of a window, with the sides its faces kept.
@@ -306,7 +314,7 @@ void BrepEngine::start(const core::Bit& bit, const core::RockOptions& rock, cons
       m.cutters.push_back(std::move(s));
     } else {
       // Checked here so that a broken part is an input error at the start, not a run error later;
-      // the shrunk one is checked too, and moved exactly from then on (ExactSolid::transformed).
+      // the shrunk one is checked too (ContactState::placed moves it).
       const std::string name = "brep engine: part '" + part.name + "'";
       ExactSolid::from_mesh(part.mesh, name);
       const core::Box b = core::bounding_box(part.mesh);
@@ -481,11 +489,14 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
     if (local.solid().empty()) continue;
     // A part that overlapped the rock at the last step most likely still does: straight to the
     // boolean, which the indexed rock would come to after finding a pair of faces that meet
-    // (the single cutter's substrate, always rubbing: contacts 2.8 -> 2.6 s over 0.3 rev).
+    // (the single cutter's substrate, always rubbing: contacts 2.8 -> 2.6 s over 0.3 rev), and
+    // there moved in doubles and checked, which costs less than the boolean spends on the
+    // exact points of an exact move (the same substrate: 2.6 -> 2.1 s; at the defaults, one
+    // warm-up and one revolution at 1 degree, 20.0 -> 17.0 s).
     bool overlapped = false;
     for (std::size_t k = 0; k < window.size(); ++k) {
-      const ExactSolid placed = contact.solid.transformed(window[k].poses.back());
       const std::string what = step_name(window, k) + ", " + name + ": its overlap";
+      const ExactSolid placed = contact.placed(window[k].poses.back(), overlapped);
       const ExactSolid overlap =
           overlapped ? local.solid().intersection(placed, what) : local.intersection(placed, what);
       overlapped = !overlap.empty();

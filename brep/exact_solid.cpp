@@ -544,6 +544,30 @@ ExactSolid ExactSolid::transformed(const core::Pose& pose) const {
   return ExactSolid(std::move(moved));
 }
 
+std::optional<ExactSolid> ExactSolid::transformed_to_doubles(const core::Pose& pose) const {
+  const ExactMesh& mesh = impl_->mesh;
+  CheckMesh check;
+  for (const Vertex v : mesh.vertices()) {
+    const auto& a = approximation(mesh.point(v));
+    const core::Vec3 moved = pose.apply(core::Vec3(CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z())));
+    check.add_vertex(CheckKernel::Point_3(moved.x(), moved.y(), moved.z()));
+  }
+  // The same indices: the mesh has no garbage (every solid's is collected or built fresh).
+  for (const Face f : mesh.faces()) {
+    std::vector<CheckMesh::Vertex_index> corners;
+    for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) corners.emplace_back(v.idx());
+    check.add_face(corners);
+  }
+  if (check.number_of_faces() != mesh.number_of_faces() || PMP::does_self_intersect(check)) return std::nullopt;
+  auto moved = std::make_unique<Impl>(*impl_);
+  for (const Vertex v : moved->mesh.vertices()) {
+    const auto& p = check.point(CheckMesh::Vertex_index(v.idx()));
+    moved->mesh.point(v) = ExactPoint(p.x(), p.y(), p.z());
+  }
+  moved->kept_exact = false;
+  return ExactSolid(std::move(moved));
+}
+
 void ExactSolid::relabel(int first, int count, int to) {
   FaceLabels labels = face_labels(impl_->mesh);
   for (const Face f : impl_->mesh.faces())

@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,12 @@ public:
   /// the image is a solid as this one is, with nothing to check again (a copy moved in doubles
   /// would have to be: rounding can fold a surface).
   ExactSolid transformed(const core::Pose& pose) const;
+
+  /// The image of this solid by `pose` rounded to double, when the rounding leaves its surface
+  /// free of self-intersection (the one thing that rounding by an ulp can break in a solid
+  /// moved exactly; the only check made); nothing when it does not. Cheaper to cut than the
+  /// exact image, whose points are products the booleans evaluate exactly.
+  std::optional<ExactSolid> transformed_to_doubles(const core::Pose& pose) const;
 
   struct Impl;  ///< exact_mesh.hpp
   /// For brep's own translation units, which build solids from exact meshes or read them

@@ -1,9 +1,11 @@
 // A solid indexed for many intersections (brep/indexed_solid.hpp) gives what the boolean gives,
 // whether the part crosses its surface, lies inside, outside, or around it; and parts moved in
-// exact arithmetic (ExactSolid::transformed) keep their volume.
+// exact arithmetic (ExactSolid::transformed) keep their volume, and moved in doubles
+// (transformed_to_doubles) are their meshes moved.
 #include "brep/indexed_solid.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -39,6 +41,22 @@ TEST(ExactSolid, AMovedSolidKeepsItsVolumeAndLandsWhereItsMeshDoes) {
                                                                   pose));
   EXPECT_NEAR((moved.bounding_box().min - expected.min).norm(), 0, 1e-14);
   EXPECT_NEAR((moved.bounding_box().max - expected.max).norm(), 0, 1e-14);
+}
+
+TEST(ExactSolid, AMovedSolidRoundedToDoublesIsItsMeshMovedWithItsLabels) {
+  const core::TriangleMesh mesh = test::box_mesh({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5});
+  const ExactSolid cube = labelled_box({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, face_label::part, "cube");
+  const core::Pose pose = turned(30, {4, 5, 6});
+  const std::optional<ExactSolid> moved = cube.transformed_to_doubles(pose);
+  ASSERT_TRUE(moved);
+  EXPECT_FALSE(moved->kept_exact());
+  EXPECT_NEAR(moved->volume(), 1, 1e-14);
+  const LabelledMesh surface = moved->labelled_mesh();
+  const core::TriangleMesh expected = core::transformed(mesh, pose);
+  ASSERT_EQ(surface.mesh.vertices.size(), expected.vertices.size());
+  for (std::size_t v = 0; v < expected.vertices.size(); ++v) EXPECT_EQ(surface.mesh.vertices[v], expected.vertices[v]);
+  EXPECT_EQ(surface.mesh.triangles, expected.triangles);
+  EXPECT_EQ(surface.labels, std::vector<int>(12, face_label::part));
 }
 
 // Each case against ExactSolid::intersection and against its closed form.
