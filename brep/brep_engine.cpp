@@ -186,6 +186,16 @@ bool boxes_meet(const core::Box& a, const core::Box& b) {
   return !a.empty() && !b.empty() && (a.min.array() <= b.max.array()).all() && (b.min.array() <= a.max.array()).all();
 }
 
+// A sweep's chip, and the pieces halving cuts it into, are rounded to double (settle()) before
+// they are cut again when the sweep spans at least this many steps: cut on the points the last
+// boolean constructed, each level makes constructions of constructions, and corefinement's
+// degenerate tests on them are decided in exact arithmetic. With few steps a window the pieces
+// are thick, the faces a cut crosses few beside their vertices, and the rounding costs more
+// than it saves (the single cutter's chips, in one sitting: at the defaults, 36 steps a window,
+// over 0.3 rev 11.2 s unrounded, 8.6 s rounded; at 6 degrees and brep.tolerance=0.05, 6 steps
+// a window, 1 warm-up + 2 rev, 14.7 s unrounded, 19.8 s rounded).
+constexpr std::size_t rounded_chip_steps = 8;
+
 // One step's part of a sweep: window step k, over poses [from, to].
 struct StepCut {
   std::size_t k = 0, from = 0, to = 0;
@@ -237,9 +247,10 @@ struct BrepEngine::Impl {
                   const std::vector<core::StepSpan>& window, std::vector<StepChip>& steps, const std::string& part) {
     const std::vector<StepCut> cuts = steps_of(sweep, step_end);
     if (cuts.empty()) return;
+    const bool rounding = cuts.size() >= rounded_chip_steps;
     ExactSolid rounded = chip;
-    if (cuts.size() > 1) rounded.settle(rounded.bounding_box());
-    bisect(rounded, piece, sweep, poses, window, cuts, 0, cuts.size() - 1, steps, part);
+    if (rounding) rounded.settle(rounded.bounding_box());
+    bisect(rounded, piece, sweep, poses, window, cuts, 0, cuts.size() - 1, steps, part, rounding);
   }
 
   // Adds to `steps` the chips of cuts[first..last] in `chip`, the rock of the sweep first
@@ -247,15 +258,12 @@ struct BrepEngine::Impl {
   // what the piece's sweep from cuts[first]'s start to there covers (first reached up to that
   // end, since none of it was before) and the rest (first reached after), and each half is cut
   // again. Exact for any motion, and the booleans halve in size as they go down, where cutting
-  // the whole chip once per step would carry all of it every time. A piece to be cut again is
-  // first rounded as the rock is after every removal (settle()): cut on the points the last
-  // boolean constructed, every level would make constructions of constructions, and most of
-  // the time goes to deciding corefinement's degenerate tests on them exactly (the single
-  // cutter's chips over 0.3 rev: 8.6 -> 7.2 s, the same volumes).
+  // the whole chip once per step would carry all of it every time. With `rounding`, a piece to be
+  // cut again is first rounded as the rock is after every removal (rounded_chip_steps).
   void bisect(const ExactSolid& chip, const CutterPiece& piece, const Sweep& sweep,
               const std::vector<core::Pose>& poses, const std::vector<core::StepSpan>& window,
               const std::vector<StepCut>& cuts, std::size_t first, std::size_t last, std::vector<StepChip>& steps,
-              const std::string& part) {
+              const std::string& part, bool rounding) {
     if (chip.empty()) return;
     if (first == last) {
       const LabelledMesh surface = chip.labelled_mesh();
@@ -267,12 +275,12 @@ struct BrepEngine::Impl {
     const ExactSolid cutter = step_sweep(piece, sweep, pose_range(poses, cuts[first].from, cuts[middle].to), what);
     for (ExactSolid lump : chip.pieces()) {
       ExactSolid before = lump.remove(cutter, what);
-      if (middle > first) before.settle(before.bounding_box());
-      if (last > middle + 1) lump.settle(lump.bounding_box());
+      if (rounding && middle > first) before.settle(before.bounding_box());
+      if (rounding && last > middle + 1) lump.settle(lump.bounding_box());
       // The cut is the later half's start, not its front.
       lump.relabel(face_label::step_front, core::cutter_region_count, face_label::step_back);
-      bisect(before, piece, sweep, poses, window, cuts, first, middle, steps, part);
-      bisect(lump, piece, sweep, poses, window, cuts, middle + 1, last, steps, part);
+      bisect(before, piece, sweep, poses, window, cuts, first, middle, steps, part, rounding);
+      bisect(lump, piece, sweep, poses, window, cuts, middle + 1, last, steps, part, rounding);
     }
   }
 };
