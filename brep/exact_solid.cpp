@@ -546,13 +546,16 @@ ExactSolid ExactSolid::transformed(const core::Pose& pose) const {
 
 std::optional<ExactSolid> ExactSolid::transformed_to_doubles(const core::Pose& pose) const {
   const ExactMesh& mesh = impl_->mesh;
+  // The copy numbers its vertices as they come, which are this mesh's indices only without
+  // garbage (every solid's is collected or built fresh).
+  if (mesh.has_garbage()) return std::nullopt;
   CheckMesh check;
   for (const Vertex v : mesh.vertices()) {
     const auto& a = approximation(mesh.point(v));
-    const core::Vec3 moved = pose.apply(core::Vec3(CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z())));
+    const core::Vec3 moved =
+        pose.apply(core::Vec3(CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z())));
     check.add_vertex(CheckKernel::Point_3(moved.x(), moved.y(), moved.z()));
   }
-  // The same indices: the mesh has no garbage (every solid's is collected or built fresh).
   for (const Face f : mesh.faces()) {
     std::vector<CheckMesh::Vertex_index> corners;
     for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) corners.emplace_back(v.idx());
