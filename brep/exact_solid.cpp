@@ -551,9 +551,8 @@ std::optional<ExactSolid> ExactSolid::transformed_to_doubles(const core::Pose& p
   if (mesh.has_garbage()) return std::nullopt;
   CheckMesh check;
   for (const Vertex v : mesh.vertices()) {
-    const auto& a = approximation(mesh.point(v));
-    const core::Vec3 moved =
-        pose.apply(core::Vec3(CGAL::to_double(a.x()), CGAL::to_double(a.y()), CGAL::to_double(a.z())));
+    const CheckKernel::Point_3 p = get(DoublePoints{&mesh}, v);
+    const core::Vec3 moved = pose.apply(core::Vec3(p.x(), p.y(), p.z()));
     check.add_vertex(CheckKernel::Point_3(moved.x(), moved.y(), moved.z()));
   }
   for (const Face f : mesh.faces()) {
