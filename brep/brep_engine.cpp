@@ -220,7 +220,7 @@ std::vector<StepCut> steps_of(const Sweep& sweep, const std::vector<std::size_t>
 ExactSolid step_sweep(const CutterPiece& piece, const Sweep& sweep, const std::vector<core::Pose>& run,
                       const std::string& what) {
   std::optional<ExactSolid> tube;
-  if (!sweep.sides.empty()) tube = swept_tube(piece.grown, sweep.sides, run, face_label::step_front);
+  if (!sweep.sides.empty()) tube = swept_tube(piece.grown, sweep.sides, run, face_label::fresh_cut);
   if (!tube && run.size() == 2) tube = hull_at_poses(piece.grown.mesh, run, what);
   if (!tube) throw core::RunError(what + ": the piece's sweep over the step is not a valid solid");
   return std::move(*tube);
@@ -277,8 +277,11 @@ struct BrepEngine::Impl {
       ExactSolid before = lump.remove(cutter, what);
       if (rounding && middle > first) before.settle(before.bounding_box());
       if (rounding && last > middle + 1) lump.settle(lump.bounding_box());
-      // The cut is the later half's start, not its front.
-      lump.relabel(face_label::step_front, core::cutter_region_count, face_label::step_back);
+      // The cut is the earlier half's front and the later half's start; the later half's front,
+      // step_front from a cut before this one, stays.
+      for (int region = 0; region < core::cutter_region_count; ++region)
+        before.relabel(face_label::fresh_cut + region, 1, face_label::step_front + region);
+      lump.relabel(face_label::fresh_cut, core::cutter_region_count, face_label::step_back);
       bisect(before, piece, sweep, poses, window, cuts, first, middle, steps, part, rounding);
       bisect(lump, piece, sweep, poses, window, cuts, middle + 1, last, steps, part, rounding);
     }
@@ -442,6 +445,12 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
         const auto take = [&](const Sweep& taken) {
           WallClock::time_point step_phase = WallClock::now();
           removed.emplace_back(&taken, m.rock->remove(taken.solid, what));
+          // The sweep's faces the rock keeps are its surface now: a later chip's faces from the
+          // rock must be told from its sweep's (rock normal, depth), and a contact part's
+          // overlap's from the part's (penetration).
+          static_assert(face_label::sweep_wall == face_label::sweep_back + 1);
+          m.rock->relabel(face_label::sweep_back, 2, face_label::rock);
+          m.rock->relabel(face_label::sweep_front, core::cutter_region_count, face_label::rock);
           work.removal_s += seconds_since(step_phase);
           // Rounded after every removal, not once a window: removals chained on the same rock
           // in exact arithmetic pile constructions on constructions (the many cutters a window

@@ -18,6 +18,9 @@ constexpr int step_back = 5;
 constexpr int sweep_front = 8;
 /// The same for the sweeps that cut a window's chip at the steps' ends (brep_engine.cpp).
 constexpr int step_front = 12;
+/// The front of such a sweep while its cut is made, told from the fronts of the cuts before
+/// it: the cut becomes step_front on the part before it and step_back on the part after.
+constexpr int fresh_cut = 16;
 
 constexpr int front(core::CutterRegion region, int base = sweep_front) { return base + static_cast<int>(region); }
 constexpr bool in_range(int label, int base) { return label >= base && label < base + core::cutter_region_count; }

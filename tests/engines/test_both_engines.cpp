@@ -2,6 +2,7 @@
 // ../shared/cases/README.md, and against each other: the voxel engine within 2 % of the exact
 // one on the same case. Small cases (coarse voxels, coarse steps for the exact engine) so the
 // suite stays fast; bench/ has the fine ones.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -118,6 +119,36 @@ TEST(BothEngines, TheVoxelEngineIsWithinTwoPercentOfTheExactOne) {
   std::printf("voxel %.1f mm3, brep %.1f (%.3f %%)\n", voxels.measured_volume, exact.measured_volume,
               100 * (voxels.measured_volume / exact.measured_volume - 1));
   EXPECT_NEAR(voxels.measured_volume, exact.measured_volume, 0.02 * exact.measured_volume);
+
+  // And step by step, on what the forces are made of: the direction of the normal force (the
+  // chip's rock normal square to the cutting velocity; the exact engine takes the normal from
+  // the rock surface the chip was cut from, the voxel engine from the one it leaves, which
+  // differ along the velocity by the table's rake) and the depth, here the chip's extent
+  // along the normal (the voxel engine's chip is deeper than its band), which the voxels'
+  // centres give to within a voxel at either end. The exact engine's chips of the measured
+  // revolution are cut from rock its earlier sweeps left, and their steps' ends from cuts
+  // before them: both have to be told from the sweep's own faces.
+  const auto outward = [](const core::CutRecord& cut) {
+    const core::Vec3 v = cut.velocity_mm_s.normalized();
+    return (cut.rock_normal - cut.rock_normal.dot(v) * v).normalized();
+  };
+  const double voxel = 0.25;
+  int compared = 0;
+  double most_degrees = 0, most_depth = 0;
+  for (std::size_t k = 0; k < exact.result.steps.size(); ++k) {
+    if (!exact.result.steps[k].measured) continue;
+    const core::CutRecord& b = exact.result.steps[k].interactions.parts[0].cut;
+    const core::CutRecord& v = voxels.result.steps[k].interactions.parts[0].cut;
+    ASSERT_GT(b.removed_volume_mm3, 0) << "step " << k;
+    const double degrees = std::acos(std::min(1.0, outward(b).dot(outward(v)))) / core::deg;
+    EXPECT_LT(degrees, 2.0) << "step " << k;
+    EXPECT_NEAR(b.depth_mm, v.depth_mm, 2 * voxel) << "step " << k;
+    most_degrees = std::max(most_degrees, degrees);
+    most_depth = std::max(most_depth, std::abs(b.depth_mm - v.depth_mm));
+    ++compared;
+  }
+  std::printf("normal force directions within %.2f deg, depths within %.3f mm\n", most_degrees, most_depth);
+  EXPECT_EQ(compared, 60);
 }
 
 }  // namespace
