@@ -164,11 +164,12 @@ void plan_sweeps(const SweptPart& piece, const std::vector<core::Pose>& poses, c
 struct StepChip {
   ChipSums sums;
   ChipFront front;
+  double depth_mm = 0;
 
-  void add(const ChipSums& more, const ChipFront& f) {
+  void add(const ChipSums& more, const ChipFront& f, double depth) {
     sums += more;
     for (int r = 0; r < core::cutter_region_count; ++r) front.region_weight[r] += f.region_weight[r];
-    front.points.insert(front.points.end(), f.points.begin(), f.points.end());
+    depth_mm = std::max(depth_mm, depth);
   }
 };
 
@@ -248,9 +249,10 @@ struct BrepEngine::Impl {
     const std::vector<StepCut> cuts = steps_of(sweep, step_end);
     if (cuts.empty()) return;
     const bool rounding = cuts.size() >= rounded_chip_steps;
+    const UncutSurface uncut(chip.labelled_mesh());
     ExactSolid rounded = chip;
     if (rounding) rounded.settle(rounded.bounding_box());
-    bisect(rounded, piece, sweep, poses, window, cuts, 0, cuts.size() - 1, steps, part, rounding);
+    bisect(rounded, uncut, piece, sweep, poses, window, cuts, 0, cuts.size() - 1, steps, part, rounding);
   }
 
   // Adds to `steps` the chips of cuts[first..last] in `chip`, the rock of the sweep first
@@ -260,14 +262,15 @@ struct BrepEngine::Impl {
   // again. Exact for any motion, and the booleans halve in size as they go down, where cutting
   // the whole chip once per step would carry all of it every time. With `rounding`, a piece to be
   // cut again is first rounded as the rock is after every removal (rounded_chip_steps).
-  void bisect(const ExactSolid& chip, const CutterPiece& piece, const Sweep& sweep,
+  void bisect(const ExactSolid& chip, const UncutSurface& uncut, const CutterPiece& piece, const Sweep& sweep,
               const std::vector<core::Pose>& poses, const std::vector<core::StepSpan>& window,
               const std::vector<StepCut>& cuts, std::size_t first, std::size_t last, std::vector<StepChip>& steps,
               const std::string& part, bool rounding) {
     if (chip.empty()) return;
     if (first == last) {
       const LabelledMesh surface = chip.labelled_mesh();
-      steps[cuts[first].k].add(chip_sums(surface), chip_front(surface, poses[cuts[first].from], poses[cuts[first].to]));
+      steps[cuts[first].k].add(chip_sums(surface), chip_front(surface, poses[cuts[first].from], poses[cuts[first].to]),
+                               uncut.depth(surface));
       return;
     }
     const std::size_t middle = (first + last) / 2;
@@ -282,8 +285,8 @@ struct BrepEngine::Impl {
       for (int region = 0; region < core::cutter_region_count; ++region)
         before.relabel(face_label::fresh_cut + region, 1, face_label::step_front + region);
       lump.relabel(face_label::fresh_cut, core::cutter_region_count, face_label::step_back);
-      bisect(before, piece, sweep, poses, window, cuts, first, middle, steps, part, rounding);
-      bisect(lump, piece, sweep, poses, window, cuts, middle + 1, last, steps, part, rounding);
+      bisect(before, uncut, piece, sweep, poses, window, cuts, first, middle, steps, part, rounding);
+      bisect(lump, uncut, piece, sweep, poses, window, cuts, middle + 1, last, steps, part, rounding);
     }
   }
 };
@@ -486,7 +489,7 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
       }
     }
     for (std::size_t k = 0; k < window.size(); ++k)
-      out[k].parts[cutter.part].cut = cut_record(chips[k].sums, chips[k].front);
+      out[k].parts[cutter.part].cut = cut_record(chips[k].sums, chips[k].front, chips[k].depth_mm);
   }
   // Contact parts against the rock the window leaves, cut down to the box each part keeps to
   // over the window so that each step's boolean is small.

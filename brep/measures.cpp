@@ -4,6 +4,11 @@
 #include <cmath>
 #include <numeric>
 
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Simple_cartesian.h>
+
 #include "brep/face_labels.hpp"
 
 namespace bitsim::brep {
@@ -42,6 +47,13 @@ double triangle_distance(const Vec3& p, const Corners& t) {
     return (p - (t.b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (t.c - t.b))).norm();
   const double denominator = 1 / (va + vb + vc);
   return (p - (t.a + ab * (vb * denominator) + ac * (vc * denominator))).norm();
+}
+
+// A triangle lower over its longest edge than 1e-7 mm: its normal, from corners rounded to
+// double (1e-14 mm apart at 50 mm from the origin), is not to be trusted to 1e-7.
+bool sliver(const Corners& c) {
+  const double longest = std::max({(c.b - c.a).norm(), (c.c - c.b).norm(), (c.a - c.c).norm()});
+  return !(2 * c.area_normal().norm() > 1e-7 * longest);
 }
 
 // Connected groups of the triangles `chosen` marks, sharing an edge.
@@ -110,12 +122,75 @@ ChipFront chip_front(const LabelledMesh& chip, const core::Pose& from, const cor
     const Vec3 advance = c.centre() - back.apply(c.centre());
     front.region_weight[static_cast<int>(face_label::front_region(chip.labels[t]))] +=
         std::max(0.0, advance.dot(c.area_normal()));
-    for (const Vec3& v : {c.a, c.b, c.c}) front.points.push_back(v);
   }
   return front;
 }
 
-core::CutRecord cut_record(const ChipSums& sums, const ChipFront& front) {
+// The chip's triangles in an AABB tree, for the first one a ray from the new surface meets,
+// and which of them are uncut rock. Plain doubles: the triangles are the chip's rounded ones,
+// and a depth needs no exact predicate.
+struct UncutSurface::Impl {
+  using Kernel = CGAL::Simple_cartesian<double>;
+  using Triangles = std::vector<Kernel::Triangle_3>;
+  using Primitive = CGAL::AABB_triangle_primitive<Kernel, Triangles::const_iterator>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  Triangles triangles;
+  std::vector<int> labels;  ///< per triangle
+  Tree tree;
+};
+
+UncutSurface::UncutSurface(const LabelledMesh& chip) : impl_(std::make_unique<Impl>()) {
+  using P = Impl::Kernel::Point_3;
+  for (std::size_t t = 0; t < chip.mesh.triangles.size(); ++t) {
+    const Corners c = corners(chip, t);
+    // A ray meets a sliver where it meets its neighbours, and the sliver's side, from corners
+    // rounded to double, can be either.
+    if (sliver(c)) continue;
+    impl_->triangles.emplace_back(P(c.a.x(), c.a.y(), c.a.z()), P(c.b.x(), c.b.y(), c.b.z()),
+                                  P(c.c.x(), c.c.y(), c.c.z()));
+    impl_->labels.push_back(chip.labels[t]);
+  }
+  impl_->tree.insert(impl_->triangles.begin(), impl_->triangles.end());
+  impl_->tree.build();
+}
+
+UncutSurface::UncutSurface(UncutSurface&&) noexcept = default;
+UncutSurface::~UncutSurface() = default;
+
+double UncutSurface::depth(const LabelledMesh& piece) const {
+  if (impl_->triangles.empty()) return 0;
+  using K = Impl::Kernel;
+  // Rays start this far inside the chip, clear of the faces at their point.
+  constexpr double inset_mm = 1e-6;
+  double deepest = 0;
+  // From each corner of each face of the new surface, along the face's normal into the chip.
+  for (std::size_t t = 0; t < piece.mesh.triangles.size(); ++t) {
+    if (piece.labels[t] != face_label::sweep_wall) continue;
+    const Corners c = corners(piece, t);
+    // A sliver's normal, from corners rounded to double, can point anywhere: its corners are
+    // its neighbours', which measure there.
+    if (sliver(c)) continue;
+    const Vec3 d = -c.area_normal().normalized();
+    for (const Vec3& corner : {c.a, c.b, c.c}) {
+      const Vec3 p = corner + inset_mm * d;
+      const K::Ray_3 ray(K::Point_3(p.x(), p.y(), p.z()), K::Vector_3(d.x(), d.y(), d.z()));
+      const auto hit = impl_->tree.first_intersection(ray);
+      if (!hit) continue;
+      // Counted where the ray leaves the chip through the uncut surface: not where it enters
+      // the chip there (it started outside, where the chip pinches out to an edge), nor where
+      // it leaves through the new surface or the sweep's ends (no separation to measure).
+      const std::size_t hit_t = static_cast<std::size_t>(hit->second - impl_->triangles.begin());
+      const K::Triangle_3& f = impl_->triangles[hit_t];
+      const bool leaves = CGAL::cross_product(f[1] - f[0], f[2] - f[0]) * ray.to_vector() > 0;
+      if (impl_->labels[hit_t] != face_label::rock || !leaves) continue;
+      if (const K::Point_3* q = boost::get<K::Point_3>(&hit->first))
+        deepest = std::max(deepest, inset_mm + (Vec3(q->x(), q->y(), q->z()) - p).norm());
+    }
+  }
+  return deepest;
+}
+
+core::CutRecord cut_record(const ChipSums& sums, const ChipFront& front, double depth_mm) {
   core::CutRecord cut;
   if (sums.volume_mm3 <= 0) return cut;
   cut.removed_volume_mm3 = sums.volume_mm3;
@@ -125,12 +200,7 @@ core::CutRecord cut_record(const ChipSums& sums, const ChipFront& front) {
   for (int r = 0; r < core::cutter_region_count; ++r)
     cut.region_volume_mm3[r] = weight > 0 ? sums.volume_mm3 * front.region_weight[r] / weight : 0.0;
   if (weight <= 0) cut.region_volume_mm3[static_cast<int>(core::CutterRegion::face)] = sums.volume_mm3;
-  double lo = 1e300, hi = -1e300;
-  for (const Vec3& p : front.points) {
-    lo = std::min(lo, p.dot(cut.rock_normal));
-    hi = std::max(hi, p.dot(cut.rock_normal));
-  }
-  cut.depth_mm = hi > lo ? hi - lo : 0.0;
+  cut.depth_mm = depth_mm;
   return cut;
 }
 

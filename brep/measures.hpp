@@ -5,6 +5,7 @@
 /// arithmetic in double on the surface rounded to double, which the exact one is within an ulp of.
 
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "brep/exact_solid.hpp"
@@ -29,19 +30,40 @@ struct ChipSums {
 ChipSums chip_sums(const LabelledMesh& chip);
 
 /// The part's front where a chip ends (the faces labelled face_label::front): how much of the
-/// step's volume each cutter region swept, and the depth of cut.
+/// step's volume each cutter region swept.
 struct ChipFront {
   std::array<double, core::cutter_region_count> region_weight{};  ///< Σ area · advance along the normal
-  std::vector<core::Vec3> points;  ///< the front's vertices
 };
 
 /// The front of `chip` at the end of a step whose start pose is `from` and end pose `to`.
 ChipFront chip_front(const LabelledMesh& chip, const core::Pose& from, const core::Pose& to);
 
-/// The record of one step's chip, from its sums and the front it ends on: centroid, rock
-/// normal, regions (the volume split as the front's weights, all face when it has none) and
-/// depth (the front's extent along the rock normal).
-core::CutRecord cut_record(const ChipSums& sums, const ChipFront& front);
+/// The rock surface a sweep's chip was cut from (the chip's faces labelled face_label::rock),
+/// for the depth of cut of the pieces the chip is cut into.
+class UncutSurface {
+public:
+  explicit UncutSurface(const LabelledMesh& chip);
+  UncutSurface(UncutSurface&&) noexcept;
+  ~UncutSurface();
+
+  /// The depth of cut of `piece`, a piece of the chip: the largest separation of the surface
+  /// the sweep leaves in the rock (the piece's faces labelled face_label::sweep_wall) and the
+  /// uncut one, from each corner of each face of the new surface along the face's normal to
+  /// where that line leaves the chip through the uncut surface. A faceted surface's normals
+  /// lean by up to half its facets' angle, which adds up to 1 / cos of it (a table faceted to
+  /// brep.tolerance = 0.05 mm: 0.6 %). 0 when no such line leaves it (a chip with no new
+  /// surface yet, as where a table's front enters the rock).
+  double depth(const LabelledMesh& piece) const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The record of one step's chip, from its sums, the front it ends on and its depth
+/// (UncutSurface::depth): centroid, rock normal, regions (the volume split as the front's
+/// weights, all face when it has none) and depth.
+core::CutRecord cut_record(const ChipSums& sums, const ChipFront& front, double depth_mm);
 
 /// The record of a contact part's overlap with the rock (part ∩ rock):
 /// the part's faces inside the rock give the area, normal, centroid and patches; the depth of

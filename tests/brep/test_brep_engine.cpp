@@ -101,18 +101,16 @@ TEST(BrepEngine, StraightCutSections) {
     const double circle = core::straight_cut_section(0.5 * r.bit.cutters[0].diameter_mm, 2.0, rake * core::deg);
     double most = 0;
     for (const auto& s : r.result.steps) most = std::max(most, s.interactions.parts.at(r.bit.cutter_part(0)).cut.section_mm2);
-    // Every step cut by the table's whole section is 2 mm deep: its chip's front, cut from the
-    // chip of the steps after it, spans the 2 mm from the flat top down. (Not the last step
-    // that cuts, whose front can lie on the block's end face: its chip has no face of the
-    // table's then.)
-    std::size_t last_cut = 0;
-    for (const auto& s : r.result.steps)
-      if (s.interactions.parts.at(r.bit.cutter_part(0)).cut.removed_volume_mm3 > 0) last_cut = s.index;
+    // Every step cut by the table's whole section is 2 mm deep: its groove's bottom 2 mm below
+    // the flat top, measured along the normals of the groove's facets, which lean from the
+    // vertical by up to half the table polygon's angle (its sagitta is brep.tolerance).
+    const double half_facet = std::acos(1 - r.config.brep.tolerance_mm / (0.5 * r.bit.cutters[0].diameter_mm));
     int engaged = 0;
     for (const auto& s : r.result.steps) {
       const core::CutRecord& cut = s.interactions.parts.at(r.bit.cutter_part(0)).cut;
-      if (cut.section_mm2 < (1 - 1e-6) * most || s.index == last_cut) continue;
-      EXPECT_NEAR(cut.depth_mm, 2.0, 1e-9) << "step " << s.index;
+      if (cut.section_mm2 < (1 - 1e-6) * most) continue;
+      EXPECT_GE(cut.depth_mm, 2.0 - 1e-9) << "step " << s.index;
+      EXPECT_LE(cut.depth_mm, 2.0 / std::cos(half_facet) + 1e-9) << "step " << s.index;
       ++engaged;
     }
     EXPECT_GT(engaged, 3);

@@ -123,16 +123,20 @@ TEST(BothEngines, TheVoxelEngineIsWithinTwoPercentOfTheExactOne) {
   // And step by step, on what the forces are made of: the direction of the normal force (the
   // chip's rock normal square to the cutting velocity; the exact engine takes the normal from
   // the rock surface the chip was cut from, the voxel engine from the one it leaves, which
-  // differ along the velocity by the table's rake) and the depth, here the chip's extent
-  // along the normal (the voxel engine's chip is deeper than its band), which the voxels'
-  // centres give to within a voxel at either end. The exact engine's chips of the measured
+  // differ along the velocity by the table's rake). The exact engine's chips of the measured
   // revolution are cut from rock its earlier sweeps left, and their steps' ends from cuts
-  // before them: both have to be told from the sweep's own faces.
+  // before them: both have to be told from the sweep's own faces. Its depth of cut is the
+  // helix's pitch, the groove's bottom a revolution's advance below the last pass's, measured
+  // along the normals of the groove's facets, which lean by up to half the table polygon's
+  // angle (its sagitta is brep.tolerance). (The voxel engine's chip is deeper than its band:
+  // it gives the chip's extent along the normal instead, not compared.)
   const auto outward = [](const core::CutRecord& cut) {
     const core::Vec3 v = cut.velocity_mm_s.normalized();
     return (cut.rock_normal - cut.rock_normal.dot(v) * v).normalized();
   };
-  const double voxel = 0.25;
+  const double pitch = exact.config.motion.rop_mm_s * 2 * core::pi / exact.config.motion.rpm_rad_s;
+  const double half_facet =
+      std::acos(1 - exact.config.brep.tolerance_mm / (0.5 * exact.bit.cutters[0].diameter_mm));
   int compared = 0;
   double most_degrees = 0, most_depth = 0;
   for (std::size_t k = 0; k < exact.result.steps.size(); ++k) {
@@ -142,12 +146,13 @@ TEST(BothEngines, TheVoxelEngineIsWithinTwoPercentOfTheExactOne) {
     ASSERT_GT(b.removed_volume_mm3, 0) << "step " << k;
     const double degrees = std::acos(std::min(1.0, outward(b).dot(outward(v)))) / core::deg;
     EXPECT_LT(degrees, 2.0) << "step " << k;
-    EXPECT_NEAR(b.depth_mm, v.depth_mm, 2 * voxel) << "step " << k;
+    EXPECT_NEAR(b.depth_mm, pitch, pitch * (1 / std::cos(half_facet) - 1)) << "step " << k;
     most_degrees = std::max(most_degrees, degrees);
-    most_depth = std::max(most_depth, std::abs(b.depth_mm - v.depth_mm));
+    most_depth = std::max(most_depth, std::abs(b.depth_mm / pitch - 1));
     ++compared;
   }
-  std::printf("normal force directions within %.2f deg, depths within %.3f mm\n", most_degrees, most_depth);
+  std::printf("normal force directions within %.2f deg; depth within %.3f %% of the pitch, %.4f mm\n", most_degrees,
+              100 * most_depth, pitch);
   EXPECT_EQ(compared, 60);
 }
 
