@@ -143,7 +143,8 @@ void plan_sweeps(const SweptPart& piece, const std::vector<core::Pose>& poses, c
     }
   }
   if (last - first == 1) {
-    out.push_back({first, last, {}, hull_at_poses(piece.mesh, run, "substep hull")});
+    out.push_back(
+        {first, last, {}, hull_at_poses(piece.mesh, piece.regions, run, face_label::sweep_front, "substep hull")});
     ++work.hull_sweeps;
     return;
   }
@@ -222,7 +223,8 @@ ExactSolid step_sweep(const CutterPiece& piece, const Sweep& sweep, const std::v
                       const std::string& what) {
   std::optional<ExactSolid> tube;
   if (!sweep.sides.empty()) tube = swept_tube(piece.grown, sweep.sides, run, face_label::fresh_cut);
-  if (!tube && run.size() == 2) tube = hull_at_poses(piece.grown.mesh, run, what);
+  if (!tube && run.size() == 2)
+    tube = hull_at_poses(piece.grown.mesh, piece.grown.regions, run, face_label::fresh_cut, what);
   if (!tube) throw core::RunError(what + ": the piece's sweep over the step is not a valid solid");
   return std::move(*tube);
 }

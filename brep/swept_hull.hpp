@@ -8,17 +8,20 @@
 #include <vector>
 
 #include "brep/exact_solid.hpp"
+#include "core/bit.hpp"
 #include "core/mesh.hpp"
 #include "core/pose.hpp"
 
 namespace bitsim::brep {
 
-/// The convex hull of the vertices of `part` (a convex mesh in its own frame) placed at every
-/// pose of `poses` (each mapping the part's frame into the world), its faces labelled
-/// face_label::sweep_wall.
+/// The convex hull of the vertices of `part` (a convex mesh in its own frame, `regions` its
+/// triangles' cutter regions, or empty) placed at every pose of `poses` (each mapping the
+/// part's frame into the world). Its faces that are the part's at the last pose are labelled
+/// its front, face_label::front(region, front_base); those at the first, face_label::sweep_back;
+/// the rest face_label::sweep_wall.
 /// @throw core::InputError "<what>: ..." when the hull is flat (fewer than four points off a
 /// plane).
-ExactSolid hull_at_poses(const core::TriangleMesh& part, const std::vector<core::Pose>& poses,
-                         const std::string& what);
+ExactSolid hull_at_poses(const core::TriangleMesh& part, const std::vector<core::CutterRegion>& regions,
+                         const std::vector<core::Pose>& poses, int front_base, const std::string& what);
 
 }  // namespace bitsim::brep

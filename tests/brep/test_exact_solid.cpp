@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "brep/face_labels.hpp"
 #include "brep/swept_hull.hpp"
 #include "core/cutter_geometry.hpp"
 #include "core/error.hpp"
@@ -97,7 +98,8 @@ TEST(ExactSolid, AStraightCutRemovesThePolygonsSectionTimesTheLength) {
   const StraightCut cut;
   const double expected = cut.section() * cut.length;
   ExactSolid rock = cut.block();
-  const double removed = rock.subtract(hull_at_poses(cut.table, {cut.at(-1), cut.at(cut.length + 3.5)}, "pass"), "cut");
+  const double removed = rock.subtract(
+      hull_at_poses(cut.table, {}, {cut.at(-1), cut.at(cut.length + 3.5)}, face_label::sweep_front, "pass"), "cut");
   std::printf("straight cut: %.12f mm3 removed, %.12f expected\n", removed, expected);
   EXPECT_NEAR(removed, expected, 1e-9 * expected);
   EXPECT_NEAR(rock.volume(), 30 * 10 * cut.length - expected, 1e-9 * expected);
@@ -118,7 +120,7 @@ TEST(ExactSolid, ChainedWindowsRemoveWhatOnePassDoes) {
   const int windows = 6;
   for (int w = 0; w < windows; ++w) {
     const double x0 = -1 + (cut.length + 4.5) * w / windows, x1 = -1 + (cut.length + 4.5) * (w + 1) / windows;
-    removed += rock.subtract(hull_at_poses(cut.table, {cut.at(x0), cut.at(x1)}, "window"),
+    removed += rock.subtract(hull_at_poses(cut.table, {}, {cut.at(x0), cut.at(x1)}, face_label::sweep_front, "window"),
                              "window " + std::to_string(w));
     most_faces = std::max(most_faces, rock.face_count());
     std::printf("window %d: %zu faces%s\n", w, rock.face_count(), rock.kept_exact() ? ", kept exact" : "");

@@ -43,9 +43,38 @@ TEST(SweptTube, ATranslationSweepsTheHullOfItsEnds) {
   core::Pose start, end;
   end.translation = Vec3(3.0, 1.0, -0.5);
   const ExactSolid tube = tube_of(table, {start, end});
-  const ExactSolid hull = hull_at_poses(table.mesh, {start, end}, "hull");
+  const ExactSolid hull = hull_at_poses(table.mesh, {}, {start, end}, face_label::sweep_front, "hull");
   EXPECT_NEAR(tube.volume(), hull.volume(), 1e-10 * hull.volume());
   EXPECT_NEAR(tube.intersection(hull, "both").volume(), hull.volume(), 1e-10 * hull.volume());
+}
+
+// A hull's faces that are the part's at the last pose are its front, with the regions of the
+// part's faces they lie in, those at the first its back, the rest its side: a table moved 1 mm
+// along its axis has its face at the end as its front and its side band as its side.
+TEST(SweptTube, AHullsFrontIsThePartsFacesAtTheLastPose) {
+  const core::TriangleMesh table = core::cylinder_mesh(8.0, -2.5, 0.0, 72);
+  std::vector<core::CutterRegion> regions;
+  for (const auto& t : table.triangles) {
+    const Vec3 n = (table.vertices[t[1]] - table.vertices[t[0]]).cross(table.vertices[t[2]] - table.vertices[t[0]]);
+    regions.push_back(std::abs(n.normalized().z()) > 0.5 ? core::CutterRegion::face : core::CutterRegion::side);
+  }
+  core::Pose start, end;
+  end.translation = Vec3(0, 0, 1);
+  const LabelledMesh hull =
+      hull_at_poses(table, regions, {start, end}, face_label::sweep_front, "hull").labelled_mesh();
+  const double polygon = 0.5 * 72 * 64 * std::sin(2 * core::pi / 72), perimeter = 72 * 16 * std::sin(core::pi / 72);
+  double front = 0, back = 0, side = 0;
+  for (std::size_t t = 0; t < hull.mesh.triangles.size(); ++t) {
+    const auto& c = hull.mesh.triangles[t];
+    const Vec3 a = hull.mesh.vertices[c[0]], b = hull.mesh.vertices[c[1]], d = hull.mesh.vertices[c[2]];
+    const double area = 0.5 * (b - a).cross(d - a).norm();
+    if (hull.labels[t] == face_label::front(core::CutterRegion::face)) front += area;
+    if (hull.labels[t] == face_label::sweep_back) back += area;
+    if (hull.labels[t] == face_label::sweep_wall) side += area;
+  }
+  EXPECT_NEAR(front, polygon, 1e-9 * polygon);
+  EXPECT_NEAR(back, polygon, 1e-9 * polygon);
+  EXPECT_NEAR(side, perimeter * 3.5, 1e-9 * perimeter);
 }
 
 // The box x in [r1, r2], y in [-a, 0], z in [0, h] turning by theta about Z (its face y = 0
