@@ -37,10 +37,14 @@ core::TriangleMesh scaled(core::TriangleMesh mesh, double growth) {
 // The sweep up to a step's end cuts a window's chip along the walls the window's sweep left:
 // built from the same poses, the two would share those faces, and corefinement would have to
 // settle every coincident pair in exact arithmetic. Built from the piece grown by this fraction
-// about its centre, its walls pass just outside the chip's (about 1e-6 mm for a 16 mm table),
+// about its centre, its walls pass just outside the chip's (about 1e-4 mm for a 16 mm table),
 // and its front moves ahead as much, which shifts that thin a slice of a step's chip into the
-// step before it: nothing in the chips of a steady cut, whose step ends all move alike.
-constexpr double step_sweep_growth = 1e-7;
+// step before it: nothing in the steps of a steady cut, whose ends all move alike, but the
+// first step of a window gains it and the last loses it (the single cutter: 3e-5 of their
+// volume). Closer, the sweep's faces cross the chip's walls at grazing angles, whose points
+// corefinement decides in exact arithmetic: at 1e-7 the single cutter's chips took 6.4 s over
+// 0.3 rev from the steady rock, at 1e-5 4.9 s (at 1e-4 4.4 s, the shift ten times more).
+constexpr double step_sweep_growth = 1e-5;
 
 // A window's sweep starts where the last one ended: built from the same piece, the two would
 // share the edges of the piece's silhouette there, and where the earlier one left rock on one
