@@ -38,8 +38,8 @@ struct ChipFront {
 /// The front of `chip` at the end of a step whose start pose is `from` and end pose `to`.
 ChipFront chip_front(const LabelledMesh& chip, const core::Pose& from, const core::Pose& to);
 
-/// The rock surface a sweep's chip was cut from (the chip's faces labelled face_label::rock),
-/// for the depth of cut of the pieces the chip is cut into.
+/// A sweep's chip and, among its faces, the rock surface it was cut from (those labelled
+/// face_label::rock), for the depth of cut of the pieces the chip is cut into.
 class UncutSurface {
 public:
   explicit UncutSurface(const LabelledMesh& chip);

@@ -26,16 +26,23 @@ double plane_distance(const core::Vec3& p, const core::Vec3& a, const core::Vec3
 
 ExactSolid hull_at_poses(const core::TriangleMesh& part, const std::vector<core::CutterRegion>& regions,
                          const std::vector<core::Pose>& poses, int front_base, const std::string& what) {
-  // Which pose each point of the hull is the part's vertex at: the first, the last or another.
+  // Which pose each point of the hull is the part's vertex at (the first, the last or
+  // another), and which vertex it is at the last.
   enum Origin { first = 1, last = 2 };
-  std::map<Key, int> origin;
+  struct Source {
+    int poses = 0;
+    std::size_t vertex = 0;
+  };
+  std::map<Key, Source> origin;
   std::vector<ExactPoint> points;
   points.reserve(part.vertices.size() * poses.size());
   for (std::size_t i = 0; i < poses.size(); ++i)
-    for (const core::Vec3& v : part.vertices) {
-      const core::Vec3 w = poses[i].apply(v);
+    for (std::size_t v = 0; v < part.vertices.size(); ++v) {
+      const core::Vec3 w = poses[i].apply(part.vertices[v]);
       points.emplace_back(w.x(), w.y(), w.z());
-      origin[key(w)] |= (i == 0 ? first : 0) | (i + 1 == poses.size() ? last : 0);
+      Source& source = origin[key(w)];
+      source.poses |= (i == 0 ? first : 0) | (i + 1 == poses.size() ? last : 0);
+      if (i + 1 == poses.size()) source.vertex = v;
     }
   ExactMesh hull;
   if (points.size() >= 4) CGAL::convex_hull_3(points.begin(), points.end(), hull);
@@ -43,34 +50,38 @@ ExactSolid hull_at_poses(const core::TriangleMesh& part, const std::vector<core:
   if (hull.number_of_faces() < 4 || !CGAL::is_closed(hull))
     throw core::InputError(what + ": the part is flat, it sweeps no volume");
   // A face whose corners are all the part's at the last pose is a face of the part there, its
-  // front (labelled with the region of the part's face it lies in); all at the first, its back;
-  // the rest is the sweep's side.
+  // front, labelled with the region of the part's triangle at one of its corners that holds
+  // the others in its plane; all at the first, its back; the rest is the sweep's side.
   const core::TriangleMesh at_last = core::transformed(part, poses.back());
+  std::vector<std::vector<std::size_t>> around(part.vertices.size());
+  for (std::size_t t = 0; t < part.triangles.size(); ++t)
+    for (const std::uint32_t v : part.triangles[t]) around[v].push_back(t);
   FaceLabels labels = face_labels(hull);
   for (const auto f : hull.faces()) {
     int all = first | last;
-    core::Vec3 centre = core::Vec3::Zero();
+    std::vector<std::size_t> corners;
     for (const auto v : CGAL::vertices_around_face(hull.halfedge(f), hull)) {
       const ExactPoint& p = hull.point(v);
-      const core::Vec3 w(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-      const auto found = origin.find(key(w));
-      all &= found == origin.end() ? 0 : found->second;
-      centre += w / 3;
+      const auto found = origin.find(key({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}));
+      all &= found == origin.end() ? 0 : found->second.poses;
+      if (found != origin.end()) corners.push_back(found->second.vertex);
     }
-    labels[f] = face_label::sweep_wall;
-    if (all == first) labels[f] = face_label::sweep_back;
+    labels[f] = all == first ? face_label::sweep_back : face_label::sweep_wall;
     if (all != last) continue;
-    std::size_t nearest = 0;
+    core::CutterRegion region = core::CutterRegion::face;
     double least = 1e300;
-    for (std::size_t t = 0; t < at_last.triangles.size(); ++t) {
+    for (const std::size_t t : around[corners.front()]) {
       const auto& c = at_last.triangles[t];
-      const double d = plane_distance(centre, at_last.vertices[c[0]], at_last.vertices[c[1]], at_last.vertices[c[2]]);
-      if (d < least) {
-        least = d;
-        nearest = t;
+      double most = 0;
+      for (const std::size_t v : corners)
+        most = std::max(most, plane_distance(at_last.vertices[v], at_last.vertices[c[0]], at_last.vertices[c[1]],
+                                             at_last.vertices[c[2]]));
+      if (most < least && !regions.empty()) {
+        least = most;
+        region = regions[t];
       }
     }
-    labels[f] = face_label::front(regions.empty() ? core::CutterRegion::face : regions[nearest], front_base);
+    labels[f] = face_label::front(region, front_base);
   }
   return solid_of(std::move(hull), what);
 }
