@@ -5,4 +5,5 @@
 find_package(CGAL REQUIRED)
 file(GLOB BITSIM_BREP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(bitsim_brep STATIC ${BITSIM_BREP_SOURCES})
-target_link_libraries(bitsim_brep PUBLIC bitsim_core PRIVATE CGAL::CGAL)
+find_package(TBB REQUIRED)
+target_link_libraries(bitsim_brep PUBLIC bitsim_core PRIVATE CGAL::CGAL TBB::tbb)

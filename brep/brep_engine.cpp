@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+
+#include <tbb/task_group.h>
 
 #include "brep/exact_solid.hpp"
 #include "brep/face_labels.hpp"
@@ -233,6 +238,66 @@ ExactSolid step_sweep(const CutterPiece& piece, const Sweep& sweep, const std::v
   return std::move(*tube);
 }
 
+// What the halving of one sweep's chip reads, and the steps' chips it adds to (under
+// `adding`: the halves are cut on both cores, and the pieces of one chip add to the same steps).
+struct ChipCut {
+  const UncutSurface& uncut;
+  const CutterPiece& piece;
+  const Sweep& sweep;
+  const std::vector<core::Pose>& poses;
+  const std::vector<core::StepSpan>& window;
+  const std::vector<StepCut>& cuts;
+  std::vector<StepChip>& steps;
+  const std::string& part;
+  bool rounding;
+  std::mutex& adding;
+};
+
+// Adds to `cut.steps` the chips of cut.cuts[first..last] in `chip`, the rock of the sweep
+// first reached from cuts[first]'s start on: one boolean cuts it at the middle step's end into
+// what the piece's sweep from cuts[first]'s start to there covers (first reached up to that
+// end, since none of it was before) and the rest (first reached after), and each half is cut
+// again, the two at once. Exact for any motion, and the booleans halve in size as they go
+// down, where cutting the whole chip once per step would carry all of it every time. With
+// `cut.rounding`, a piece to be cut again is first rounded as the rock is after every removal
+// (rounded_chip_steps).
+void bisect(const ExactSolid& chip, const ChipCut& cut, std::size_t first, std::size_t last) {
+  if (chip.empty()) return;
+  const std::vector<StepCut>& cuts = cut.cuts;
+  if (first == last) {
+    const LabelledMesh surface = chip.labelled_mesh();
+    const ChipSums sums = chip_sums(surface);
+    const ChipFront front = chip_front(surface, cut.poses[cuts[first].from], cut.poses[cuts[first].to]);
+    const double depth = cut.uncut.depth(surface);
+    const std::lock_guard<std::mutex> lock(cut.adding);
+    cut.steps[cuts[first].k].add(sums, front, depth);
+    return;
+  }
+  const std::size_t middle = (first + last) / 2;
+  const std::string what = step_name(cut.window, cuts[middle].k) + ", " + cut.part + ": the chip cut at the step's end";
+  const ExactSolid cutter =
+      step_sweep(cut.piece, cut.sweep, pose_range(cut.poses, cuts[first].from, cuts[middle].to), what);
+  tbb::task_group halves;
+  for (ExactSolid lump : chip.pieces()) {
+    auto before = std::make_shared<ExactSolid>(lump.remove(cutter, what));
+    auto after = std::make_shared<ExactSolid>(std::move(lump));
+    // The cut is the earlier half's front and the later half's start; the later half's front,
+    // step_front from a cut before this one, stays.
+    for (int region = 0; region < core::cutter_region_count; ++region)
+      before->relabel(face_label::fresh_cut + region, 1, face_label::step_front + region);
+    after->relabel(face_label::fresh_cut, core::cutter_region_count, face_label::step_back);
+    halves.run([before, &cut, first, middle] {
+      if (cut.rounding && middle > first) before->settle(before->bounding_box());
+      bisect(*before, cut, first, middle);
+    });
+    halves.run([after, &cut, middle, last] {
+      if (cut.rounding && last > middle + 1) after->settle(after->bounding_box());
+      bisect(*after, cut, middle + 1, last);
+    });
+  }
+  halves.wait();
+}
+
 }  // namespace
 
 struct BrepEngine::Impl {
@@ -247,53 +312,53 @@ struct BrepEngine::Impl {
   // Whether `box` can matter: always without a region of interest, else when it meets its box.
   bool in_region(const core::Box& box) const { return !region || boxes_meet(box, region->box); }
 
-  // Cuts the rock `chip` that `sweep` removed into the chips of the steps it spans, adding
-  // each to `steps`.
-  void split_chip(const ExactSolid& chip, const CutterPiece& piece, const Sweep& sweep,
-                  const std::vector<core::Pose>& poses, const std::vector<std::size_t>& step_end,
-                  const std::vector<core::StepSpan>& window, std::vector<StepChip>& steps, const std::string& part) {
-    const std::vector<StepCut> cuts = steps_of(sweep, step_end);
-    if (cuts.empty()) return;
-    const bool rounding = cuts.size() >= rounded_chip_steps;
-    const UncutSurface uncut(chip.labelled_mesh());
-    ExactSolid rounded = chip;
-    if (rounding) rounded.settle(rounded.bounding_box());
-    bisect(rounded, uncut, piece, sweep, poses, window, cuts, 0, cuts.size() - 1, steps, part, rounding);
+  // The overlaps of `contact` with the rock the window leaves at the end of each of its steps,
+  // into `out`: the rock cut down to the box the part keeps to over the window, so that each
+  // step's boolean is small. `steps` names the window in errors.
+  void measure_contact(const ContactState& contact, const std::vector<core::StepSpan>& window, const std::string& steps,
+                       std::vector<core::StepInteractions>& out) const {
+    const core::Part& part = bit->parts[contact.part];
+    core::Box box;
+    for (const core::StepSpan& span : window) box.extend(moved_box(contact.corners, span.poses.back()));
+    if (!in_region(box) || !rock->surface_meets(box)) return;
+    box.min -= core::Vec3::Constant(1.0);
+    box.max += core::Vec3::Constant(1.0);
+    const std::string name = "part '" + part.name + "'";
+    const IndexedSolid local(rock->intersection(
+        ExactSolid::from_mesh(core::box_mesh(box.min, box.max), "contact box",
+                              std::vector<int>(12, face_label::clip)),
+        steps + ", " + name + ": the rock around it"));
+    if (local.solid().empty()) return;
+    // A part that overlapped the rock at the last step most likely still does: straight to the
+    // boolean, which the indexed rock would come to after finding a pair of faces that meet
+    // (the single cutter's substrate, always rubbing: contacts 2.8 -> 2.6 s over 0.3 rev), and
+    // there moved in doubles and checked, which costs less than the boolean spends on the
+    // exact points of an exact move (the same substrate: 2.6 -> 2.1 s; at the defaults, one
+    // warm-up and one revolution at 1 degree, 20.0 -> 17.0 s).
+    bool overlapped = false;
+    for (std::size_t k = 0; k < window.size(); ++k) {
+      const std::string what = step_name(window, k) + ", " + name + ": its overlap";
+      const ExactSolid placed = contact.placed(window[k].poses.back(), overlapped);
+      const ExactSolid overlap =
+          overlapped ? local.solid().intersection(placed, what) : local.intersection(placed, what);
+      overlapped = !overlap.empty();
+      if (overlapped) out[k].parts[contact.part].contact = contact_record(overlap.labelled_mesh());
+    }
   }
 
-  // Adds to `steps` the chips of cuts[first..last] in `chip`, the rock of the sweep first
-  // reached from cuts[first]'s start on: one boolean cuts it at the middle step's end into
-  // what the piece's sweep from cuts[first]'s start to there covers (first reached up to that
-  // end, since none of it was before) and the rest (first reached after), and each half is cut
-  // again. Exact for any motion, and the booleans halve in size as they go down, where cutting
-  // the whole chip once per step would carry all of it every time. With `rounding`, a piece to be
-  // cut again is first rounded as the rock is after every removal (rounded_chip_steps).
-  void bisect(const ExactSolid& chip, const UncutSurface& uncut, const CutterPiece& piece, const Sweep& sweep,
-              const std::vector<core::Pose>& poses, const std::vector<core::StepSpan>& window,
-              const std::vector<StepCut>& cuts, std::size_t first, std::size_t last, std::vector<StepChip>& steps,
-              const std::string& part, bool rounding) {
-    if (chip.empty()) return;
-    if (first == last) {
-      const LabelledMesh surface = chip.labelled_mesh();
-      steps[cuts[first].k].add(chip_sums(surface), chip_front(surface, poses[cuts[first].from], poses[cuts[first].to]),
-                               uncut.depth(surface));
-      return;
-    }
-    const std::size_t middle = (first + last) / 2;
-    const std::string what = step_name(window, cuts[middle].k) + ", " + part + ": the chip cut at the step's end";
-    const ExactSolid cutter = step_sweep(piece, sweep, pose_range(poses, cuts[first].from, cuts[middle].to), what);
-    for (ExactSolid lump : chip.pieces()) {
-      ExactSolid before = lump.remove(cutter, what);
-      if (rounding && middle > first) before.settle(before.bounding_box());
-      if (rounding && last > middle + 1) lump.settle(lump.bounding_box());
-      // The cut is the earlier half's front and the later half's start; the later half's front,
-      // step_front from a cut before this one, stays.
-      for (int region = 0; region < core::cutter_region_count; ++region)
-        before.relabel(face_label::fresh_cut + region, 1, face_label::step_front + region);
-      lump.relabel(face_label::fresh_cut, core::cutter_region_count, face_label::step_back);
-      bisect(before, uncut, piece, sweep, poses, window, cuts, first, middle, steps, part, rounding);
-      bisect(lump, uncut, piece, sweep, poses, window, cuts, middle + 1, last, steps, part, rounding);
-    }
+  // Cuts the rock `chip` that `sweep` removed into the chips of the steps it spans, adding
+  // each to `steps` under `adding` (other chips may be adding to them at the same time).
+  void split_chip(const ExactSolid& chip, const CutterPiece& piece, const Sweep& sweep,
+                  const std::vector<core::Pose>& poses, const std::vector<std::size_t>& step_end,
+                  const std::vector<core::StepSpan>& window, std::vector<StepChip>& steps, const std::string& part,
+                  std::mutex& adding) const {
+    const std::vector<StepCut> cuts = steps_of(sweep, step_end);
+    if (cuts.empty()) return;
+    const UncutSurface uncut(chip.labelled_mesh());
+    const ChipCut cut{uncut, piece, sweep, poses, window, cuts, steps, part, cuts.size() >= rounded_chip_steps, adding};
+    ExactSolid rounded = chip;
+    if (cut.rounding) rounded.settle(rounded.bounding_box());
+    bisect(rounded, cut, 0, cuts.size() - 1);
   }
 };
 
@@ -422,12 +487,25 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
                                                : "steps " + std::to_string(window.front().index) + " to " +
                                                      std::to_string(window.back().index);
 
+  // The removals, one after another on the rock; what they removed is cut into the steps'
+  // chips after them, on both cores, beside the contact parts' overlaps with the rock the
+  // window leaves. (The phases' seconds are then each task's own, summed.)
+  struct ChipJob {
+    std::size_t cutter;
+    const CutterPiece* piece;
+    const Sweep* sweep;
+    ExactSolid chip;
+  };
+  std::deque<std::vector<Sweep>> kept;  // the sweeps the jobs cut by: their addresses stay
+  std::vector<ChipJob> jobs;
+  std::vector<std::string> names;
+  for (const CutterState& cutter : m.cutters) names.push_back("part '" + m.bit->parts[cutter.part].name + "'");
   for (const CutterState& cutter : m.cutters) {
-    const std::string part = "part '" + m.bit->parts[cutter.part].name + "'";
-    std::vector<StepChip> chips(window.size());
+    const std::size_t c = static_cast<std::size_t>(&cutter - m.cutters.data());
+    const std::string& part = names[c];
     for (const CutterPiece& piece : cutter.pieces) {
       WallClock::time_point phase = WallClock::now();
-      std::vector<Sweep> sweeps;
+      std::vector<Sweep>& sweeps = kept.emplace_back();
       const SweptPart swept{scaled(piece.part.mesh, window_growth(work.windows)), piece.part.regions};
       // Every sweep's vertices are the piece's at the window's poses: clear of the region of
       // interest, none of them need be built.
@@ -449,7 +527,7 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
           continue;
         }
         // What each sweep removed: this one's, or if it fails, those of the nudged sweeps.
-        std::vector<Sweep> nudged;
+        std::vector<Sweep>& nudged = kept.emplace_back();
         std::vector<std::pair<const Sweep*, ExactSolid>> removed;
         const auto take = [&](const Sweep& taken) {
           WallClock::time_point step_phase = WallClock::now();
@@ -487,49 +565,35 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
           }
         }
         if (replay) continue;
-        for (auto& [taken, chip] : removed) {
-          phase = WallClock::now();
-          m.split_chip(chip, piece, *taken, poses, step_end, window, chips, part);
-          work.chips_s += seconds_since(phase);
-        }
+        for (auto& [taken, chip] : removed) jobs.push_back({c, &piece, taken, std::move(chip)});
       }
     }
+  }
+  std::vector<std::vector<StepChip>> chips(m.cutters.size(), std::vector<StepChip>(window.size()));
+  std::mutex adding, timing;
+  const auto timed = [&timing](double& phase_s, WallClock::time_point since) {
+    const std::lock_guard<std::mutex> lock(timing);
+    phase_s += seconds_since(since);
+  };
+  tbb::task_group tasks;
+  for (const ChipJob& job : jobs)
+    tasks.run([&, job = &job] {
+      const WallClock::time_point start = WallClock::now();
+      m.split_chip(job->chip, *job->piece, *job->sweep, poses, step_end, window, chips[job->cutter],
+                   names[job->cutter], adding);
+      timed(work.chips_s, start);
+    });
+  if (!replay)
+    for (const ContactState& contact : m.contacts)
+      tasks.run([&, contact = &contact] {
+        const WallClock::time_point start = WallClock::now();
+        m.measure_contact(*contact, window, steps, out);
+        timed(work.contacts_s, start);
+      });
+  tasks.wait();
+  for (std::size_t c = 0; c < m.cutters.size(); ++c)
     for (std::size_t k = 0; k < window.size(); ++k)
-      out[k].parts[cutter.part].cut = cut_record(chips[k].sums, chips[k].front, chips[k].depth_mm);
-  }
-  // Contact parts against the rock the window leaves, cut down to the box each part keeps to
-  // over the window so that each step's boolean is small.
-  const WallClock::time_point phase = WallClock::now();
-  for (const ContactState& contact : m.contacts) {
-    const core::Part& part = m.bit->parts[contact.part];
-    core::Box box;
-    for (const core::StepSpan& span : window) box.extend(moved_box(contact.corners, span.poses.back()));
-    if (replay || !m.in_region(box) || !m.rock->surface_meets(box)) continue;
-    box.min -= core::Vec3::Constant(1.0);
-    box.max += core::Vec3::Constant(1.0);
-    const std::string name = "part '" + part.name + "'";
-    const IndexedSolid local(m.rock->intersection(
-        ExactSolid::from_mesh(core::box_mesh(box.min, box.max), "contact box",
-                              std::vector<int>(12, face_label::clip)),
-        steps + ", " + name + ": the rock around it"));
-    if (local.solid().empty()) continue;
-    // A part that overlapped the rock at the last step most likely still does: straight to the
-    // boolean, which the indexed rock would come to after finding a pair of faces that meet
-    // (the single cutter's substrate, always rubbing: contacts 2.8 -> 2.6 s over 0.3 rev), and
-    // there moved in doubles and checked, which costs less than the boolean spends on the
-    // exact points of an exact move (the same substrate: 2.6 -> 2.1 s; at the defaults, one
-    // warm-up and one revolution at 1 degree, 20.0 -> 17.0 s).
-    bool overlapped = false;
-    for (std::size_t k = 0; k < window.size(); ++k) {
-      const std::string what = step_name(window, k) + ", " + name + ": its overlap";
-      const ExactSolid placed = contact.placed(window[k].poses.back(), overlapped);
-      const ExactSolid overlap =
-          overlapped ? local.solid().intersection(placed, what) : local.intersection(placed, what);
-      overlapped = !overlap.empty();
-      if (overlapped) out[k].parts[contact.part].contact = contact_record(overlap.labelled_mesh());
-    }
-  }
-  work.contacts_s += seconds_since(phase);
+      out[k].parts[m.cutters[c].part].cut = cut_record(chips[c][k].sums, chips[c][k].front, chips[c][k].depth_mm);
   if (m.region)
     for (std::size_t k = 0; k < window.size(); ++k)
       if (window[k].times_s.back() <= m.region->t0_s || window[k].times_s.front() >= m.region->t1_s)
