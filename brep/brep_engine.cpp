@@ -298,6 +298,21 @@ void bisect(const ExactSolid& chip, const ChipCut& cut, std::size_t first, std::
   halves.wait();
 }
 
+// Cuts the rock `chip` that `sweep` removed into the chips of the steps it spans, adding
+// each to `steps` under `adding` (other chips may be adding to them at the same time).
+void split_chip(const ExactSolid& chip, const CutterPiece& piece, const Sweep& sweep,
+                const std::vector<core::Pose>& poses, const std::vector<std::size_t>& step_end,
+                const std::vector<core::StepSpan>& window, std::vector<StepChip>& steps, const std::string& part,
+                std::mutex& adding) {
+  const std::vector<StepCut> cuts = steps_of(sweep, step_end);
+  if (cuts.empty()) return;
+  const UncutSurface uncut(chip.labelled_mesh());
+  const ChipCut cut{uncut, piece, sweep, poses, window, cuts, steps, part, cuts.size() >= rounded_chip_steps, adding};
+  ExactSolid rounded = chip;
+  if (cut.rounding) rounded.settle(rounded.bounding_box());
+  bisect(rounded, cut, 0, cuts.size() - 1);
+}
+
 }  // namespace
 
 struct BrepEngine::Impl {
@@ -346,20 +361,6 @@ struct BrepEngine::Impl {
     }
   }
 
-  // Cuts the rock `chip` that `sweep` removed into the chips of the steps it spans, adding
-  // each to `steps` under `adding` (other chips may be adding to them at the same time).
-  void split_chip(const ExactSolid& chip, const CutterPiece& piece, const Sweep& sweep,
-                  const std::vector<core::Pose>& poses, const std::vector<std::size_t>& step_end,
-                  const std::vector<core::StepSpan>& window, std::vector<StepChip>& steps, const std::string& part,
-                  std::mutex& adding) const {
-    const std::vector<StepCut> cuts = steps_of(sweep, step_end);
-    if (cuts.empty()) return;
-    const UncutSurface uncut(chip.labelled_mesh());
-    const ChipCut cut{uncut, piece, sweep, poses, window, cuts, steps, part, cuts.size() >= rounded_chip_steps, adding};
-    ExactSolid rounded = chip;
-    if (cut.rounding) rounded.settle(rounded.bounding_box());
-    bisect(rounded, cut, 0, cuts.size() - 1);
-  }
 };
 
 BrepEngine::BrepEngine(const core::BrepOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -500,8 +501,8 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
   std::vector<ChipJob> jobs;
   std::vector<std::string> names;
   for (const CutterState& cutter : m.cutters) names.push_back("part '" + m.bit->parts[cutter.part].name + "'");
-  for (const CutterState& cutter : m.cutters) {
-    const std::size_t c = static_cast<std::size_t>(&cutter - m.cutters.data());
+  for (std::size_t c = 0; c < m.cutters.size(); ++c) {
+    const CutterState& cutter = m.cutters[c];
     const std::string& part = names[c];
     for (const CutterPiece& piece : cutter.pieces) {
       WallClock::time_point phase = WallClock::now();
@@ -527,7 +528,6 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
           continue;
         }
         // What each sweep removed: this one's, or if it fails, those of the nudged sweeps.
-        std::vector<Sweep>& nudged = kept.emplace_back();
         std::vector<std::pair<const Sweep*, ExactSolid>> removed;
         const auto take = [&](const Sweep& taken) {
           WallClock::time_point step_phase = WallClock::now();
@@ -551,6 +551,7 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
         } catch (const core::RunError& failure) {
           // remove() left the rock as it was.
           phase = WallClock::now();
+          std::vector<Sweep>& nudged = kept.emplace_back();
           const SweptPart grown{scaled(piece.part.mesh, nudged_growth(work.windows)), piece.part.regions};
           plan_sweeps(grown, poses, step_end, sweep.first, sweep.last, nudged, work);
           work.sweeps_s += seconds_since(phase);
@@ -579,8 +580,8 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
   for (const ChipJob& job : jobs)
     tasks.run([&, job = &job] {
       const WallClock::time_point start = WallClock::now();
-      m.split_chip(job->chip, *job->piece, *job->sweep, poses, step_end, window, chips[job->cutter],
-                   names[job->cutter], adding);
+      split_chip(job->chip, *job->piece, *job->sweep, poses, step_end, window, chips[job->cutter], names[job->cutter],
+                 adding);
       timed(work.chips_s, start);
     });
   if (!replay)
