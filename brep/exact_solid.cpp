@@ -23,6 +23,8 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include "brep/exact_mesh.hpp"
 #include "brep/face_labels.hpp"
@@ -282,15 +284,25 @@ std::vector<std::pair<Face, Face>> crossing_pairs(const ExactMesh& mesh, const s
                                                   const std::vector<char>& changed) {
   std::vector<FaceBox> boxes;
   for (const Face f : faces) boxes.emplace_back(face_box(mesh, f), f);
-  std::vector<std::pair<Face, Face>> out;
+  std::vector<std::pair<Face, Face>> pairs;
   CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const FaceBox& a, const FaceBox& b) {
-    const Face f = a.info(), g = b.info();
-    if (!changed[f.idx()] && !changed[g.idx()]) return;
-    const bool cross = has_double_corners(mesh, f) && has_double_corners(mesh, g)
-                           ? faces_cross<CheckKernel>(mesh, f, g, [&](Vertex v) { return get(DoublePoints{&mesh}, v); })
-                           : faces_cross<Kernel>(mesh, f, g, [&](Vertex v) { return mesh.point(v); });
-    if (cross) out.emplace_back(f, g);
+    if (changed[a.info().idx()] || changed[b.info().idx()]) pairs.emplace_back(a.info(), b.info());
   });
+  // The pairs' tests on all cores: they only read the mesh (and the exact numbers the lazy
+  // kernel evaluates once for all threads).
+  std::vector<char> cross(pairs.size(), 0);
+  using Range = tbb::blocked_range<std::size_t>;
+  tbb::parallel_for(Range(0, pairs.size(), 64), [&](const Range& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const auto [f, g] = pairs[i];
+      cross[i] = has_double_corners(mesh, f) && has_double_corners(mesh, g)
+                     ? faces_cross<CheckKernel>(mesh, f, g, [&](Vertex v) { return get(DoublePoints{&mesh}, v); })
+                     : faces_cross<Kernel>(mesh, f, g, [&](Vertex v) { return mesh.point(v); });
+    }
+  });
+  std::vector<std::pair<Face, Face>> out;
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+    if (cross[i]) out.push_back(pairs[i]);
   return out;
 }
 
