@@ -51,8 +51,8 @@ ExactSolid hull_at_poses(const core::TriangleMesh& part, const std::vector<core:
     throw core::InputError(what + ": the part is flat, it sweeps no volume");
   // A face whose corners are all the part's at the last pose is a face of the part there, its
   // front, labelled with the region of the part's triangle at one of its corners that holds
-  // the others in its plane; all at the first, its back; the rest is the sweep's side.
-  const core::TriangleMesh at_last = core::transformed(part, poses.back());
+  // the others in its plane (told in the part's frame: a pose moves it rigidly); all at the
+  // first, its back; the rest is the sweep's side.
   std::vector<std::vector<std::size_t>> around(part.vertices.size());
   for (std::size_t t = 0; t < part.triangles.size(); ++t)
     for (const std::uint32_t v : part.triangles[t]) around[v].push_back(t);
@@ -71,11 +71,11 @@ ExactSolid hull_at_poses(const core::TriangleMesh& part, const std::vector<core:
     core::CutterRegion region = core::CutterRegion::face;
     double least = 1e300;
     for (const std::size_t t : around[corners.front()]) {
-      const auto& c = at_last.triangles[t];
+      const auto& c = part.triangles[t];
       double most = 0;
       for (const std::size_t v : corners)
-        most = std::max(most, plane_distance(at_last.vertices[v], at_last.vertices[c[0]], at_last.vertices[c[1]],
-                                             at_last.vertices[c[2]]));
+        most = std::max(most, plane_distance(part.vertices[v], part.vertices[c[0]], part.vertices[c[1]],
+                                             part.vertices[c[2]]));
       if (most < least && !regions.empty()) {
         least = most;
         region = regions[t];
