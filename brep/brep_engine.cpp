@@ -138,36 +138,55 @@ std::vector<core::Pose> pose_range(const std::vector<core::Pose>& poses, std::si
 }
 
 // The solids `piece` sweeps over poses [first, last]: one tube when no face turns over and the
-// tube is a valid solid, else the run split in two (at a step's end when one is inside it), down
-// to single substeps, which a face cannot turn over within and which fall back on the hull of
-// their two poses when their tube folds.
+// tube is a valid solid; else, when the tube folds, the hull of the piece at the poses of as
+// many substeps from `first` on as keep it within `tolerance_mm` of the sweep (hull_sagitta_mm;
+// a single substep's always may), and the same again from there, while the tubes over those
+// runs fold too; else the run split in two (at a step's end when one is inside it), down to
+// single substeps, which a face cannot turn over within. The table across the default bit's
+// axis folds its tube over any run: at 1-degree steps and 0.01 mm it is swept by 9 hulls of 4
+// substeps a window, where it took 36 hulls of one (the default case's flag box up to its
+// first measured window: 71.1 -> 20.4 s, the rock's faces at the end 105,074 -> 50,798). Runs
+// of the greatest length from the start, all alike, not the halving's mix of lengths (runs of
+// 4, 2 and 3 substeps over and over): with those, the 3-substep hulls' removals grew to 20 -
+// 30 s each within a revolution.
 void plan_sweeps(const SweptPart& piece, const std::vector<core::Pose>& poses, const std::vector<std::size_t>& step_end,
-                 std::size_t first, std::size_t last, std::vector<Sweep>& out, BrepWork& work) {
-  const std::vector<core::Pose> run = pose_range(poses, first, last);
-  std::vector<int> sides = face_sides(piece.mesh, run);
-  if (std::find(sides.begin(), sides.end(), 0) == sides.end()) {
-    if (std::optional<ExactSolid> tube = swept_tube(piece, sides, run, face_label::sweep_front)) {
-      out.push_back({first, last, std::move(sides), std::move(*tube)});
-      return;
-    }
-  }
-  if (last - first == 1) {
-    out.push_back(
-        {first, last, {}, hull_at_poses(piece.mesh, piece.regions, run, face_label::sweep_front, "substep hull")});
+                 std::size_t first, std::size_t last, double tolerance_mm, std::vector<Sweep>& out, BrepWork& work) {
+  const auto tube_over = [&](std::size_t from, std::size_t to) -> std::optional<Sweep> {
+    const std::vector<core::Pose> run = pose_range(poses, from, to);
+    std::vector<int> sides = face_sides(piece.mesh, run);
+    if (std::find(sides.begin(), sides.end(), 0) != sides.end()) return std::nullopt;
+    std::optional<ExactSolid> tube = swept_tube(piece, sides, run, face_label::sweep_front);
+    if (!tube) return std::nullopt;
+    return Sweep{from, to, std::move(sides), std::move(*tube)};
+  };
+  const auto hull_over = [&](std::size_t from, std::size_t to) {
+    out.push_back({from, to, {},
+                   hull_at_poses(piece.mesh, piece.regions, pose_range(poses, from, to), face_label::sweep_front, "hull")});
     ++work.hull_sweeps;
+  };
+  if (std::optional<Sweep> tube = tube_over(first, last)) {
+    out.push_back(std::move(*tube));
     return;
+  }
+  std::size_t end = first + 1;
+  while (end < last && hull_sagitta_mm(piece.mesh, pose_range(poses, first, end + 1)) <= tolerance_mm) ++end;
+  if (end == last) return hull_over(first, last);
+  if (end > first + 1 && !tube_over(first, end)) {
+    hull_over(first, end);
+    return plan_sweeps(piece, poses, step_end, end, last, tolerance_mm, out, work);
   }
   // Split at the step end nearest the middle, or at the middle.
   const double half = 0.5 * double(first + last);
   std::size_t middle = (first + last) / 2;
   bool at_step_end = false;
-  for (const std::size_t end : step_end)
-    if (end > first && end < last && (!at_step_end || std::abs(double(end) - half) < std::abs(double(middle) - half))) {
-      middle = end;
+  for (const std::size_t step : step_end)
+    if (step > first && step < last &&
+        (!at_step_end || std::abs(double(step) - half) < std::abs(double(middle) - half))) {
+      middle = step;
       at_step_end = true;
     }
-  plan_sweeps(piece, poses, step_end, first, middle, out, work);
-  plan_sweeps(piece, poses, step_end, middle, last, out, work);
+  plan_sweeps(piece, poses, step_end, first, middle, tolerance_mm, out, work);
+  plan_sweeps(piece, poses, step_end, middle, last, tolerance_mm, out, work);
 }
 
 // A chip's sums and front, gathered over a cutter's pieces and sweeps within one step.
@@ -226,13 +245,13 @@ std::vector<StepCut> steps_of(const Sweep& sweep, const std::vector<std::size_t>
 }
 
 // The grown piece's sweep over `run`, a sub-run of `sweep`'s poses (the faces keep the sides
-// they have over the whole sweep): a tube, or the hull of a single substep's two poses when
-// its tube folds.
+// they have over the whole sweep): a tube; a hull where the sweep is one (a sub-run bends less
+// than the run); or the hull of a single substep's two poses when its tube folds.
 ExactSolid step_sweep(const CutterPiece& piece, const Sweep& sweep, const std::vector<core::Pose>& run,
                       const std::string& what) {
   std::optional<ExactSolid> tube;
   if (!sweep.sides.empty()) tube = swept_tube(piece.grown, sweep.sides, run, face_label::fresh_cut);
-  if (!tube && run.size() == 2)
+  if (!tube && (sweep.sides.empty() || run.size() == 2))
     tube = hull_at_poses(piece.grown.mesh, piece.grown.regions, run, face_label::fresh_cut, what);
   if (!tube) throw core::RunError(what + ": the piece's sweep over the step is not a valid solid");
   return std::move(*tube);
@@ -518,7 +537,7 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
           continue;
         }
       }
-      plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, sweeps, work);
+      plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, m.options.tolerance_mm, sweeps, work);
       work.sweeps += sweeps.size();
       work.sweeps_s += seconds_since(phase);
       const std::string what = steps + ", " + part + ": removing its sweep";
@@ -553,7 +572,7 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
           phase = WallClock::now();
           std::vector<Sweep>& nudged = kept.emplace_back();
           const SweptPart grown{scaled(piece.part.mesh, nudged_growth(work.windows)), piece.part.regions};
-          plan_sweeps(grown, poses, step_end, sweep.first, sweep.last, nudged, work);
+          plan_sweeps(grown, poses, step_end, sweep.first, sweep.last, m.options.tolerance_mm, nudged, work);
           work.sweeps_s += seconds_since(phase);
           ++work.nudged_sweeps;
           try {

@@ -1,5 +1,6 @@
 #include "brep/swept_hull.hpp"
 
+#include <algorithm>
 #include <array>
 #include <map>
 
@@ -23,6 +24,21 @@ double plane_distance(const core::Vec3& p, const core::Vec3& a, const core::Vec3
 }
 
 }  // namespace
+
+double hull_sagitta_mm(const core::TriangleMesh& part, const std::vector<core::Pose>& poses) {
+  double most = 0;
+  if (poses.size() < 3) return most;
+  for (const core::Vec3& v : part.vertices) {
+    const core::Vec3 a = poses.front().apply(v), chord = poses.back().apply(v) - a;
+    const double length2 = chord.squaredNorm();
+    for (std::size_t i = 1; i + 1 < poses.size(); ++i) {
+      const core::Vec3 p = poses[i].apply(v) - a;
+      const double along = length2 > 0 ? std::clamp(p.dot(chord) / length2, 0.0, 1.0) : 0.0;
+      most = std::max(most, (p - along * chord).norm());
+    }
+  }
+  return most;
+}
 
 ExactSolid hull_at_poses(const core::TriangleMesh& part, const std::vector<core::CutterRegion>& regions,
                          const std::vector<core::Pose>& poses, int front_base, const std::string& what) {

@@ -2,7 +2,7 @@
 /// @file swept_hull.hpp
 /// @brief bitsim::brep: the solid a convex part sweeps between poses, as the convex hull of the
 /// part at those poses: exact for a translation, a superset otherwise by the sagitta of the
-/// rotation between them (the substeps bound it).
+/// paths its points take (hull_sagitta_mm).
 
 #include <string>
 #include <vector>
@@ -23,5 +23,10 @@ namespace bitsim::brep {
 /// plane).
 ExactSolid hull_at_poses(const core::TriangleMesh& part, const std::vector<core::CutterRegion>& regions,
                          const std::vector<core::Pose>& poses, int front_base, const std::string& what);
+
+/// How far the hull of `part` at `poses` can reach beyond what the part sweeps through them: the
+/// largest distance of one of its vertices, at any of the poses, from the chord its path takes
+/// from the first pose to the last (the hull fills the inside of every bend of the paths).
+double hull_sagitta_mm(const core::TriangleMesh& part, const std::vector<core::Pose>& poses);
 
 }  // namespace bitsim::brep

@@ -214,14 +214,16 @@ TEST(BrepEngine, ARegionOfInterestRemovesItsShareOfTheHelix) {
 // ("steps 0 to 5, part 'cutter_b1_01': removing its sweep: what is removed is not a 2-manifold
 // solid": the central table's sweep met the hole's facets along an edge). Such a sweep is now
 // swept again, grown by some 1e-8, and the run goes on. A region around the bit's centre
-// keeps it to that table and its neighbours.
+// keeps it to that table and its neighbours. (At the whirl radius of 3 mm where it was found,
+// the central table's hulls now span whole steps and no sweep meets the facets so; at 5 mm one
+// still does.)
 TEST(BrepEngine, ASweepWhoseChipIsNotASolidIsSweptAgainGrown) {
   RegionOfInterest centre;
   centre.box.extend(core::Vec3(-12, -12, -20));
   centre.box.extend(core::Vec3(12, 12, 5));
   centre.t0_s = 0;
   centre.t1_s = 1;
-  const SimulatedCase r = simulate({"motion.type=whirl", "motion.whirl_radius=3", "motion.whirl_rate=-240",
+  const SimulatedCase r = simulate({"motion.type=whirl", "motion.whirl_radius=5", "motion.whirl_rate=-240",
                                     "run.warmup_revolutions=0", "run.revolutions=0.1", "run.step_deg=6",
                                     "brep.tolerance=0.05"},
                                    centre);

@@ -77,6 +77,18 @@ TEST(SweptTube, AHullsFrontIsThePartsFacesAtTheLastPose) {
   EXPECT_NEAR(side, perimeter * 3.5, 1e-9 * perimeter);
 }
 
+// The hull of a part turning about Z fills the inside of its points' arcs: by r (1 - cos(theta / 2))
+// for the point farthest from the axis, r, over a turn theta; by nothing for a translation.
+TEST(SweptHull, ItsSagittaIsTheFarthestPointsOverTheTurn) {
+  const core::TriangleMesh box = test::box_mesh(Vec3(2, -1, 0), Vec3(5, 1, 1));
+  const double r = std::hypot(5.0, 1.0), theta = 4 * core::deg;
+  std::vector<core::Pose> turn;
+  for (int i = 0; i <= 4; ++i) turn.push_back(turned(theta * i / 4));
+  EXPECT_NEAR(hull_sagitta_mm(box, turn), r * (1 - std::cos(theta / 2)), 1e-12);
+  EXPECT_EQ(hull_sagitta_mm(box, {turn.front(), turn.back()}), 0.0);  // no pose between
+  EXPECT_NEAR(hull_sagitta_mm(box, {turned(0), turned(0, Vec3(1, 2, 3)), turned(0, Vec3(2, 4, 6))}), 0.0, 1e-15);
+}
+
 // The box x in [r1, r2], y in [-a, 0], z in [0, h] turning by theta about Z (its face y = 0
 // leading): at radius rho the box spans an arc of length L(rho) (in angle), which the turn
 // stretches by theta, so the swept volume is h * integral of (L(rho) + theta) rho drho.
