@@ -144,11 +144,11 @@ std::vector<core::Pose> pose_range(const std::vector<core::Pose>& poses, std::si
 // runs fold too; else the run split in two (at a step's end when one is inside it), down to
 // single substeps, which a face cannot turn over within. The table across the default bit's
 // axis folds its tube over any run: at 1-degree steps and 0.01 mm it is swept by 9 hulls of 4
-// substeps a window, where it took 36 hulls of one (the default case's flag box up to its
-// first measured window: 71.1 -> 20.4 s, the rock's faces at the end 105,074 -> 50,798). Runs
-// of the greatest length from the start, all alike, not the halving's mix of lengths (runs of
-// 4, 2 and 3 substeps over and over): with those, the 3-substep hulls' removals grew to 20 -
-// 30 s each within a revolution.
+// substeps a window, where it took 36 hulls of one, each of whose removals cut again the faces
+// the ones before it left near the axis (the default case's flag box over its measured
+// revolution: 966.8 -> 125.2 s; bench/README.md). Runs of the greatest length from the start,
+// all alike, not the halving's mix of lengths (runs of 4, 2 and 3 substeps over and over): with
+// those, the 3-substep hulls' removals grew to 20 - 30 s each within a revolution.
 void plan_sweeps(const SweptPart& piece, const std::vector<core::Pose>& poses, const std::vector<std::size_t>& step_end,
                  std::size_t first, std::size_t last, double tolerance_mm, std::vector<Sweep>& out, BrepWork& work) {
   const auto tube_over = [&](std::size_t from, std::size_t to) -> std::optional<Sweep> {
