@@ -160,8 +160,8 @@ void plan_sweeps(const SweptPart& piece, const std::vector<core::Pose>& poses, c
     return Sweep{from, to, std::move(sides), std::move(*tube)};
   };
   const auto hull_over = [&](std::size_t from, std::size_t to) {
-    out.push_back({from, to, {},
-                   hull_at_poses(piece.mesh, piece.regions, pose_range(poses, from, to), face_label::sweep_front, "hull")});
+    const std::vector<core::Pose> run = pose_range(poses, from, to);
+    out.push_back({from, to, {}, hull_at_poses(piece.mesh, piece.regions, run, face_label::sweep_front, "hull")});
     ++work.hull_sweeps;
   };
   if (std::optional<Sweep> tube = tube_over(first, last)) {
