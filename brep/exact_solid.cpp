@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -406,6 +407,176 @@ std::size_t round_coordinates(ExactMesh& mesh, const core::Box& box) {
   return left + moved.size();
 }
 
+// How far from the planes and the line a merge of creases takes them to be on a vertex may lie
+// (merge_creases): some 70,000 ulps of a coordinate of 100 mm, far below anything measured, far
+// above the ulps by which rounding moves a point off the planes it was built on.
+constexpr double crease_tolerance_mm = 1e-9;
+
+using Halfedge = ExactMesh::Halfedge_index;
+
+core::Vec3 double_point(const ExactMesh& mesh, Vertex v) {
+  const auto& a = approximation(mesh.point(v));
+  return {a.x().inf(), a.y().inf(), a.z().inf()};
+}
+
+// A vertex whose faces lie in one plane, or in two that meet along the line through two of its
+// neighbours (`a`, `b`; the faces on either side of it in one run each), all within
+// crease_tolerance_mm: the surface is the same, to that, without it.
+struct Crease {
+  Vertex a, b;                       ///< null for a flat region
+  std::vector<Vertex> first_side;    ///< the neighbours between a and b on the side labelled first_label
+  int first_label = 0, second_label = 0;
+};
+
+std::optional<Crease> crease_at(const ExactMesh& mesh, const FaceLabels& labels, Vertex v) {
+  if (!is_double(mesh.point(v))) return std::nullopt;
+  const core::Vec3 p = double_point(mesh, v);
+  struct Around {
+    Face face;
+    Vertex next;  // the neighbour on the edge this face shares with the next one around v
+    core::Vec3 normal;
+    double area = 0;
+    int side = -1;
+  };
+  std::vector<Around> around;
+  for (const Halfedge h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
+    const Face f = mesh.face(h);
+    if (f == ExactMesh::null_face() || labels[f] == face_label::clip) return std::nullopt;
+    const Vertex w = mesh.source(h), x = mesh.target(mesh.next(h));
+    if (!is_double(mesh.point(w)) || !is_double(mesh.point(x))) return std::nullopt;
+    const core::Vec3 n = (double_point(mesh, x) - p).cross(double_point(mesh, w) - p);
+    around.push_back({f, x, n.normalized(), 0.5 * n.norm()});
+  }
+  // Two planes at most, each through v with the normal of its largest face.
+  const auto fits = [&](const Around& f, const core::Vec3& normal) {
+    if (!(f.normal.dot(normal) > 0)) return false;
+    for (const Vertex u : CGAL::vertices_around_face(mesh.halfedge(f.face), mesh))
+      if (std::abs((double_point(mesh, u) - p).dot(normal)) > crease_tolerance_mm) return false;
+    return true;
+  };
+  int sides = 0;
+  for (; sides < 2; ++sides) {
+    const Around* largest = nullptr;
+    for (const Around& f : around)
+      if (f.side < 0 && (!largest || f.area > largest->area)) largest = &f;
+    if (!largest) break;
+    if (!(largest->area > 0)) return std::nullopt;
+    const core::Vec3 normal = largest->normal;
+    for (Around& f : around)
+      if (f.side < 0 && fits(f, normal)) f.side = sides;
+  }
+  for (const Around& f : around)
+    if (f.side < 0) return std::nullopt;
+  Crease crease;
+  const auto on_first_side = [](const Around& f) { return f.side == 0; };
+  crease.first_label = labels[std::find_if(around.begin(), around.end(), on_first_side)->face];
+  for (const Around& f : around)
+    if (f.side == 0 && labels[f.face] != crease.first_label) return std::nullopt;
+  if (sides == 1) return crease;
+  // The two sides each one run around v: the neighbours where they change are a and b.
+  std::vector<Vertex> ends;
+  const std::size_t n = around.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (around[i].side != around[(i + 1) % n].side) ends.push_back(around[i].next);
+  if (ends.size() != 2) return std::nullopt;
+  crease.a = ends[0];
+  crease.b = ends[1];
+  const core::Vec3 a = double_point(mesh, crease.a), b = double_point(mesh, crease.b);
+  if (!((a - p).dot(b - p) < 0) || (p - a).cross(b - a).norm() > crease_tolerance_mm * (b - a).norm())
+    return std::nullopt;
+  if (CGAL::halfedge(crease.a, crease.b, mesh).second) return std::nullopt;  // already joined
+  bool seen = false;
+  for (const Around& f : around) {
+    if (f.side == 1) {
+      if (!seen) crease.second_label = labels[f.face];
+      if (labels[f.face] != crease.second_label) return std::nullopt;
+      seen = true;
+    } else if (f.next != crease.a && f.next != crease.b) {
+      crease.first_side.push_back(f.next);
+    }
+  }
+  return crease;
+}
+
+// Records the faces a triangulation makes, labelled as their polygon.
+struct LabelAndKeep : PMP::Triangulate_faces::Default_visitor<ExactMesh> {
+  FaceLabels* labels;
+  int label;
+  std::vector<Face>* made;
+  LabelAndKeep(FaceLabels* l, int value, std::vector<Face>* m) : labels(l), label(value), made(m) {}
+  void after_subface_created(Face f) {
+    (*labels)[f] = label;
+    made->push_back(f);
+  }
+};
+
+// Within `box`, after rounding: the vertices on straight creases between two flat regions, and
+// inside regions flat to within crease_tolerance_mm, merged away. Every cut that crosses a
+// crease leaves a vertex on it, which no exact test can find flat again once rounded; around the
+// default bit's axis, where its central table's faces leave a cone of flat wedges, such vertices
+// piled up to 53,000 within 1 mm of the axis after 72 degrees, on faces of 3e-6 mm2 (merged:
+// 3,356 faces there after 108 degrees), and each of the table's removals and chips cut them all
+// again. The merged surface is checked free of self-intersections, and left as it was where not.
+void merge_creases(ExactMesh& mesh, const core::Box& box) {
+  const auto inside = [&box](const core::Vec3& p) {
+    return (p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all();
+  };
+  const FaceLabels mesh_labels = face_labels(mesh);
+  std::vector<Vertex> candidates;
+  for (const Vertex v : mesh.vertices())
+    if (is_double(mesh.point(v)) && inside(double_point(mesh, v)) && crease_at(mesh, mesh_labels, v))
+      candidates.push_back(v);
+  if (candidates.empty()) return;
+  ExactMesh merged = mesh;
+  FaceLabels labels = face_labels(merged);
+  std::vector<Face> made;
+  for (const Vertex v : candidates) {
+    if (merged.is_removed(v)) continue;
+    const std::optional<Crease> crease = crease_at(merged, labels, v);
+    if (!crease) continue;
+    const Halfedge h = CGAL::Euler::remove_center_vertex(merged.halfedge(v), merged);
+    std::vector<std::pair<Face, int>> polygons{{merged.face(h), crease->first_label}};
+    if (crease->a != ExactMesh::null_vertex()) {
+      Halfedge to_a = h, to_b = h;
+      for (const Halfedge g : CGAL::halfedges_around_face(h, merged)) {
+        if (merged.target(g) == crease->a) to_a = g;
+        if (merged.target(g) == crease->b) to_b = g;
+      }
+      const Halfedge chord = CGAL::Euler::split_face(to_a, to_b, merged);
+      // The chord runs a -> b in one polygon and b -> a in the other; the first side's is the
+      // one with the first side's neighbours (each side has one at least: a side of one face
+      // would leave a and b joined already).
+      const auto holds_first_side = [&](Halfedge g) {
+        for (const Vertex u : CGAL::vertices_around_face(g, merged))
+          if (std::find(crease->first_side.begin(), crease->first_side.end(), u) != crease->first_side.end())
+            return true;
+        return false;
+      };
+      const Halfedge first = holds_first_side(chord) ? chord : merged.opposite(chord);
+      polygons = {{merged.face(first), crease->first_label},
+                  {merged.face(merged.opposite(first)), crease->second_label}};
+    }
+    for (const auto& [f, label] : polygons) {
+      labels[f] = label;
+      made.push_back(f);
+      if (!PMP::triangulate_face(f, merged, CGAL::parameters::visitor(LabelAndKeep{&labels, label, &made}))) return;
+    }
+  }
+  if (!merged.is_valid(false) || !CGAL::is_closed(merged)) return;
+  std::sort(made.begin(), made.end());
+  made.erase(std::unique(made.begin(), made.end()), made.end());
+  made.erase(std::remove_if(made.begin(), made.end(), [&](Face f) { return merged.is_removed(f); }), made.end());
+  std::vector<char> changed(merged.num_faces(), 0);
+  for (const Face f : made) changed[f.idx()] = 1;
+  core::Box near = box;
+  near.min -= core::Vec3::Constant(1e-6);
+  near.max += core::Vec3::Constant(1e-6);
+  const std::vector<Face> check = with_box_neighbours(merged, made, faces_meeting(merged, near), 1e-6);
+  if (!crossing_pairs(merged, check, changed).empty()) return;
+  merged.collect_garbage();
+  mesh = std::move(merged);
+}
+
 // A labelled empty mesh for corefinement's outputs.
 ExactMesh labelled_empty() {
   ExactMesh mesh;
@@ -626,6 +797,7 @@ std::vector<ExactSolid> ExactSolid::pieces() const {
 std::size_t ExactSolid::settle(const core::Box& where) {
   merge_flat_regions(impl_->mesh, where);
   const std::size_t exact = round_coordinates(impl_->mesh, where);
+  merge_creases(impl_->mesh, where);
   impl_->kept_exact = exact > 0;
   return exact;
 }

@@ -66,8 +66,11 @@ public:
 
   /// Between operations: within `where`, merges away the vertices inside flat regions (the
   /// splits corefinement leaves on faces cut again and again) and rounds the coordinates to
-  /// double, undoing the rounding on the faces where it would make the surface intersect itself.
-  /// Returns how many vertices kept exact coordinates.
+  /// double, undoing the rounding on the faces where it would make the surface intersect itself;
+  /// then merges away the vertices on straight creases between two flat regions, and inside
+  /// regions flat to within 1e-9 mm (what cuts leave on a crease, and on a flat region once
+  /// rounded), unless that makes the surface intersect itself. Returns how many vertices kept
+  /// exact coordinates.
   std::size_t settle(const core::Box& where);
 
   /// Whether the surface has a face in `box` or crossing it.
