@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
 #include "brep/exact_solid.hpp"
@@ -507,9 +508,12 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
                                                : "steps " + std::to_string(window.front().index) + " to " +
                                                      std::to_string(window.back().index);
 
-  // The removals, one after another on the rock; what they removed is cut into the steps'
-  // chips after them, on both cores, beside the contact parts' overlaps with the rock the
-  // window leaves. (The phases' seconds are then each task's own, summed.)
+  // The removals, one after another on the rock, on this thread; each chip they remove is cut
+  // into the steps' chips as soon as it is removed, on the other core, and after the last
+  // removal, the contact parts' overlaps with the rock the window leaves are measured beside
+  // what chips are left, on both. (The phases' seconds are then each task's own, summed.) The
+  // removals run isolated: waiting inside their own parallel loops, this thread does not take
+  // up a chip, which would hold up the rock's chain.
   struct ChipJob {
     std::size_t cutter;
     const CutterPiece* piece;
@@ -517,78 +521,9 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
     ExactSolid chip;
   };
   std::deque<std::vector<Sweep>> kept;  // the sweeps the jobs cut by: their addresses stay
-  std::vector<ChipJob> jobs;
+  std::deque<ChipJob> jobs;             // the same
   std::vector<std::string> names;
   for (const CutterState& cutter : m.cutters) names.push_back("part '" + m.bit->parts[cutter.part].name + "'");
-  for (std::size_t c = 0; c < m.cutters.size(); ++c) {
-    const CutterState& cutter = m.cutters[c];
-    const std::string& part = names[c];
-    for (const CutterPiece& piece : cutter.pieces) {
-      WallClock::time_point phase = WallClock::now();
-      std::vector<Sweep>& sweeps = kept.emplace_back();
-      const SweptPart swept{scaled(piece.part.mesh, window_growth(work.windows)), piece.part.regions};
-      // Every sweep's vertices are the piece's at the window's poses: clear of the region of
-      // interest, none of them need be built.
-      if (m.region) {
-        core::Box placed;
-        for (const core::Pose& pose : poses) placed.extend(core::bounding_box(core::transformed(swept.mesh, pose)));
-        if (!m.in_region(placed)) {
-          ++work.skipped_sweeps;
-          continue;
-        }
-      }
-      plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, m.options.tolerance_mm, sweeps, work);
-      work.sweeps += sweeps.size();
-      work.sweeps_s += seconds_since(phase);
-      const std::string what = steps + ", " + part + ": removing its sweep";
-      for (const Sweep& sweep : sweeps) {
-        if (!m.in_region(sweep.solid.bounding_box())) {
-          ++work.skipped_sweeps;
-          continue;
-        }
-        // What each sweep removed: this one's, or if it fails, those of the nudged sweeps.
-        std::vector<std::pair<const Sweep*, ExactSolid>> removed;
-        const auto take = [&](const Sweep& taken) {
-          WallClock::time_point step_phase = WallClock::now();
-          removed.emplace_back(&taken, m.rock->remove(taken.solid, what));
-          // The sweep's faces the rock keeps are its surface now: a later chip's faces from the
-          // rock must be told from its sweep's (rock normal, depth), and a contact part's
-          // overlap's from the part's (penetration).
-          static_assert(face_label::sweep_wall == face_label::sweep_back + 1);
-          m.rock->relabel(face_label::sweep_back, 2, face_label::rock);
-          m.rock->relabel(face_label::sweep_front, core::cutter_region_count, face_label::rock);
-          work.removal_s += seconds_since(step_phase);
-          // Rounded after every removal, not once a window: removals chained on the same rock
-          // in exact arithmetic pile constructions on constructions (the many cutters a window
-          // sweeps through a small region of interest made numbers of thousands of digits).
-          step_phase = WallClock::now();
-          work.exact_vertices = m.rock->settle(taken.solid.bounding_box());
-          work.settle_s += seconds_since(step_phase);
-        };
-        try {
-          take(sweep);
-        } catch (const core::RunError& failure) {
-          // remove() left the rock as it was.
-          phase = WallClock::now();
-          std::vector<Sweep>& nudged = kept.emplace_back();
-          const SweptPart grown{scaled(piece.part.mesh, nudged_growth(work.windows)), piece.part.regions};
-          plan_sweeps(grown, poses, step_end, sweep.first, sweep.last, m.options.tolerance_mm, nudged, work);
-          work.sweeps_s += seconds_since(phase);
-          ++work.nudged_sweeps;
-          try {
-            for (const Sweep& again : nudged) take(again);
-          } catch (const core::RunError& again_failure) {
-            char growth[32];
-            std::snprintf(growth, sizeof growth, "%.2g", nudged_growth(work.windows));
-            throw core::RunError(std::string(failure.what()) + "; swept again grown by " + growth +
-                                 " of its size: " + again_failure.what());
-          }
-        }
-        if (replay) continue;
-        for (auto& [taken, chip] : removed) jobs.push_back({c, &piece, taken, std::move(chip)});
-      }
-    }
-  }
   std::vector<std::vector<StepChip>> chips(m.cutters.size(), std::vector<StepChip>(window.size()));
   std::mutex adding, timing;
   const auto timed = [&timing](double& phase_s, WallClock::time_point since) {
@@ -596,13 +531,96 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
     phase_s += seconds_since(since);
   };
   tbb::task_group tasks;
-  for (const ChipJob& job : jobs)
+  const auto cut_chip = [&](ChipJob& job) {
     tasks.run([&, job = &job] {
       const WallClock::time_point start = WallClock::now();
       split_chip(job->chip, *job->piece, *job->sweep, poses, step_end, window, chips[job->cutter], names[job->cutter],
                  adding);
       timed(work.chips_s, start);
     });
+  };
+  try {
+    tbb::this_task_arena::isolate([&] {
+      for (std::size_t c = 0; c < m.cutters.size(); ++c) {
+        const CutterState& cutter = m.cutters[c];
+        const std::string& part = names[c];
+        for (const CutterPiece& piece : cutter.pieces) {
+          WallClock::time_point phase = WallClock::now();
+          std::vector<Sweep>& sweeps = kept.emplace_back();
+          const SweptPart swept{scaled(piece.part.mesh, window_growth(work.windows)), piece.part.regions};
+          // Every sweep's vertices are the piece's at the window's poses: clear of the region of
+          // interest, none of them need be built.
+          if (m.region) {
+            core::Box placed;
+            for (const core::Pose& pose : poses) placed.extend(core::bounding_box(core::transformed(swept.mesh, pose)));
+            if (!m.in_region(placed)) {
+              ++work.skipped_sweeps;
+              continue;
+            }
+          }
+          plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, m.options.tolerance_mm, sweeps, work);
+          work.sweeps += sweeps.size();
+          work.sweeps_s += seconds_since(phase);
+          const std::string what = steps + ", " + part + ": removing its sweep";
+          for (const Sweep& sweep : sweeps) {
+            if (!m.in_region(sweep.solid.bounding_box())) {
+              ++work.skipped_sweeps;
+              continue;
+            }
+            // What each sweep removed: this one's, or if it fails, those of the nudged sweeps.
+            std::vector<std::pair<const Sweep*, ExactSolid>> removed;
+            const auto take = [&](const Sweep& taken) {
+              WallClock::time_point step_phase = WallClock::now();
+              removed.emplace_back(&taken, m.rock->remove(taken.solid, what));
+              // The sweep's faces the rock keeps are its surface now: a later chip's faces from the
+              // rock must be told from its sweep's (rock normal, depth), and a contact part's
+              // overlap's from the part's (penetration).
+              static_assert(face_label::sweep_wall == face_label::sweep_back + 1);
+              m.rock->relabel(face_label::sweep_back, 2, face_label::rock);
+              m.rock->relabel(face_label::sweep_front, core::cutter_region_count, face_label::rock);
+              work.removal_s += seconds_since(step_phase);
+              // Rounded after every removal, not once a window: removals chained on the same rock
+              // in exact arithmetic pile constructions on constructions (the many cutters a window
+              // sweeps through a small region of interest made numbers of thousands of digits).
+              step_phase = WallClock::now();
+              work.exact_vertices = m.rock->settle(taken.solid.bounding_box());
+              work.settle_s += seconds_since(step_phase);
+            };
+            try {
+              take(sweep);
+            } catch (const core::RunError& failure) {
+              // remove() left the rock as it was.
+              phase = WallClock::now();
+              std::vector<Sweep>& nudged = kept.emplace_back();
+              const SweptPart grown{scaled(piece.part.mesh, nudged_growth(work.windows)), piece.part.regions};
+              plan_sweeps(grown, poses, step_end, sweep.first, sweep.last, m.options.tolerance_mm, nudged, work);
+              work.sweeps_s += seconds_since(phase);
+              ++work.nudged_sweeps;
+              try {
+                for (const Sweep& again : nudged) take(again);
+              } catch (const core::RunError& again_failure) {
+                char growth[32];
+                std::snprintf(growth, sizeof growth, "%.2g", nudged_growth(work.windows));
+                throw core::RunError(std::string(failure.what()) + "; swept again grown by " + growth +
+                                     " of its size: " + again_failure.what());
+              }
+            }
+            if (replay) continue;
+            for (auto& [taken, chip] : removed) cut_chip(jobs.emplace_back(ChipJob{c, &piece, taken, std::move(chip)}));
+          }
+        }
+      }
+    });
+  } catch (...) {
+    // The chips already given out read this window's sweeps and poses: they must end first.
+    // The removal's failure is the one told (a chip's would be of the same window).
+    tasks.cancel();
+    try {
+      tasks.wait();
+    } catch (...) {
+    }
+    throw;
+  }
   if (!replay)
     for (const ContactState& contact : m.contacts)
       tasks.run([&, contact = &contact] {
