@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -347,6 +348,77 @@ struct BrepEngine::Impl {
   // Whether `box` can matter: always without a region of interest, else when it meets its box.
   bool in_region(const core::Box& box) const { return !region || boxes_meet(box, region->box); }
 
+  // Plans `piece`'s sweeps over the window's `poses` and takes them out of the rock one after
+  // another, each rounded after it; a sweep whose removal fails is swept again grown (what the
+  // rock is left as is then those sweeps' doing). Each sweep taken out is handed to `removed`
+  // with its chip. The sweeps are kept in `kept`, whose elements keep their addresses. `part`
+  // and `steps` name the piece and the window in errors.
+  void remove_sweeps(const CutterPiece& piece, const std::string& part, const std::vector<core::Pose>& poses,
+                     const std::vector<std::size_t>& step_end, const std::string& steps,
+                     std::deque<std::vector<Sweep>>& kept,
+                     const std::function<void(const Sweep*, ExactSolid)>& removed) {
+    WallClock::time_point phase = WallClock::now();
+    std::vector<Sweep>& sweeps = kept.emplace_back();
+    const SweptPart swept{scaled(piece.part.mesh, window_growth(work.windows)), piece.part.regions};
+    // Every sweep's vertices are the piece's at the window's poses: clear of the region of
+    // interest, none of them need be built.
+    if (region) {
+      core::Box placed;
+      for (const core::Pose& pose : poses) placed.extend(core::bounding_box(core::transformed(swept.mesh, pose)));
+      if (!in_region(placed)) {
+        ++work.skipped_sweeps;
+        return;
+      }
+    }
+    plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, options.tolerance_mm, sweeps, work);
+    work.sweeps += sweeps.size();
+    work.sweeps_s += seconds_since(phase);
+    const std::string what = steps + ", " + part + ": removing its sweep";
+    const auto take = [&](const Sweep& taken) {
+      WallClock::time_point step_phase = WallClock::now();
+      ExactSolid chip = rock->remove(taken.solid, what);
+      // The sweep's faces the rock keeps are its surface now: a later chip's faces from the
+      // rock must be told from its sweep's (rock normal, depth), and a contact part's
+      // overlap's from the part's (penetration).
+      static_assert(face_label::sweep_wall == face_label::sweep_back + 1);
+      rock->relabel(face_label::sweep_back, 2, face_label::rock);
+      rock->relabel(face_label::sweep_front, core::cutter_region_count, face_label::rock);
+      work.removal_s += seconds_since(step_phase);
+      // Rounded after every removal, not once a window: removals chained on the same rock
+      // in exact arithmetic pile constructions on constructions (the many cutters a window
+      // sweeps through a small region of interest made numbers of thousands of digits).
+      step_phase = WallClock::now();
+      work.exact_vertices = rock->settle(taken.solid.bounding_box());
+      work.settle_s += seconds_since(step_phase);
+      removed(&taken, std::move(chip));
+    };
+    for (const Sweep& sweep : sweeps) {
+      if (!in_region(sweep.solid.bounding_box())) {
+        ++work.skipped_sweeps;
+        continue;
+      }
+      try {
+        take(sweep);
+      } catch (const core::RunError& failure) {
+        // remove() left the rock as it was.
+        phase = WallClock::now();
+        std::vector<Sweep>& nudged = kept.emplace_back();
+        const SweptPart grown{scaled(piece.part.mesh, nudged_growth(work.windows)), piece.part.regions};
+        plan_sweeps(grown, poses, step_end, sweep.first, sweep.last, options.tolerance_mm, nudged, work);
+        work.sweeps_s += seconds_since(phase);
+        ++work.nudged_sweeps;
+        try {
+          for (const Sweep& again : nudged) take(again);
+        } catch (const core::RunError& again_failure) {
+          char growth[32];
+          std::snprintf(growth, sizeof growth, "%.2g", nudged_growth(work.windows));
+          throw core::RunError(std::string(failure.what()) + "; swept again grown by " + growth +
+                               " of its size: " + again_failure.what());
+        }
+      }
+    }
+  }
+
   // The overlaps of `contact` with the rock the window leaves at the end of each of its steps,
   // into `out`: the rock cut down to the box the part keeps to over the window, so that each
   // step's boolean is small. `steps` names the window in errors.
@@ -542,73 +614,10 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
   try {
     tbb::this_task_arena::isolate([&] {
       for (std::size_t c = 0; c < m.cutters.size(); ++c) {
-        const CutterState& cutter = m.cutters[c];
-        const std::string& part = names[c];
-        for (const CutterPiece& piece : cutter.pieces) {
-          WallClock::time_point phase = WallClock::now();
-          std::vector<Sweep>& sweeps = kept.emplace_back();
-          const SweptPart swept{scaled(piece.part.mesh, window_growth(work.windows)), piece.part.regions};
-          // Every sweep's vertices are the piece's at the window's poses: clear of the region of
-          // interest, none of them need be built.
-          if (m.region) {
-            core::Box placed;
-            for (const core::Pose& pose : poses) placed.extend(core::bounding_box(core::transformed(swept.mesh, pose)));
-            if (!m.in_region(placed)) {
-              ++work.skipped_sweeps;
-              continue;
-            }
-          }
-          plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, m.options.tolerance_mm, sweeps, work);
-          work.sweeps += sweeps.size();
-          work.sweeps_s += seconds_since(phase);
-          const std::string what = steps + ", " + part + ": removing its sweep";
-          for (const Sweep& sweep : sweeps) {
-            if (!m.in_region(sweep.solid.bounding_box())) {
-              ++work.skipped_sweeps;
-              continue;
-            }
-            // What each sweep removed: this one's, or if it fails, those of the nudged sweeps.
-            std::vector<std::pair<const Sweep*, ExactSolid>> removed;
-            const auto take = [&](const Sweep& taken) {
-              WallClock::time_point step_phase = WallClock::now();
-              removed.emplace_back(&taken, m.rock->remove(taken.solid, what));
-              // The sweep's faces the rock keeps are its surface now: a later chip's faces from the
-              // rock must be told from its sweep's (rock normal, depth), and a contact part's
-              // overlap's from the part's (penetration).
-              static_assert(face_label::sweep_wall == face_label::sweep_back + 1);
-              m.rock->relabel(face_label::sweep_back, 2, face_label::rock);
-              m.rock->relabel(face_label::sweep_front, core::cutter_region_count, face_label::rock);
-              work.removal_s += seconds_since(step_phase);
-              // Rounded after every removal, not once a window: removals chained on the same rock
-              // in exact arithmetic pile constructions on constructions (the many cutters a window
-              // sweeps through a small region of interest made numbers of thousands of digits).
-              step_phase = WallClock::now();
-              work.exact_vertices = m.rock->settle(taken.solid.bounding_box());
-              work.settle_s += seconds_since(step_phase);
-            };
-            try {
-              take(sweep);
-            } catch (const core::RunError& failure) {
-              // remove() left the rock as it was.
-              phase = WallClock::now();
-              std::vector<Sweep>& nudged = kept.emplace_back();
-              const SweptPart grown{scaled(piece.part.mesh, nudged_growth(work.windows)), piece.part.regions};
-              plan_sweeps(grown, poses, step_end, sweep.first, sweep.last, m.options.tolerance_mm, nudged, work);
-              work.sweeps_s += seconds_since(phase);
-              ++work.nudged_sweeps;
-              try {
-                for (const Sweep& again : nudged) take(again);
-              } catch (const core::RunError& again_failure) {
-                char growth[32];
-                std::snprintf(growth, sizeof growth, "%.2g", nudged_growth(work.windows));
-                throw core::RunError(std::string(failure.what()) + "; swept again grown by " + growth +
-                                     " of its size: " + again_failure.what());
-              }
-            }
-            if (replay) continue;
-            for (auto& [taken, chip] : removed) cut_chip(jobs.emplace_back(ChipJob{c, &piece, taken, std::move(chip)}));
-          }
-        }
+        for (const CutterPiece& piece : m.cutters[c].pieces)
+          m.remove_sweeps(piece, names[c], poses, step_end, steps, kept, [&](const Sweep* sweep, ExactSolid chip) {
+            if (!replay) cut_chip(jobs.emplace_back(ChipJob{c, &piece, sweep, std::move(chip)}));
+          });
       }
     });
   } catch (...) {
