@@ -187,12 +187,17 @@ bool inside_flat_region(const ExactMesh& mesh, const FaceLabels& labels, Vertex 
   return flat_and_one_way(around, [&mesh](Vertex u) { return mesh.point(u); });
 }
 
-// Gives the triangles a polygon is cut into the polygon's label.
+// Gives the triangles a polygon is cut into the polygon's label, and lists them in `made` when
+// given one.
 struct SameLabel : PMP::Triangulate_faces::Default_visitor<ExactMesh> {
   FaceLabels* labels;
   int label;
-  SameLabel(FaceLabels* l, int value) : labels(l), label(value) {}
-  void after_subface_created(Face f) { (*labels)[f] = label; }
+  std::vector<Face>* made;
+  SameLabel(FaceLabels* l, int value, std::vector<Face>* m = nullptr) : labels(l), label(value), made(m) {}
+  void after_subface_created(Face f) {
+    (*labels)[f] = label;
+    if (made) made->push_back(f);
+  }
 };
 
 // Within `box`, the same solid, exactly, without the vertices inside its flat regions: each
@@ -498,18 +503,6 @@ std::optional<Crease> crease_at(const ExactMesh& mesh, const FaceLabels& labels,
   return crease;
 }
 
-// Records the faces a triangulation makes, labelled as their polygon.
-struct LabelAndKeep : PMP::Triangulate_faces::Default_visitor<ExactMesh> {
-  FaceLabels* labels;
-  int label;
-  std::vector<Face>* made;
-  LabelAndKeep(FaceLabels* l, int value, std::vector<Face>* m) : labels(l), label(value), made(m) {}
-  void after_subface_created(Face f) {
-    (*labels)[f] = label;
-    made->push_back(f);
-  }
-};
-
 // Within `box`, after rounding: the vertices on straight creases between two flat regions, and
 // inside regions flat to within crease_tolerance_mm, merged away. Every cut that crosses a
 // crease leaves a vertex on it, which no exact test can find flat again once rounded; around the
@@ -559,7 +552,7 @@ void merge_creases(ExactMesh& mesh, const core::Box& box) {
     for (const auto& [f, label] : polygons) {
       labels[f] = label;
       made.push_back(f);
-      if (!PMP::triangulate_face(f, merged, CGAL::parameters::visitor(LabelAndKeep{&labels, label, &made}))) return;
+      if (!PMP::triangulate_face(f, merged, CGAL::parameters::visitor(SameLabel{&labels, label, &made}))) return;
     }
   }
   if (!merged.is_valid(false) || !CGAL::is_closed(merged)) return;
