@@ -69,8 +69,8 @@ public:
   /// double, undoing the rounding on the faces where it would make the surface intersect itself;
   /// then merges away the vertices on straight creases between two flat regions, and inside
   /// regions flat to within 1e-9 mm (what cuts leave on a crease, and on a flat region once
-  /// rounded), unless that makes the surface intersect itself. Returns how many vertices kept
-  /// exact coordinates.
+  /// rounded; each such merge moves the surface by 2e-9 mm at most), unless that makes the
+  /// surface intersect itself. Returns how many vertices kept exact coordinates.
   std::size_t settle(const core::Box& where);
 
   /// Whether the surface has a face in `box` or crossing it.
