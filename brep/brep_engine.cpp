@@ -13,11 +13,13 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
+#include "brep/contact_parts.hpp"
 #include "brep/exact_solid.hpp"
 #include "brep/face_labels.hpp"
-#include "brep/indexed_solid.hpp"
 #include "brep/initial_rock.hpp"
 #include "brep/measures.hpp"
+#include "brep/scaled_mesh.hpp"
+#include "brep/step_name.hpp"
 #include "brep/swept_hull.hpp"
 #include "brep/swept_tube.hpp"
 #include "core/error.hpp"
@@ -32,14 +34,6 @@ using core::WallClock;
 using core::seconds_since;
 
 constexpr double window_rad = 36 * core::deg;
-
-// `mesh` scaled by 1 + `growth` about the mean of its vertices.
-core::TriangleMesh scaled(core::TriangleMesh mesh, double growth) {
-  core::Vec3 centre = core::Vec3::Zero();
-  for (const core::Vec3& v : mesh.vertices) centre += v / static_cast<double>(mesh.vertices.size());
-  for (core::Vec3& v : mesh.vertices) v = centre + (1 + growth) * (v - centre);
-  return mesh;
-}
 
 // The sweep up to a step's end cuts a window's chip along the walls the window's sweep left:
 // built from the same poses, the two would share those faces, and corefinement would have to
@@ -93,12 +87,6 @@ CutterPiece cutter_piece(const core::TriangleMesh& mesh, const std::vector<core:
   return {{mesh, regions}, {scaled(mesh, step_sweep_growth), regions}};
 }
 
-// A contact part that only touches the rock — a substrate sliding in the groove its own table
-// cut, face to face with the groove's walls — would meet it in faces, not a volume, and the
-// overlap would not be a solid. Measured shrunk by this fraction about its centre (about 1e-9
-// mm), a touch is no contact, as its penetration (zero) says.
-constexpr double contact_part_shrink = 1e-10;
-
 // The box a region of interest cuts the rock out with, in squares this wide. Its walls are
 // flat, and every sweep that crosses them leaves its section there: cut only at its corners, a
 // wall would be triangulated as a fan of slivers from them to the section's points, each
@@ -106,20 +94,6 @@ constexpr double contact_part_shrink = 1e-10;
 // all those pairs (on the default case's flag, 4 of 5 million pairs a removal). The grid keeps
 // them small (settle() leaves its points be: brep/exact_solid.cpp).
 constexpr double clip_cell_mm = 1.0;
-
-struct ContactState {
-  int part = -1;
-  ExactSolid solid;                 ///< the part's, shrunk by contact_part_shrink, frame B
-  std::vector<core::Vec3> corners;  ///< of the part's box in B
-
-  // The part at `pose`: moved in doubles and checked when `rounded` (transformed_to_doubles),
-  // else moved exactly, also when the moved copy fails its check.
-  ExactSolid placed(const core::Pose& pose, bool rounded) const {
-    if (rounded)
-      if (std::optional<ExactSolid> moved = solid.transformed_to_doubles(pose)) return std::move(*moved);
-    return solid.transformed(pose);
-  }
-};
 
 // One solid a piece sweeps over poses [first, last] of a window, with the sides its faces kept.
 struct Sweep {
@@ -203,16 +177,6 @@ struct StepChip {
     depth_mm = std::max(depth_mm, depth);
   }
 };
-
-std::string step_name(const std::vector<core::StepSpan>& window, std::size_t k) {
-  return "step " + std::to_string(window.at(k).index);
-}
-
-core::Box moved_box(const std::vector<core::Vec3>& corners, const core::Pose& pose) {
-  core::Box box;
-  for (const core::Vec3& c : corners) box.extend(pose.apply(c));
-  return box;
-}
 
 bool boxes_meet(const core::Box& a, const core::Box& b) {
   return !a.empty() && !b.empty() && (a.min.array() <= b.max.array()).all() && (b.min.array() <= a.max.array()).all();
@@ -341,7 +305,7 @@ struct BrepEngine::Impl {
   const core::Bit* bit = nullptr;
   std::optional<ExactSolid> rock;
   std::vector<CutterState> cutters;  ///< leaders first
-  std::vector<ContactState> contacts;
+  ContactParts contacts;
   std::optional<RegionOfInterest> region;
   BrepWork work;
 
@@ -418,41 +382,6 @@ struct BrepEngine::Impl {
       }
     }
   }
-
-  // The overlaps of `contact` with the rock the window leaves at the end of each of its steps,
-  // into `out`: the rock cut down to the box the part keeps to over the window, so that each
-  // step's boolean is small. `steps` names the window in errors.
-  void measure_contact(const ContactState& contact, const std::vector<core::StepSpan>& window, const std::string& steps,
-                       std::vector<core::StepInteractions>& out) const {
-    const core::Part& part = bit->parts[contact.part];
-    core::Box box;
-    for (const core::StepSpan& span : window) box.extend(moved_box(contact.corners, span.poses.back()));
-    if (!in_region(box) || !rock->surface_meets(box)) return;
-    box.min -= core::Vec3::Constant(1.0);
-    box.max += core::Vec3::Constant(1.0);
-    const std::string name = "part '" + part.name + "'";
-    const IndexedSolid local(rock->intersection(
-        ExactSolid::from_mesh(core::box_mesh(box.min, box.max), "contact box",
-                              std::vector<int>(12, face_label::clip)),
-        steps + ", " + name + ": the rock around it"));
-    if (local.solid().empty()) return;
-    // A part that overlapped the rock at the last step most likely still does: straight to the
-    // boolean, which the indexed rock would come to after finding a pair of faces that meet
-    // (the single cutter's substrate, always rubbing: contacts 2.8 -> 2.6 s over 0.3 rev), and
-    // there moved in doubles and checked, which costs less than the boolean spends on the
-    // exact points of an exact move (the same substrate: 2.6 -> 2.1 s; at the defaults, one
-    // warm-up and one revolution at 1 degree, 20.0 -> 17.0 s).
-    bool overlapped = false;
-    for (std::size_t k = 0; k < window.size(); ++k) {
-      const std::string what = step_name(window, k) + ", " + name + ": its overlap";
-      const ExactSolid placed = contact.placed(window[k].poses.back(), overlapped);
-      const ExactSolid overlap =
-          overlapped ? local.solid().intersection(placed, what) : local.intersection(placed, what);
-      overlapped = !overlap.empty();
-      if (overlapped) out[k].parts[contact.part].contact = contact_record(overlap.labelled_mesh());
-    }
-  }
-
 };
 
 BrepEngine::BrepEngine(const core::BrepOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -474,7 +403,6 @@ void BrepEngine::start(const core::Bit& bit, const core::RockOptions& rock, cons
   Impl& m = *impl_;
   m.bit = &bit;
   m.cutters.clear();
-  m.contacts.clear();
   m.work = {};
   for (std::size_t p = 0; p < bit.parts.size(); ++p) {
     const core::Part& part = bit.parts[p];
@@ -490,22 +418,9 @@ void BrepEngine::start(const core::Bit& bit, const core::RockOptions& rock, cons
         for (const core::TriangleMesh& piece : part.convex_pieces) s.pieces.push_back(cutter_piece(piece, {}));
       }
       m.cutters.push_back(std::move(s));
-    } else {
-      // Checked here so that a broken part is an input error at the start, not a run error later;
-      // the shrunk one is checked too (ContactState::placed moves it).
-      const std::string name = "brep engine: part '" + part.name + "'";
-      ExactSolid::from_mesh(part.mesh, name);
-      const core::Box b = core::bounding_box(part.mesh);
-      ContactState s{static_cast<int>(p),
-                     ExactSolid::from_mesh(scaled(part.mesh, -contact_part_shrink), name + ", shrunk",
-                                           std::vector<int>(part.mesh.triangles.size(), face_label::part)),
-                     {}};
-      for (int corner = 0; corner < 8; ++corner)
-        s.corners.emplace_back(corner & 1 ? b.max.x() : b.min.x(), corner & 2 ? b.max.y() : b.min.y(),
-                               corner & 4 ? b.max.z() : b.min.z());
-      m.contacts.push_back(std::move(s));
     }
   }
+  m.contacts = ContactParts(bit);
   // Leaders first: by azimuth against the turn, starting after the widest gap between cutters,
   // so that within a window a cutter meets only rock the ones before it left.
   const double turn = motion.spin_rate_rad_s() >= 0 ? 1.0 : -1.0;
@@ -631,12 +546,12 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
     throw;
   }
   if (!replay)
-    for (const ContactState& contact : m.contacts)
-      tasks.run([&, contact = &contact] {
-        const WallClock::time_point start = WallClock::now();
-        m.measure_contact(*contact, window, steps, out);
-        timed(work.contacts_s, start);
-      });
+    m.contacts.measure(
+        *m.rock, window, steps, [&m](const core::Box& box) { return m.in_region(box); }, out, tasks,
+        [&](double seconds) {
+          const std::lock_guard<std::mutex> lock(timing);
+          work.contacts_s += seconds;
+        });
   tasks.wait();
   for (std::size_t c = 0; c < m.cutters.size(); ++c)
     for (std::size_t k = 0; k < window.size(); ++k)

@@ -83,17 +83,17 @@ IndexedSolid::IndexedSolid(IndexedSolid&&) noexcept = default;
 IndexedSolid& IndexedSolid::operator=(IndexedSolid&&) noexcept = default;
 IndexedSolid::~IndexedSolid() = default;
 
-ExactSolid IndexedSolid::intersection(const ExactSolid& part, const std::string& what) const {
+IndexedSolid::Relation IndexedSolid::relation(const ExactSolid& part) const {
   const ExactMesh& mesh = solid_.impl().mesh;
   const ExactMesh& other = part.impl().mesh;
-  if (!index_ || other.is_empty()) return nothing();
+  if (!index_ || other.is_empty()) return Relation::apart;
   std::vector<FaceBox> part_faces;
   CGAL::Bbox_3 part_box;
   for (const Face f : other.faces()) {
     part_faces.emplace_back(face_box(other, f), f);
     part_box += part_faces.back().bbox();
   }
-  if (!CGAL::do_overlap(part_box, index_->box)) return nothing();
+  if (!CGAL::do_overlap(part_box, index_->box)) return Relation::apart;
   // The faces near the part, then the pairs whose boxes meet, each asked exactly (the boxes hold
   // the exact points: a pair whose boxes miss does not meet).
   std::vector<FaceBox> near;
@@ -110,12 +110,24 @@ ExactSolid IndexedSolid::intersection(const ExactSolid& part, const std::string&
                                if (CGAL::do_intersect(triangle(other, a.info()), triangle(mesh, b.info()))) throw Met{};
                              });
   } catch (const Met&) {
-    return solid_.intersection(part, what);
+    return Relation::crossing;
   }
   // The surfaces do not meet: each solid lies wholly inside the other or outside it.
-  if (index_->side(other.point(*other.vertices_begin())) == CGAL::ON_BOUNDED_SIDE) return part;
-  if (contains(part_box, index_->box)) return solid_.intersection(part, what);
-  return nothing();
+  if (index_->side(other.point(*other.vertices_begin())) == CGAL::ON_BOUNDED_SIDE) return Relation::inside;
+  if (contains(part_box, index_->box)) return Relation::crossing;
+  return Relation::apart;
+}
+
+ExactSolid IndexedSolid::intersection(const ExactSolid& part, const std::string& what) const {
+  switch (relation(part)) {
+    case Relation::apart:
+      return nothing();
+    case Relation::inside:
+      return part;
+    case Relation::crossing:
+      break;
+  }
+  return solid_.intersection(part, what);
 }
 
 }  // namespace bitsim::brep

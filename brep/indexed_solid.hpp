@@ -23,9 +23,14 @@ public:
 
   const ExactSolid& solid() const { return solid_; }
 
-  /// solid() ∩ `part`, as ExactSolid::intersection gives it: from that boolean when the two
-  /// surfaces meet; else `part` itself when it lies inside, and nothing when it lies outside
-  /// (the boolean again in the rare case where solid() might lie inside `part`).
+  /// How `part` lies against solid(): apart (no common volume), inside it, or such that only a
+  /// boolean tells their common volume (the surfaces meet, or, rarely, solid() might lie
+  /// inside `part`).
+  enum class Relation { apart, inside, crossing };
+  Relation relation(const ExactSolid& part) const;
+
+  /// solid() ∩ `part`, as ExactSolid::intersection gives it: from that boolean where
+  /// relation() says crossing, `part` itself where inside, nothing where apart.
   /// @throw core::RunError as ExactSolid::intersection.
   ExactSolid intersection(const ExactSolid& part, const std::string& what) const;
 

@@ -1,5 +1,5 @@
 // A solid indexed for many intersections (brep/indexed_solid.hpp) gives what the boolean gives,
-// whether the part crosses its surface, lies inside, outside, or around it; and parts moved in
+// whether the part crosses its surface, lies inside, outside, or around it, and tells which; and parts moved in
 // exact arithmetic (ExactSolid::transformed) keep their volume, and moved in doubles
 // (transformed_to_doubles) are their meshes moved.
 #include "brep/indexed_solid.hpp"
@@ -64,21 +64,24 @@ TEST(IndexedSolid, GivesWhatTheBooleanGivesInsideOutsideAcrossAndAround) {
   const ExactSolid block = labelled_box({0, 0, 0}, {10, 10, 10}, 0, "block");
   const IndexedSolid indexed(block);
   const ExactSolid cube = labelled_box({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, face_label::part, "cube");
+  using Relation = IndexedSolid::Relation;
   struct Case {
     const char* name;
     ExactSolid part;
     double volume;
+    Relation relation;
   };
   const Case cases[] = {
-      {"outside", cube.transformed(turned(30, {20, 5, 5})), 0},
+      {"outside", cube.transformed(turned(30, {20, 5, 5})), 0, Relation::apart},
       // Turned square on, off the block's edge along z: the boxes overlap, the solids do not
       // (the square's near side is the line x + y = 21.2 - sqrt(1/2)).
-      {"beside, boxes overlapping", cube.transformed(turned(45, {10.6, 10.6, 5}, Vec3::UnitZ())), 0},
-      {"inside", cube.transformed(turned(30, {4, 5, 6})), 1},
-      {"across a face", cube.transformed(turned(0, {10, 5, 5})), 0.5},
-      {"around", labelled_box({-1, -1, -1}, {11, 11, 11}, face_label::part, "around"), 1000},
+      {"beside, boxes overlapping", cube.transformed(turned(45, {10.6, 10.6, 5}, Vec3::UnitZ())), 0, Relation::apart},
+      {"inside", cube.transformed(turned(30, {4, 5, 6})), 1, Relation::inside},
+      {"across a face", cube.transformed(turned(0, {10, 5, 5})), 0.5, Relation::crossing},
+      {"around", labelled_box({-1, -1, -1}, {11, 11, 11}, face_label::part, "around"), 1000, Relation::crossing},
   };
   for (const Case& c : cases) {
+    EXPECT_EQ(indexed.relation(c.part), c.relation) << c.name;
     const ExactSolid fast = indexed.intersection(c.part, c.name);
     const ExactSolid boolean = block.intersection(c.part, c.name);
     EXPECT_NEAR(fast.volume(), c.volume, 1e-12) << c.name;

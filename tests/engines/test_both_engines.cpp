@@ -29,6 +29,7 @@ struct EngineCase {
   std::vector<std::string> settings;  ///< config overrides for this engine's runs
   double section_tolerance;           ///< straight cut against the circle's section, relative
   double helix_tolerance;             ///< single cutter against the annulus, relative
+  double penetration_tolerance_mm;    ///< gauge offset against its penetration
 };
 
 void PrintTo(const EngineCase& e, std::ostream* out) { *out << e.name; }
@@ -105,9 +106,47 @@ TEST_P(BothEngines, SingleCutterHelixConservesVolume) {
   EXPECT_NEAR(r.measured_volume, expected, e.helix_tolerance * expected);
 }
 
+// A bit displaced by e in its own steady hole (radius R_h = the gauge radius R_g): the gauge
+// pad facing the displacement penetrates the wall by R_g + e - R_h = e. The voxel engine reads
+// it to half a voxel; the exact engine's hole is a polygon whose sides lie inside the circle
+// by up to brep.tolerance, which the pad presses into as well.
+TEST_P(BothEngines, GaugeOffsetPenetration) {
+  const EngineCase& e = GetParam();
+  std::vector<std::string> overrides{"motion.rop=0"};
+  overrides.insert(overrides.end(), e.settings.begin(), e.settings.end());
+  const core::Config config = core::resolve_config(nlohmann::json::object(), "test", overrides);
+  const core::Bit bit = core::load_bit(config.bit);
+  const auto motion = core::make_motion(config.motion, bit);
+  const std::unique_ptr<core::Engine> engine = make_engine(e.name, config);
+  engine->start(bit, config.rock, *motion, 0.1);
+  // Toward the middle of gauge pad 1, which trails blade 1 (azimuth 0) by its angular width.
+  const double azimuth = 0.5 * 15 * core::deg;
+  for (double offset_mm : {0.6, 1.2}) {
+    core::StepSpan span;
+    span.t0_s = 0;
+    span.t1_s = 1e-3;
+    span.times_s = {0, 1e-3};
+    core::Pose offset;
+    offset.translation = core::Vec3(offset_mm * std::cos(azimuth), offset_mm * std::sin(azimuth), 0);
+    span.poses = {offset, offset};
+    const core::StepInteractions out = engine->advance(span);
+    double deepest = 0;
+    std::string pad;
+    for (std::size_t p = 0; p < bit.parts.size(); ++p)
+      if (bit.parts[p].role == core::PartRole::gauge && out.parts[p].contact.max_penetration_mm > deepest) {
+        deepest = out.parts[p].contact.max_penetration_mm;
+        pad = bit.parts[p].name;
+      }
+    std::printf("%s, offset %.2f mm: %s penetrates %.4f mm\n", e.name.c_str(), offset_mm, pad.c_str(), deepest);
+    EXPECT_EQ(pad, "gauge_1");
+    EXPECT_NEAR(deepest, offset_mm, e.penetration_tolerance_mm);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Engines, BothEngines,
-                         testing::Values(EngineCase{"voxel", {"voxel.size=0.25", "run.step_deg=3"}, 0.05, 0.02},
-                                         EngineCase{"brep", {"brep.tolerance=0.05", "run.step_deg=6"}, 0.005, 0.01}),
+                         testing::Values(EngineCase{"voxel", {"voxel.size=0.25", "run.step_deg=3"}, 0.05, 0.02, 0.125},
+                                         EngineCase{"brep", {"brep.tolerance=0.05", "run.step_deg=6"}, 0.005, 0.01,
+                                                    0.05}),
                          [](const testing::TestParamInfo<EngineCase>& info) { return info.param.name; });
 
 // The same case on both: the voxel engine's removed volume within 2 % of the exact engine's

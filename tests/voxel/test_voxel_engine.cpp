@@ -182,34 +182,6 @@ TEST(VoxelEngine, SteadyHelixConservesVolume) {
   EXPECT_NEAR(r.measured_volume, expected, 0.02 * expected);
 }
 
-// A bit displaced by e in its own steady hole (radius R_h = the gauge radius R_g): the gauge
-// pad facing the displacement penetrates the wall by R_g + e - R_h = e.
-TEST(VoxelEngine, GaugeOffsetPenetration) {
-  const core::Config config = core::resolve_config(nlohmann::json::object(), "test", {"voxel.size=0.5", "motion.rop=0"});
-  const core::Bit bit = core::load_bit(config.bit);
-  const auto motion = core::make_motion(config.motion, bit);
-  VoxelEngine engine(config.voxel);
-  engine.start(bit, config.rock, *motion, 0.1);
-  // Toward the middle of gauge pad 1, which trails blade 1 (azimuth 0) by its angular width.
-  const double azimuth = 0.5 * 15 * core::deg;
-  for (double e : {0.6, 1.2}) {
-    core::StepSpan span;
-    span.t0_s = 0;
-    span.t1_s = 1e-3;
-    span.times_s = {0, 1e-3};
-    core::Pose offset;
-    offset.translation = core::Vec3(e * std::cos(azimuth), e * std::sin(azimuth), 0);
-    span.poses = {offset, offset};
-    const core::StepInteractions out = engine.advance(span);
-    double max_pad = 0;
-    for (std::size_t p = 0; p < bit.parts.size(); ++p)
-      if (bit.parts[p].role == core::PartRole::gauge)
-        max_pad = std::max(max_pad, out.parts[p].contact.max_penetration_mm);
-    std::printf("offset %.2f: gauge penetration %.3f\n", e, max_pad);
-    EXPECT_NEAR(max_pad, e, 0.5 * config.voxel.size_mm);
-  }
-}
-
 // The sweep removes no rock where the cutter never goes: after a single-cutter helix on flat
 // rock, the surface below z = 0 lies inside the annulus the cutter reaches.
 TEST(VoxelEngine, RemovesNothingBeyondTheCuttersReach) {

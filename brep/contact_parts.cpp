@@ -1,0 +1,192 @@
+// ContactParts: the contact parts' overlaps with the rock at every step's end, each boolean on
+// the rock cut down around the part (contact_parts.hpp).
+#include "brep/contact_parts.hpp"
+
+#include <map>
+#include <optional>
+#include <utility>
+
+#include <Eigen/Geometry>
+
+#include "brep/face_labels.hpp"
+#include "brep/indexed_solid.hpp"
+#include "brep/measures.hpp"
+#include "brep/scaled_mesh.hpp"
+#include "brep/step_name.hpp"
+#include "core/units.hpp"
+#include "core/wall_clock.hpp"
+
+namespace bitsim::brep {
+namespace {
+
+// A contact part that only touches the rock — a substrate sliding in the groove its own table
+// cut, face to face with the groove's walls — would meet it in faces, not a volume, and the
+// overlap would not be a solid. Measured shrunk by this fraction about its centre (about 1e-9
+// mm), a touch is no contact, as its penetration (zero) says.
+constexpr double contact_part_shrink = 1e-10;
+
+// How far the boxes the rock is cut down with keep clear of the parts in them: their walls are
+// not the rock's surface, and an overlap must not reach them.
+constexpr double box_margin_mm = 1.0;
+
+// The part's box's corners, `to_world` applied.
+std::vector<core::Vec3> placed_corners(const core::Box& box, const core::Pose& to_world) {
+  std::vector<core::Vec3> out;
+  for (int corner = 0; corner < 8; ++corner)
+    out.push_back(to_world.apply({corner & 1 ? box.max.x() : box.min.x(), corner & 2 ? box.max.y() : box.min.y(),
+                                  corner & 4 ? box.max.z() : box.min.z()}));
+  return out;
+}
+
+core::Box box_of(const std::vector<core::Vec3>& points) {
+  core::Box box;
+  for (const core::Vec3& p : points) box.extend(p);
+  return box;
+}
+
+core::Box grown(core::Box box, double by_mm) {
+  box.min -= core::Vec3::Constant(by_mm);
+  box.max += core::Vec3::Constant(by_mm);
+  return box;
+}
+
+// The turn about B's z under which `mesh` has the box of least cross-section across z, and that
+// box: blades and gauge pads stand along radii at every azimuth, and B's own axes would box a
+// blade at 45 degrees in a square, holding several times the rock it can touch. To 1 degree.
+std::pair<core::Pose, core::Box> turned_box(const core::TriangleMesh& mesh) {
+  std::pair<core::Pose, core::Box> best{core::Pose::identity(), core::bounding_box(mesh)};
+  const auto area = [](const core::Box& b) { return (b.max.x() - b.min.x()) * (b.max.y() - b.min.y()); };
+  for (int degrees = 1; degrees < 90; ++degrees) {
+    core::Pose turn;
+    turn.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(degrees * core::deg, core::Vec3::UnitZ()));
+    const Eigen::Quaterniond back = turn.rotation.conjugate();
+    core::Box box;
+    for (const core::Vec3& v : mesh.vertices) box.extend(back * v);
+    if (area(box) < area(best.second)) best = {turn, box};
+  }
+  return best;
+}
+
+// The rock is cut down with this box grown by box_margin_mm.
+ExactSolid box_solid(const core::Box& box) {
+  const core::Box outer = grown(box, box_margin_mm);
+  return ExactSolid::from_mesh(core::box_mesh(outer.min, outer.max), "contact box",
+                               std::vector<int>(12, face_label::clip));
+}
+
+}  // namespace
+
+struct ContactParts::Part {
+  int index = -1;        ///< into Bit::parts
+  std::string name;      ///< "part '<name>'", for errors
+  ExactSolid solid;      ///< shrunk by contact_part_shrink, frame B
+  core::Pose box_frame;  ///< from the frame the part's box is taken in to B (a turn about z)
+  core::Box box;         ///< the part's box, in box_frame
+
+  // The part at `pose`: moved in doubles and checked when `rounded` (transformed_to_doubles),
+  // else moved exactly, also when the moved copy fails its check.
+  ExactSolid placed(const core::Pose& pose, bool rounded) const {
+    if (rounded)
+      if (std::optional<ExactSolid> moved = solid.transformed_to_doubles(pose)) return std::move(*moved);
+    return solid.transformed(pose);
+  }
+
+  // The world box of the part at the end of every step of `window`.
+  core::Box window_box(const std::vector<core::StepSpan>& window) const {
+    core::Box out;
+    for (const core::StepSpan& span : window) out.extend(box_of(placed_corners(box, span.poses.back() * box_frame)));
+    return out;
+  }
+
+  // Measures the part at the end of each step of `window` against `around` (the rock cut down
+  // to a box that holds its region over the window), into `out`.
+  void measure(const IndexedSolid& around, const std::vector<core::StepSpan>& window,
+               std::vector<core::StepInteractions>& out) const {
+    std::optional<IndexedSolid> near;  // the rock around the part alone, from the first step it crosses
+    // A part that overlapped the rock at the last step most likely still does: straight to the
+    // boolean, which the indexed rock would come to after finding a pair of faces that meet
+    // (the single cutter's substrate, always rubbing: contacts 2.8 -> 2.6 s over 0.3 rev), and
+    // there moved in doubles and checked, which costs less than the boolean spends on the
+    // exact points of an exact move (the same substrate: 2.6 -> 2.1 s; at the defaults, one
+    // warm-up and one revolution at 1 degree, 20.0 -> 17.0 s).
+    bool overlapped = false;
+    for (std::size_t k = 0; k < window.size(); ++k) {
+      const std::string what = step_name(window, k) + ", " + name;
+      const ExactSolid part = placed(window[k].poses.back(), overlapped);
+      if (!near) {
+        // Most parts never cross the rock within a window (the default bit's substrates), and
+        // are told apart from, or inside, the region's rock without a boolean; the rock is cut
+        // down around a part only once it crosses it.
+        const IndexedSolid::Relation relation = around.relation(part);
+        if (relation != IndexedSolid::Relation::crossing) {
+          overlapped = relation == IndexedSolid::Relation::inside;
+          if (overlapped) out[k].parts[index].contact = contact_record(part.labelled_mesh());
+          continue;
+        }
+        near.emplace(around.solid().intersection(box_solid(window_box(window)),
+                                                 what + ": the rock around it"));
+        overlapped = true;
+      }
+      const ExactSolid overlap = overlapped ? near->solid().intersection(part, what + ": its overlap")
+                                            : near->intersection(part, what + ": its overlap");
+      overlapped = !overlap.empty();
+      if (overlapped) out[k].parts[index].contact = contact_record(overlap.labelled_mesh());
+    }
+  }
+};
+
+ContactParts::ContactParts() = default;
+ContactParts::ContactParts(ContactParts&&) noexcept = default;
+ContactParts& ContactParts::operator=(ContactParts&&) noexcept = default;
+ContactParts::~ContactParts() = default;
+
+ContactParts::ContactParts(const core::Bit& bit) {
+  std::map<int, std::size_t> blade_region;
+  for (std::size_t p = 0; p < bit.parts.size(); ++p) {
+    const core::Part& part = bit.parts[p];
+    if (core::removes_rock(part.role)) continue;
+    // Checked here so that a broken part is an input error at the start, not a run error later;
+    // the shrunk one is checked too (Part::placed moves it).
+    const std::string name = "brep engine: part '" + part.name + "'";
+    ExactSolid::from_mesh(part.mesh, name);
+    const auto [box_frame, box] = turned_box(part.mesh);
+    Part s{static_cast<int>(p), "part '" + part.name + "'",
+           ExactSolid::from_mesh(scaled(part.mesh, -contact_part_shrink), name + ", shrunk",
+                                 std::vector<int>(part.mesh.triangles.size(), face_label::part)),
+           box_frame, box};
+    // The parts of one blade share its region; a part of no blade is a region of its own.
+    if (part.blade > 0) {
+      const auto [at, added] = blade_region.emplace(part.blade, regions_.size());
+      if (added) regions_.push_back({"blade " + std::to_string(part.blade) + "'s parts", {}});
+      regions_[at->second].parts.push_back(parts_.size());
+    } else {
+      regions_.push_back({s.name, {parts_.size()}});
+    }
+    parts_.push_back(std::move(s));
+  }
+}
+
+void ContactParts::measure(const ExactSolid& rock, const std::vector<core::StepSpan>& window,
+                           const std::string& steps, const std::function<bool(const core::Box&)>& matters,
+                           std::vector<core::StepInteractions>& out, tbb::task_group& tasks,
+                           const std::function<void(double)>& spent) const {
+  for (const Region& region : regions_)
+    tasks.run([&rock, &window, &steps, &out, matters, spent, this, region = &region] {
+      const core::WallClock::time_point start = core::WallClock::now();
+      std::vector<const Part*> members;
+      core::Box box;
+      for (const std::size_t p : region->parts) {
+        const core::Box part_box = parts_[p].window_box(window);
+        if (!matters(part_box)) continue;
+        members.push_back(&parts_[p]);
+        box.extend(part_box);
+      }
+      if (members.empty() || !rock.surface_meets(box)) return spent(core::seconds_since(start));
+      const IndexedSolid around(
+          rock.intersection(box_solid(box), steps + ", " + region->name + ": the rock around them"));
+      for (const Part* part : members) part->measure(around, window, out);
+      spent(core::seconds_since(start));
+    });
+}
+
+}  // namespace bitsim::brep

@@ -1,0 +1,54 @@
+#pragma once
+/// @file contact_parts.hpp
+/// @brief The exact engine's contact parts (blades, gauge pads, substrates, body), measured at
+/// the end of every step of a window against the rock the window leaves: overlap (part ∩ rock),
+/// contact area, penetration, normal, patches (measures.hpp). No CGAL type appears here.
+///
+/// Each boolean is kept small: the rock is cut down once a window around each blade's parts
+/// (those of one blade keep to one region), and again around a part once it crosses the rock.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <tbb/task_group.h>
+
+#include "brep/exact_solid.hpp"
+#include "core/bit.hpp"
+#include "core/engine.hpp"
+#include "core/interaction.hpp"
+#include "core/mesh.hpp"
+
+namespace bitsim::brep {
+
+class ContactParts {
+public:
+  /// The parts of `bit` that do not remove rock. @throw core::InputError naming a part that is
+  /// not a closed surface free of self-intersections.
+  explicit ContactParts(const core::Bit& bit);
+  ContactParts();
+  ContactParts(ContactParts&&) noexcept;
+  ContactParts& operator=(ContactParts&&) noexcept;
+  ~ContactParts();
+
+  /// Runs in `tasks` the measures of every step of `window` against `rock`, into
+  /// out[k].parts[part].contact; `rock` must stay as it is until the tasks are done. Parts
+  /// whose boxes over the window `matters` rejects are left out. Each task adds its seconds
+  /// through `spent` (the tasks keep copies of `matters` and `spent`; `rock`, `window`, `steps`
+  /// and `out` they read where they are). `steps` names the window in errors (core::RunError,
+  /// from the tasks).
+  void measure(const ExactSolid& rock, const std::vector<core::StepSpan>& window, const std::string& steps,
+               const std::function<bool(const core::Box&)>& matters, std::vector<core::StepInteractions>& out,
+               tbb::task_group& tasks, const std::function<void(double)>& spent) const;
+
+private:
+  struct Part;
+  struct Region {
+    std::string name;                ///< for errors
+    std::vector<std::size_t> parts;  ///< indices into parts_
+  };
+  std::vector<Part> parts_;
+  std::vector<Region> regions_;  ///< the parts of one blade, or one part of none
+};
+
+}  // namespace bitsim::brep
