@@ -1,7 +1,7 @@
 // A solid indexed for many intersections (brep/indexed_solid.hpp) gives what the boolean gives,
-// whether the part crosses its surface, lies inside, outside, or around it, and tells which; and parts moved in
-// exact arithmetic (ExactSolid::transformed) keep their volume, and moved in doubles
-// (transformed_to_doubles) are their meshes moved.
+// whether the part crosses its surface, lies inside, outside, or around it, and tells which;
+// and parts moved in exact arithmetic (ExactSolid::transformed) keep their volume, and moved in
+// doubles (transformed_to_doubles) are their meshes moved.
 #include "brep/indexed_solid.hpp"
 
 #include <cmath>
