@@ -99,8 +99,8 @@ struct ContactParts::Part {
   }
 
   // Measures the part at the end of each step of `window` against `around` (the rock cut down
-  // to a box that holds its region over the window), into `out`.
-  void measure(const IndexedSolid& around, const std::vector<core::StepSpan>& window,
+  // to a box that holds its region over the window), into `out`; `over_window` is its window_box().
+  void measure(const IndexedSolid& around, const std::vector<core::StepSpan>& window, const core::Box& over_window,
                std::vector<core::StepInteractions>& out) const {
     std::optional<IndexedSolid> near;  // the rock around the part alone, from the first step it crosses
     // A part that overlapped the rock at the last step most likely still does: straight to the
@@ -123,8 +123,7 @@ struct ContactParts::Part {
           if (overlapped) out[k].parts[index].contact = contact_record(part.labelled_mesh());
           continue;
         }
-        near.emplace(around.solid().intersection(box_solid(window_box(window)),
-                                                 what + ": the rock around it"));
+        near.emplace(around.solid().intersection(box_solid(over_window), what + ": the rock around it"));
         overlapped = true;
       }
       const ExactSolid overlap = overlapped ? near->solid().intersection(part, what + ": its overlap")
@@ -173,18 +172,18 @@ void ContactParts::measure(const ExactSolid& rock, const std::vector<core::StepS
   for (const Region& region : regions_)
     tasks.run([&rock, &window, &steps, &out, matters, spent, this, region = &region] {
       const core::WallClock::time_point start = core::WallClock::now();
-      std::vector<const Part*> members;
+      std::vector<std::pair<const Part*, core::Box>> members;  // with their boxes over the window
       core::Box box;
       for (const std::size_t p : region->parts) {
         const core::Box part_box = parts_[p].window_box(window);
         if (!matters(part_box)) continue;
-        members.push_back(&parts_[p]);
+        members.emplace_back(&parts_[p], part_box);
         box.extend(part_box);
       }
       if (members.empty() || !rock.surface_meets(box)) return spent(core::seconds_since(start));
       const IndexedSolid around(
           rock.intersection(box_solid(box), steps + ", " + region->name + ": the rock around them"));
-      for (const Part* part : members) part->measure(around, window, out);
+      for (const auto& [part, part_box] : members) part->measure(around, window, part_box, out);
       spent(core::seconds_since(start));
     });
 }
