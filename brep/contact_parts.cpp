@@ -13,6 +13,7 @@
 #include "brep/measures.hpp"
 #include "brep/scaled_mesh.hpp"
 #include "brep/step_name.hpp"
+#include "core/error.hpp"
 #include "core/units.hpp"
 #include "core/wall_clock.hpp"
 
@@ -74,6 +75,25 @@ ExactSolid box_solid(const core::Box& box) {
                                std::vector<int>(12, face_label::clip));
 }
 
+// A part that overlaps the rock often does so in a small corner of its box (the blades that
+// reach the bit's axis rub the rock's nub there, 1 mm across, with a box 100 mm long): the
+// booleans on the rock over the part's whole box would carry tens of thousands of faces for an
+// overlap of a few hundred. So the part keeps, in B, a box about where it last overlapped, and
+// the part outside that box; at a step where the outside is apart from the rock (no boolean:
+// IndexedSolid::relation), the overlap lies in the box, and the boolean is on the rock there.
+constexpr double focus_margin_mm = 1.0;  // about an overlap's box, for the overlaps of later steps
+// A focus this large a share of the part's box saves too little to pay its own tests.
+constexpr double focus_share = 0.5;
+// The outside is cut by the focus box shrunk by this much: the test at its walls then keeps
+// clear of the rounding (an ulp) by which the outside is moved to a step's pose.
+constexpr double focus_inset_mm = 1e-6;
+
+// The volume boxes `a` and `b` have in common.
+double common_volume(const core::Box& a, const core::Box& b) {
+  if (a.empty() || b.empty()) return 0;
+  return (a.max.cwiseMin(b.max) - a.min.cwiseMax(b.min)).cwiseMax(0.0).prod();
+}
+
 }  // namespace
 
 struct ContactParts::Part {
@@ -82,55 +102,104 @@ struct ContactParts::Part {
   ExactSolid solid;      ///< shrunk by contact_part_shrink, frame B
   core::Pose box_frame;  ///< from the frame the part's box is taken in to B (a turn about z)
   core::Box box;         ///< the part's box, in box_frame
+  core::Box box_in_b;    ///< the part's box in B
 
-  // The part at `pose`: moved in doubles and checked when `rounded` (transformed_to_doubles),
+  struct Focus {
+    core::Box box;        ///< in B
+    ExactSolid outside;   ///< the part without the box (shrunk by focus_inset_mm), frame B
+  };
+  std::optional<Focus> focus;  ///< from the overlaps of the windows before; none once too large
+
+  // `solid` at `pose`: moved in doubles and checked when `rounded` (transformed_to_doubles),
   // else moved exactly, also when the moved copy fails its check.
-  ExactSolid placed(const core::Pose& pose, bool rounded) const {
+  static ExactSolid placed(const ExactSolid& solid, const core::Pose& pose, bool rounded) {
     if (rounded)
       if (std::optional<ExactSolid> moved = solid.transformed_to_doubles(pose)) return std::move(*moved);
     return solid.transformed(pose);
   }
 
-  // The world box of the part at the end of every step of `window`.
-  core::Box window_box(const std::vector<core::StepSpan>& window) const {
+  // The world box of `box` (in `frame`, placed in B by `frame`) at the end of steps
+  // first.. of `window`.
+  static core::Box window_box(const core::Box& box, const core::Pose& frame, const std::vector<core::StepSpan>& window,
+                              std::size_t first = 0) {
     core::Box out;
-    for (const core::StepSpan& span : window) out.extend(box_of(placed_corners(box, span.poses.back() * box_frame)));
+    for (std::size_t k = first; k < window.size(); ++k)
+      out.extend(box_of(placed_corners(box, window[k].poses.back() * frame)));
     return out;
+  }
+
+  // The world box of the part at the end of every step of `window`.
+  core::Box window_box(const std::vector<core::StepSpan>& window) const { return window_box(box, box_frame, window); }
+
+  // Widens the focus to hold `overlap` (found with the part at `pose`) with a margin, or drops
+  // it when it grows too large a share of the part's box. Returns whether the focus changed.
+  bool refocus(const ExactSolid& overlap, const core::Pose& pose, const std::string& what) {
+    core::Box held = grown(box_of(placed_corners(overlap.bounding_box(), pose.inverse())), focus_margin_mm);
+    if (focus) held.extend(focus->box);
+    if (focus && held.min == focus->box.min && held.max == focus->box.max) return false;
+    const bool had = focus.has_value();
+    focus.reset();
+    if (common_volume(held, box_in_b) > focus_share * common_volume(box_in_b, box_in_b)) return had;
+    const core::Box inner = grown(held, -focus_inset_mm);
+    ExactSolid outside = solid;
+    try {
+      outside.remove(ExactSolid::from_mesh(core::box_mesh(inner.min, inner.max), what + ": its focus box"),
+                     what + ": the part outside its focus box");
+    } catch (const core::RunError&) {
+      return had;  // the part goes without a focus: its booleans are on the rock around it all
+    }
+    focus = Focus{held, std::move(outside)};
+    return true;
   }
 
   // Measures the part at the end of each step of `window` against `around` (the rock cut down
   // to a box that holds its region over the window), into `out`; `over_window` is its window_box().
   void measure(const IndexedSolid& around, const std::vector<core::StepSpan>& window, const core::Box& over_window,
-               std::vector<core::StepInteractions>& out) const {
-    std::optional<IndexedSolid> near;  // the rock around the part alone, from the first step it crosses
+               std::vector<core::StepInteractions>& out) {
+    std::optional<ExactSolid> near;     // the rock around the part alone, from the first step it needs it
+    std::optional<ExactSolid> focused;  // the rock around the focus box, from the first step it serves
     // A part that overlapped the rock at the last step most likely still does: straight to the
     // boolean, which the indexed rock would come to after finding a pair of faces that meet
     // (the single cutter's substrate, always rubbing: contacts 2.8 -> 2.6 s over 0.3 rev), and
     // there moved in doubles and checked, which costs less than the boolean spends on the
     // exact points of an exact move (the same substrate: 2.6 -> 2.1 s; at the defaults, one
     // warm-up and one revolution at 1 degree, 20.0 -> 17.0 s).
-    bool overlapped = false;
+    bool overlapped = false, overlapped_once = false;
     for (std::size_t k = 0; k < window.size(); ++k) {
       const std::string what = step_name(window, k) + ", " + name;
-      const ExactSolid part = placed(window[k].poses.back(), overlapped);
-      if (!near) {
+      const core::Pose& pose = window[k].poses.back();
+      const ExactSolid part = placed(solid, pose, overlapped);
+      if (!overlapped) {
         // Most parts never cross the rock within a window (the default bit's substrates), and
-        // are told apart from, or inside, the region's rock without a boolean; the rock is cut
-        // down around a part only once it crosses it.
+        // are told apart from, or inside, the region's rock without a boolean.
         const IndexedSolid::Relation relation = around.relation(part);
         if (relation != IndexedSolid::Relation::crossing) {
           overlapped = relation == IndexedSolid::Relation::inside;
           if (overlapped) out[k].parts[index].contact = contact_record(part.labelled_mesh());
+          overlapped_once = overlapped_once || overlapped;
           continue;
         }
-        near.emplace(around.solid().intersection(box_solid(over_window), what + ": the rock around it"));
-        overlapped = true;
       }
-      const ExactSolid overlap = overlapped ? near->solid().intersection(part, what + ": its overlap")
-                                            : near->intersection(part, what + ": its overlap");
+      const bool in_focus = focus && around.relation(placed(focus->outside, pose, true)) == IndexedSolid::Relation::apart;
+      ExactSolid overlap = [&] {
+        if (in_focus) {
+          if (!focused)
+            focused = around.solid().intersection(box_solid(window_box(focus->box, core::Pose::identity(), window, k)),
+                                                  what + ": the rock around its focus");
+          return focused->intersection(part, what + ": its overlap");
+        }
+        // The rock is cut down around the part only once it is needed.
+        if (!near) near = around.solid().intersection(box_solid(over_window), what + ": the rock around it");
+        return near->intersection(part, what + ": its overlap");
+      }();
       overlapped = !overlap.empty();
-      if (overlapped) out[k].parts[index].contact = contact_record(overlap.labelled_mesh());
+      overlapped_once = overlapped_once || overlapped;
+      if (!overlapped) continue;
+      out[k].parts[index].contact = contact_record(overlap.labelled_mesh());
+      if (!in_focus && refocus(overlap, pose, what)) focused.reset();
     }
+    // A focus serves a part that rubs the rock in one place from window to window.
+    if (!overlapped_once) focus.reset();
   }
 };
 
@@ -152,7 +221,7 @@ ContactParts::ContactParts(const core::Bit& bit) {
     Part s{static_cast<int>(p), "part '" + part.name + "'",
            ExactSolid::from_mesh(scaled(part.mesh, -contact_part_shrink), name + ", shrunk",
                                  std::vector<int>(part.mesh.triangles.size(), face_label::part)),
-           box_frame, box};
+           box_frame, box, core::bounding_box(part.mesh), std::nullopt};
     // The parts of one blade share its region; a part of no blade is a region of its own.
     if (part.blade > 0) {
       const auto [at, added] = blade_region.emplace(part.blade, regions_.size());
@@ -168,11 +237,11 @@ ContactParts::ContactParts(const core::Bit& bit) {
 void ContactParts::measure(const ExactSolid& rock, const std::vector<core::StepSpan>& window,
                            const std::string& steps, const std::function<bool(const core::Box&)>& matters,
                            std::vector<core::StepInteractions>& out, tbb::task_group& tasks,
-                           const std::function<void(double)>& spent) const {
+                           const std::function<void(double)>& spent) {
   for (const Region& region : regions_)
     tasks.run([&rock, &window, &steps, &out, matters, spent, this, region = &region] {
       const core::WallClock::time_point start = core::WallClock::now();
-      std::vector<std::pair<const Part*, core::Box>> members;  // with their boxes over the window
+      std::vector<std::pair<Part*, core::Box>> members;  // with their boxes over the window
       core::Box box;
       for (const std::size_t p : region->parts) {
         const core::Box part_box = parts_[p].window_box(window);

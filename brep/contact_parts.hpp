@@ -5,7 +5,9 @@
 /// contact area, penetration, normal, patches (measures.hpp). No CGAL type appears here.
 ///
 /// Each boolean is kept small: the rock is cut down once a window around each blade's parts
-/// (those of one blade keep to one region), and again around a part once it crosses the rock.
+/// (those of one blade keep to one region), and again around a part once it crosses the rock;
+/// a part that rubs the rock in one corner of its box, step after step, has the boolean on the
+/// rock around that corner only, at the steps where the rest of it is told clear of the rock.
 
 #include <functional>
 #include <string>
@@ -36,10 +38,10 @@ public:
   /// whose boxes over the window `matters` rejects are left out. Each task adds its seconds
   /// through `spent` (the tasks keep copies of `matters` and `spent`; `rock`, `window`, `steps`
   /// and `out` they read where they are). `steps` names the window in errors (core::RunError,
-  /// from the tasks).
+  /// from the tasks). Each part keeps where it last overlapped the rock for the windows after.
   void measure(const ExactSolid& rock, const std::vector<core::StepSpan>& window, const std::string& steps,
                const std::function<bool(const core::Box&)>& matters, std::vector<core::StepInteractions>& out,
-               tbb::task_group& tasks, const std::function<void(double)>& spent) const;
+               tbb::task_group& tasks, const std::function<void(double)>& spent);
 
 private:
   struct Part;
