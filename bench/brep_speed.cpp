@@ -106,8 +106,8 @@ int main(int argc, char** argv) {
   }
   if (cases.empty()) cases.push_back("bit.template=single-cutter");
   std::printf("| case | wall s | solids s | removal s | chips s | rounding s | contacts s | windows | sweeps (hulls) | "
-              "V/rev mm3 | rock faces (first / last / most) | window s (first / last / most) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "removals | V/rev mm3 | rock faces (first / last / most) | window s (first / last / most) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& c : cases) {
     std::vector<Run> done;
     try {
@@ -124,11 +124,11 @@ int main(int argc, char** argv) {
     const brep::BrepWork& w = done.back().work;
     const auto most_faces = *std::max_element(w.rock_faces.begin(), w.rock_faces.end());
     const auto most_s = *std::max_element(w.window_s.begin(), w.window_s.end());
-    std::printf("| %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %zu | %zu (%zu) | %.1f | %zu / %zu / %zu | "
+    std::printf("| %s | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %zu | %zu (%zu) | %zu | %.1f | %zu / %zu / %zu | "
                 "%.2f / %.2f / %.2f |\n",
                 c.c_str(), med(&Run::wall_s), med(&Run::solids_s), med(&Run::removal_s), med(&Run::chips_s),
                 med(&Run::rounding_s), med(&Run::contacts_s), w.windows, w.sweeps, w.hull_sweeps,
-                med(&Run::volume_per_rev),
+                w.removals, med(&Run::volume_per_rev),
                 w.rock_faces.front(), w.rock_faces.back(), most_faces, w.window_s.front(), w.window_s.back(), most_s);
     std::fflush(stdout);
     if (!windows_file.empty()) {

@@ -16,6 +16,7 @@
 #include "brep/contact_parts.hpp"
 #include "brep/exact_solid.hpp"
 #include "brep/face_labels.hpp"
+#include "brep/indexed_solid.hpp"
 #include "brep/initial_rock.hpp"
 #include "brep/measures.hpp"
 #include "brep/scaled_mesh.hpp"
@@ -298,6 +299,55 @@ void split_chip(const ExactSolid& chip, const CutterPiece& piece, const Sweep& s
   bisect(rounded, cut, 0, cuts.size() - 1);
 }
 
+// One sweep of a window to take out of the rock: of cutter `cutter` (in Impl::cutters), of its
+// piece `piece`.
+struct PlannedSweep {
+  std::size_t cutter = 0;
+  const CutterPiece* piece = nullptr;
+  const Sweep* sweep = nullptr;
+};
+
+// What is handed each sweep taken out of the rock, with the rock it removed.
+using RemovedChip = std::function<void(const PlannedSweep&, ExactSolid)>;
+
+// Sweeps taken out together have their labels moved, sweep m's by together_label(m), into a
+// block of their own.
+constexpr int together_block = 16;
+static_assert(face_label::sweep_front + core::cutter_region_count <= together_block);
+constexpr int together_label(std::size_t m) { return 2 * together_block + together_block * static_cast<int>(m); }
+
+// The window's sweeps in groups to be taken out of the rock one group after another, each with
+// one boolean: a sweep goes into the group after the last one that holds an earlier sweep it
+// meets (or the first). Taken so, every sweep meets the rock the earlier sweeps it meets left
+// and none of what the later ones take, as taken one by one in order; those it does not meet
+// change nothing of its chip. Two sweeps meet unless their boxes keep apart or their surfaces
+// and volumes do (IndexedSolid::relation): a touch is a meeting.
+std::vector<std::vector<PlannedSweep>> groups_apart(const std::vector<PlannedSweep>& planned) {
+  std::vector<std::size_t> group_of(planned.size(), 0);
+  std::vector<std::optional<IndexedSolid>> indexed(planned.size());
+  std::vector<core::Box> boxes;
+  for (const PlannedSweep& p : planned) boxes.push_back(p.sweep->solid.bounding_box());
+  std::size_t groups = 0;
+  for (std::size_t i = 0; i < planned.size(); ++i) {
+    // The earlier sweeps from the latest group down: the first that meets this one decides.
+    std::vector<std::size_t> earlier(i);
+    for (std::size_t j = 0; j < i; ++j) earlier[j] = j;
+    std::stable_sort(earlier.begin(), earlier.end(),
+                     [&](std::size_t a, std::size_t b) { return group_of[a] > group_of[b]; });
+    for (const std::size_t j : earlier) {
+      if (!boxes_meet(boxes[i], boxes[j])) continue;
+      if (!indexed[j]) indexed[j].emplace(planned[j].sweep->solid);
+      if (indexed[j]->relation(planned[i].sweep->solid) == IndexedSolid::Relation::apart) continue;
+      group_of[i] = group_of[j] + 1;
+      break;
+    }
+    groups = std::max(groups, group_of[i] + 1);
+  }
+  std::vector<std::vector<PlannedSweep>> out(groups);
+  for (std::size_t i = 0; i < planned.size(); ++i) out[group_of[i]].push_back(planned[i]);
+  return out;
+}
+
 }  // namespace
 
 struct BrepEngine::Impl {
@@ -312,16 +362,13 @@ struct BrepEngine::Impl {
   // Whether `box` can matter: always without a region of interest, else when it meets its box.
   bool in_region(const core::Box& box) const { return !region || boxes_meet(box, region->box); }
 
-  // Plans `piece`'s sweeps over the window's `poses` and takes them out of the rock one after
-  // another, each rounded after it; a sweep whose removal fails is swept again grown (what the
-  // rock is left as is then those sweeps' doing). Each sweep taken out is handed to `removed`
-  // with its chip. The sweeps are kept in `kept`, whose elements keep their addresses. `part`
-  // and `steps` name the piece and the window in errors.
-  void remove_sweeps(const CutterPiece& piece, const std::string& part, const std::vector<core::Pose>& poses,
-                     const std::vector<std::size_t>& step_end, const std::string& steps,
-                     std::deque<std::vector<Sweep>>& kept,
-                     const std::function<void(const Sweep*, ExactSolid)>& removed) {
-    WallClock::time_point phase = WallClock::now();
+  // Plans `piece`'s sweeps over the window's `poses` into `kept` (whose elements keep their
+  // addresses) and lists in `planned` those that can matter (all but those clear of the region
+  // of interest).
+  void plan(std::size_t cutter, const CutterPiece& piece, const std::vector<core::Pose>& poses,
+            const std::vector<std::size_t>& step_end, std::deque<std::vector<Sweep>>& kept,
+            std::vector<PlannedSweep>& planned) {
+    const WallClock::time_point phase = WallClock::now();
     std::vector<Sweep>& sweeps = kept.emplace_back();
     const SweptPart swept{scaled(piece.part.mesh, window_growth(work.windows)), piece.part.regions};
     // Every sweep's vertices are the piece's at the window's poses: clear of the region of
@@ -337,49 +384,120 @@ struct BrepEngine::Impl {
     plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, options.tolerance_mm, sweeps, work);
     work.sweeps += sweeps.size();
     work.sweeps_s += seconds_since(phase);
-    const std::string what = steps + ", " + part + ": removing its sweep";
-    const auto take = [&](const Sweep& taken) {
-      WallClock::time_point step_phase = WallClock::now();
-      ExactSolid chip = rock->remove(taken.solid, what);
-      // The sweep's faces the rock keeps are its surface now: a later chip's faces from the
-      // rock must be told from its sweep's (rock normal, depth), and a contact part's
-      // overlap's from the part's (penetration).
-      static_assert(face_label::sweep_wall == face_label::sweep_back + 1);
-      rock->relabel(face_label::sweep_back, 2, face_label::rock);
-      rock->relabel(face_label::sweep_front, core::cutter_region_count, face_label::rock);
-      work.removal_s += seconds_since(step_phase);
-      // Rounded after every removal, not once a window: removals chained on the same rock
-      // in exact arithmetic pile constructions on constructions (the many cutters a window
-      // sweeps through a small region of interest made numbers of thousands of digits).
-      step_phase = WallClock::now();
-      work.exact_vertices = rock->settle(taken.solid.bounding_box());
-      work.settle_s += seconds_since(step_phase);
-      removed(&taken, std::move(chip));
-    };
     for (const Sweep& sweep : sweeps) {
-      if (!in_region(sweep.solid.bounding_box())) {
+      if (in_region(sweep.solid.bounding_box()))
+        planned.push_back({cutter, &piece, &sweep});
+      else
         ++work.skipped_sweeps;
-        continue;
-      }
+    }
+  }
+
+  // After a removal: the sweep's faces the rock keeps are its surface now (a later chip's faces
+  // from the rock must be told from its sweep's: rock normal, depth; and a contact part's
+  // overlap's from the part's: penetration), and the rock is rounded about where the sweep was:
+  // after every removal, not once a window, for removals chained on the same rock in exact
+  // arithmetic pile constructions on constructions (the many cutters a window sweeps through a
+  // small region of interest made numbers of thousands of digits).
+  void settle_after(const std::vector<const Sweep*>& taken) {
+    static_assert(face_label::sweep_wall == face_label::sweep_back + 1);
+    rock->relabel(face_label::sweep_back, 2, face_label::rock);
+    rock->relabel(face_label::sweep_front, core::cutter_region_count, face_label::rock);
+    const WallClock::time_point phase = WallClock::now();
+    std::vector<core::Box> boxes;
+    for (const Sweep* sweep : taken) boxes.push_back(sweep->solid.bounding_box());
+    work.exact_vertices = rock->settle(boxes);
+    work.settle_s += seconds_since(phase);
+  }
+
+  // Takes `planned`'s sweep out of the rock and hands it to `removed` with its chip. A sweep
+  // whose removal fails is swept again from the piece grown (what the rock is left as is then
+  // those sweeps' doing). `part` and `steps` name the piece and the window in errors.
+  void take(const PlannedSweep& planned, const std::string& part, const std::vector<core::Pose>& poses,
+            const std::vector<std::size_t>& step_end, const std::string& steps, std::deque<std::vector<Sweep>>& kept,
+            const RemovedChip& removed) {
+    const std::string what = steps + ", " + part + ": removing its sweep";
+    const auto take_one = [&](const Sweep& sweep) {
+      const WallClock::time_point phase = WallClock::now();
+      ExactSolid chip = rock->remove(sweep.solid, what);
+      work.removal_s += seconds_since(phase);
+      ++work.removals;
+      settle_after({&sweep});
+      removed({planned.cutter, planned.piece, &sweep}, std::move(chip));
+    };
+    try {
+      take_one(*planned.sweep);
+    } catch (const core::RunError& failure) {
+      // remove() left the rock as it was.
+      const WallClock::time_point phase = WallClock::now();
+      std::vector<Sweep>& nudged = kept.emplace_back();
+      const CutterPiece& piece = *planned.piece;
+      const SweptPart grown{scaled(piece.part.mesh, nudged_growth(work.windows)), piece.part.regions};
+      plan_sweeps(grown, poses, step_end, planned.sweep->first, planned.sweep->last, options.tolerance_mm, nudged,
+                  work);
+      work.sweeps_s += seconds_since(phase);
+      ++work.nudged_sweeps;
       try {
-        take(sweep);
-      } catch (const core::RunError& failure) {
-        // remove() left the rock as it was.
-        phase = WallClock::now();
-        std::vector<Sweep>& nudged = kept.emplace_back();
-        const SweptPart grown{scaled(piece.part.mesh, nudged_growth(work.windows)), piece.part.regions};
-        plan_sweeps(grown, poses, step_end, sweep.first, sweep.last, options.tolerance_mm, nudged, work);
-        work.sweeps_s += seconds_since(phase);
-        ++work.nudged_sweeps;
-        try {
-          for (const Sweep& again : nudged) take(again);
-        } catch (const core::RunError& again_failure) {
-          char growth[32];
-          std::snprintf(growth, sizeof growth, "%.2g", nudged_growth(work.windows));
-          throw core::RunError(std::string(failure.what()) + "; swept again grown by " + growth +
-                               " of its size: " + again_failure.what());
-        }
+        for (const Sweep& again : nudged) take_one(again);
+      } catch (const core::RunError& again_failure) {
+        char growth[32];
+        std::snprintf(growth, sizeof growth, "%.2g", nudged_growth(work.windows));
+        throw core::RunError(std::string(failure.what()) + "; swept again grown by " + growth +
+                             " of its size: " + again_failure.what());
       }
+    }
+  }
+
+  // Takes the sweeps of `group`, pairwise apart, out of the rock with one boolean, and hands
+  // each to `removed` with its chip: the boolean's cost grows with the rock's faces, nearly all
+  // of them far from any one sweep (a sweep of the default bit's cutters: 0.09 s on the rock of
+  // 130,000 faces, 0.02 s on the rock around it). Where that boolean fails, the sweeps are
+  // taken one by one (take()). `names` name the cutters in errors.
+  void take_together(const std::vector<PlannedSweep>& group, const std::vector<std::string>& names,
+                     const std::vector<core::Pose>& poses, const std::vector<std::size_t>& step_end,
+                     const std::string& steps, std::deque<std::vector<Sweep>>& kept, const RemovedChip& removed) {
+    if (group.size() == 1)
+      return take(group.front(), names[group.front().cutter], poses, step_end, steps, kept, removed);
+    // Each sweep's labels moved to a block of its own, which tells its chip from the others'.
+    std::vector<ExactSolid> tools;
+    std::vector<const Sweep*> taken;
+    for (std::size_t m = 0; m < group.size(); ++m) {
+      tools.push_back(group[m].sweep->solid);
+      tools.back().shift_labels(0, together_block, together_label(m));
+      taken.push_back(group[m].sweep);
+    }
+    const WallClock::time_point phase = WallClock::now();
+    std::optional<ExactSolid> chips;
+    try {
+      chips = rock->remove(ExactSolid::joined(std::move(tools)), steps + ": removing sweeps that keep apart");
+    } catch (const core::RunError&) {
+      // remove() left the rock as it was.
+      for (const PlannedSweep& planned : group)
+        take(planned, names[planned.cutter], poses, step_end, steps, kept, removed);
+      return;
+    }
+    work.removal_s += seconds_since(phase);
+    ++work.removals;
+    rock->relabel(together_label(0), together_label(group.size()) - together_label(0), face_label::rock);
+    settle_after(taken);
+    // A piece of the chips has faces of the one sweep it lies in, or none (rock the sweep holds
+    // whole, cut off before): then the sweep that holds it is found.
+    std::vector<std::vector<ExactSolid>> pieces(group.size());
+    for (ExactSolid& piece : chips->pieces()) {
+      const int label = piece.largest_label();
+      std::size_t m = 0;
+      if (label >= together_label(0)) {
+        m = static_cast<std::size_t>((label - together_label(0)) / together_block);
+      } else {
+        while (m + 1 < group.size() &&
+               IndexedSolid(group[m].sweep->solid).relation(piece) != IndexedSolid::Relation::inside)
+          ++m;
+      }
+      pieces.at(m).push_back(std::move(piece));
+    }
+    for (std::size_t m = 0; m < group.size(); ++m) {
+      ExactSolid chip = ExactSolid::joined(std::move(pieces[m]));
+      chip.shift_labels(together_label(m), together_block, -together_label(m));
+      removed(group[m], std::move(chip));
     }
   }
 };
@@ -528,12 +646,14 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
   };
   try {
     tbb::this_task_arena::isolate([&] {
-      for (std::size_t c = 0; c < m.cutters.size(); ++c) {
-        for (const CutterPiece& piece : m.cutters[c].pieces)
-          m.remove_sweeps(piece, names[c], poses, step_end, steps, kept, [&](const Sweep* sweep, ExactSolid chip) {
-            if (!replay) cut_chip(jobs.emplace_back(ChipJob{c, &piece, sweep, std::move(chip)}));
-          });
-      }
+      std::vector<PlannedSweep> planned;
+      for (std::size_t c = 0; c < m.cutters.size(); ++c)
+        for (const CutterPiece& piece : m.cutters[c].pieces) m.plan(c, piece, poses, step_end, kept, planned);
+      const RemovedChip removed = [&](const PlannedSweep& sweep, ExactSolid chip) {
+        if (!replay) cut_chip(jobs.emplace_back(ChipJob{sweep.cutter, sweep.piece, sweep.sweep, std::move(chip)}));
+      };
+      for (const std::vector<PlannedSweep>& group : groups_apart(planned))
+        m.take_together(group, names, poses, step_end, steps, kept, removed);
     });
   } catch (...) {
     // The chips already given out read this window's sweeps and poses: they must end first.

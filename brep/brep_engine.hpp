@@ -33,6 +33,7 @@ struct BrepWork {
   std::size_t windows = 0;
   std::size_t sweeps = 0;        ///< swept solids, of every piece over every window (split ones count each)
   std::size_t hull_sweeps = 0;   ///< of them, runs of substeps swept as the hull of the piece at their poses
+  std::size_t removals = 0;      ///< booleans that took sweeps out of the rock (sweeps apart go together)
   std::vector<std::size_t> rock_faces;  ///< after each window
   std::vector<double> window_s;         ///< wall time of each window
   std::size_t exact_vertices = 0;       ///< rock vertices the last rounding left exact

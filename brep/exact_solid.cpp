@@ -72,18 +72,48 @@ std::string defect(const Mesh& mesh) {
 using CheckKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CheckMesh = CGAL::Surface_mesh<CheckKernel::Point_3>;
 
-Kernel::Iso_cuboid_3 cuboid(const core::Box& box, double margin) {
-  return {ExactPoint(box.min.x() - margin, box.min.y() - margin, box.min.z() - margin),
-          ExactPoint(box.max.x() + margin, box.max.y() + margin, box.max.z() + margin)};
-}
+// Where an operation is confined to: boxes (the sweeps' just taken out, for a settle()), tested
+// against the boxes of points' and faces' intervals (which hold the exact ones). One pass over
+// the mesh serves them all: the passes, not the work inside the boxes, are most of a settle()
+// on a rock of 100,000s of faces.
+class Boxes {
+public:
+  explicit Boxes(const std::vector<core::Box>& boxes, double margin = 0) {
+    for (const core::Box& b : boxes) {
+      if (b.empty()) continue;
+      boxes_.emplace_back(b.min.x() - margin, b.min.y() - margin, b.min.z() - margin, b.max.x() + margin,
+                          b.max.y() + margin, b.max.z() + margin);
+      all_ += boxes_.back();
+    }
+  }
+  bool meets(const CGAL::Bbox_3& b) const {
+    if (boxes_.empty() || !CGAL::do_overlap(all_, b)) return false;
+    return std::any_of(boxes_.begin(), boxes_.end(), [&b](const CGAL::Bbox_3& x) { return CGAL::do_overlap(x, b); });
+  }
+  bool meets(const ExactPoint& p) const { return meets(p.bbox()); }
+  /// The same boxes grown by `margin`.
+  Boxes grown(double margin) const {
+    Boxes out;
+    for (const CGAL::Bbox_3& b : boxes_) {
+      out.boxes_.emplace_back(b.xmin() - margin, b.ymin() - margin, b.zmin() - margin, b.xmax() + margin,
+                              b.ymax() + margin, b.zmax() + margin);
+      out.all_ += out.boxes_.back();
+    }
+    return out;
+  }
 
-// The faces with a vertex inside `box`, or crossing it: the only ones an operation confined to
-// the box can have changed.
-std::vector<Face> faces_meeting(const ExactMesh& mesh, const core::Box& box) {
-  const CGAL::Bbox_3 region(box.min.x(), box.min.y(), box.min.z(), box.max.x(), box.max.y(), box.max.z());
+private:
+  Boxes() = default;
+  std::vector<CGAL::Bbox_3> boxes_;
+  CGAL::Bbox_3 all_;
+};
+
+// The faces with a vertex inside `where`, or crossing it: the only ones an operation confined to
+// it can have changed.
+std::vector<Face> faces_meeting(const ExactMesh& mesh, const Boxes& where) {
   std::vector<Face> out;
   for (const Face f : mesh.faces())
-    if (CGAL::do_overlap(face_box(mesh, f), region)) out.push_back(f);
+    if (where.meets(face_box(mesh, f))) out.push_back(f);
   return out;
 }
 
@@ -200,17 +230,16 @@ struct SameLabel : PMP::Triangulate_faces::Default_visitor<ExactMesh> {
   }
 };
 
-// Within `box`, the same solid, exactly, without the vertices inside its flat regions: each
+// Within `where`, the same solid, exactly, without the vertices inside its flat regions: each
 // removed, the polygon it leaves triangulated again in its plane. Corefinement splits both
 // operands' faces where they cross; on the flat walls a chain of windows cuts again and again,
 // those splits would otherwise pile up. Left as it was when any step fails or the result is not
 // valid.
-void merge_flat_regions(ExactMesh& mesh, const core::Box& box) {
-  const Kernel::Iso_cuboid_3 region = cuboid(box, 0);
+void merge_flat_regions(ExactMesh& mesh, const Boxes& where) {
   std::vector<Vertex> flat;
   const FaceLabels mesh_labels = face_labels(mesh);
   for (const Vertex v : mesh.vertices())
-    if (!region.has_on_unbounded_side(mesh.point(v)) && inside_flat_region(mesh, mesh_labels, v)) flat.push_back(v);
+    if (where.meets(mesh.point(v)) && inside_flat_region(mesh, mesh_labels, v)) flat.push_back(v);
   if (flat.empty()) return;
   ExactMesh merged = mesh;
   FaceLabels labels = face_labels(merged);
@@ -332,11 +361,10 @@ ExactPoint rounded(const ExactPoint& p) {
 using KeptExact = ExactMesh::Property_map<Vertex, char>;
 KeptExact kept_exact_marks(ExactMesh& mesh) { return mesh.add_property_map<Vertex, char>("v:kept_exact", 0).first; }
 
-// Rounds the coordinates of the vertices in `box` to double, then undoes the rounding at the
+// Rounds the coordinates of the vertices in `where` to double, then undoes the rounding at the
 // vertices of every face pair that intersects because of it, until none does. Returns how many
-// vertices in the box keep exact coordinates.
-std::size_t round_coordinates(ExactMesh& mesh, const core::Box& box) {
-  const Kernel::Iso_cuboid_3 region = cuboid(box, 0);
+// vertices in `where` keep exact coordinates.
+std::size_t round_coordinates(ExactMesh& mesh, const Boxes& where) {
   KeptExact kept = kept_exact_marks(mesh);
   // Told by its interval, not by comparing it with its rounding, which would evaluate the exact
   // number of every point a boolean constructed.
@@ -350,7 +378,7 @@ std::size_t round_coordinates(ExactMesh& mesh, const core::Box& box) {
   std::size_t left = 0;  // vertices left exact by earlier roundings, nothing new beside them
   for (const Vertex v : mesh.vertices()) {
     const ExactPoint& p = mesh.point(v);
-    if (is_double(p) || region.has_on_unbounded_side(p)) continue;
+    if (is_double(p) || !where.meets(p)) continue;
     if (kept[v]) {
       const auto around = CGAL::vertices_around_target(mesh.halfedge(v), mesh);
       if (std::none_of(around.begin(), around.end(), fresh)) {
@@ -370,10 +398,8 @@ std::size_t round_coordinates(ExactMesh& mesh, const core::Box& box) {
   // Only a face with a moved corner can have come to meet another: the solid was free of
   // self-intersections before (a boolean's exact result, or settled), and the faces whose
   // corners stayed are as they were. A rounding moves a point by at most an ulp, so what such
-  // a face can meet lies in the box and its box meets the face's.
-  core::Box near = box;
-  near.min -= core::Vec3::Constant(1e-6);
-  near.max += core::Vec3::Constant(1e-6);
+  // a face can meet lies in `where` and its box meets the face's.
+  const Boxes near = where.grown(1e-6);
   std::vector<Face> rounded_faces;
   for (const Moved& m : moved)
     for (const Face f : CGAL::faces_around_target(mesh.halfedge(m.v), mesh))
@@ -503,21 +529,18 @@ std::optional<Crease> crease_at(const ExactMesh& mesh, const FaceLabels& labels,
   return crease;
 }
 
-// Within `box`, after rounding: the vertices on straight creases between two flat regions, and
+// Within `where`, after rounding: the vertices on straight creases between two flat regions, and
 // inside regions flat to within crease_tolerance_mm, merged away. Every cut that crosses a
 // crease leaves a vertex on it, which no exact test can find flat again once rounded; around the
 // default bit's axis, where its central table's faces leave a cone of flat wedges, such vertices
 // piled up to 53,000 within 1 mm of the axis after 72 degrees, on faces of 3e-6 mm2 (merged:
 // 3,356 faces there after 108 degrees), and each of the table's removals and chips cut them all
 // again. The merged surface is checked free of self-intersections, and left as it was where not.
-void merge_creases(ExactMesh& mesh, const core::Box& box) {
-  const auto inside = [&box](const core::Vec3& p) {
-    return (p.array() >= box.min.array()).all() && (p.array() <= box.max.array()).all();
-  };
+void merge_creases(ExactMesh& mesh, const Boxes& where) {
   const FaceLabels mesh_labels = face_labels(mesh);
   std::vector<Vertex> candidates;
   for (const Vertex v : mesh.vertices())
-    if (is_double(mesh.point(v)) && inside(double_point(mesh, v)) && crease_at(mesh, mesh_labels, v))
+    if (is_double(mesh.point(v)) && where.meets(mesh.point(v)) && crease_at(mesh, mesh_labels, v))
       candidates.push_back(v);
   if (candidates.empty()) return;
   ExactMesh merged = mesh;
@@ -561,10 +584,7 @@ void merge_creases(ExactMesh& mesh, const core::Box& box) {
   made.erase(std::remove_if(made.begin(), made.end(), [&](Face f) { return merged.is_removed(f); }), made.end());
   std::vector<char> changed(merged.num_faces(), 0);
   for (const Face f : made) changed[f.idx()] = 1;
-  core::Box near = box;
-  near.min -= core::Vec3::Constant(1e-6);
-  near.max += core::Vec3::Constant(1e-6);
-  const std::vector<Face> check = with_box_neighbours(merged, made, faces_meeting(merged, near), 1e-6);
+  const std::vector<Face> check = with_box_neighbours(merged, made, faces_meeting(merged, where.grown(1e-6)), 1e-6);
   if (!crossing_pairs(merged, check, changed).empty()) return;
   merged.collect_garbage();
   mesh = std::move(merged);
@@ -752,6 +772,32 @@ void ExactSolid::relabel(int first, int count, int to) {
     if (labels[f] >= first && labels[f] < first + count) labels[f] = to;
 }
 
+void ExactSolid::shift_labels(int first, int count, int by) {
+  FaceLabels labels = face_labels(impl_->mesh);
+  for (const Face f : impl_->mesh.faces())
+    if (labels[f] >= first && labels[f] < first + count) labels[f] += by;
+}
+
+int ExactSolid::largest_label() const {
+  const FaceLabels labels = face_labels(const_cast<ExactMesh&>(impl_->mesh));
+  int largest = -1;
+  for (const Face f : impl_->mesh.faces()) largest = std::max(largest, labels[f]);
+  return largest;
+}
+
+ExactSolid ExactSolid::joined(std::vector<ExactSolid> solids) {
+  auto impl = std::make_unique<Impl>();
+  impl->mesh = labelled_empty();
+  for (ExactSolid& solid : solids) {
+    ExactMesh& mesh = solid.impl_->mesh;
+    face_labels(mesh);
+    mesh.collect_garbage();  // join() copies the arrays as they are
+    impl->mesh.join(mesh);
+    impl->kept_exact = impl->kept_exact || solid.impl_->kept_exact;
+  }
+  return ExactSolid(std::move(impl));
+}
+
 std::vector<ExactSolid> ExactSolid::pieces() const {
   const ExactMesh& m = impl_->mesh;
   auto component = const_cast<ExactMesh&>(m).add_property_map<Face, std::size_t>("f:piece", 0).first;
@@ -787,15 +833,18 @@ std::vector<ExactSolid> ExactSolid::pieces() const {
   return out;
 }
 
-std::size_t ExactSolid::settle(const core::Box& where) {
-  merge_flat_regions(impl_->mesh, where);
-  const std::size_t exact = round_coordinates(impl_->mesh, where);
-  merge_creases(impl_->mesh, where);
+std::size_t ExactSolid::settle(const core::Box& where) { return settle(std::vector<core::Box>{where}); }
+
+std::size_t ExactSolid::settle(const std::vector<core::Box>& where) {
+  const Boxes boxes(where);
+  merge_flat_regions(impl_->mesh, boxes);
+  const std::size_t exact = round_coordinates(impl_->mesh, boxes);
+  merge_creases(impl_->mesh, boxes);
   impl_->kept_exact = exact > 0;
   return exact;
 }
 
-bool ExactSolid::surface_meets(const core::Box& box) const { return !faces_meeting(impl_->mesh, box).empty(); }
+bool ExactSolid::surface_meets(const core::Box& box) const { return !faces_meeting(impl_->mesh, Boxes({box})).empty(); }
 
 double ExactSolid::volume() const { return CGAL::to_double(exact_volume(impl_->mesh)); }
 std::size_t ExactSolid::face_count() const { return impl_->mesh.number_of_faces(); }

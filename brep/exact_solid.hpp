@@ -72,12 +72,22 @@ public:
   /// rounded; each such merge moves the surface by 2e-9 mm at most), unless that makes the
   /// surface intersect itself. Returns how many vertices kept exact coordinates.
   std::size_t settle(const core::Box& where);
+  /// The same within any of the boxes `where`, in one pass over the solid.
+  std::size_t settle(const std::vector<core::Box>& where);
 
   /// Whether the surface has a face in `box` or crossing it.
   bool surface_meets(const core::Box& box) const;
 
   /// Gives the faces labelled first .. first + count - 1 the label `to`.
   void relabel(int first, int count, int to);
+  /// Adds `by` to the labels first .. first + count - 1.
+  void shift_labels(int first, int count, int by);
+  /// The largest of the faces' labels; -1 for the empty solid.
+  int largest_label() const;
+
+  /// The solid `solids` make together, which must be pairwise apart (not even touching): their
+  /// surfaces side by side in one mesh, with their labels; the empty solid for none.
+  static ExactSolid joined(std::vector<ExactSolid> solids);
 
   /// The solid's connected pieces, each a solid (one: this solid itself).
   std::vector<ExactSolid> pieces() const;

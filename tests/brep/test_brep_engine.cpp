@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 
 #include <gtest/gtest.h>
@@ -31,10 +32,12 @@ struct SimulatedCase {
 };
 
 SimulatedCase simulate(const std::vector<std::string>& overrides,
-                       const std::optional<RegionOfInterest>& region = std::nullopt) {
+                       const std::optional<RegionOfInterest>& region = std::nullopt,
+                       const std::function<void(core::Bit&)>& edit = {}) {
   SimulatedCase r;
   r.config = core::resolve_config(nlohmann::json::object(), "test", overrides);
   r.bit = core::load_bit(r.config.bit);
+  if (edit) edit(r.bit);
   r.motion = core::make_motion(r.config.motion, r.bit);
   BrepEngine engine = region ? BrepEngine(r.config.brep, *region) : BrepEngine(r.config.brep);
   core::SimulationInputs in{&r.bit, r.motion.get(), &r.config.rock, r.config.run, 0};
@@ -48,9 +51,9 @@ SimulatedCase simulate(const std::vector<std::string>& overrides,
     r.measured_time += s.t1_s - s.t0_s;
     for (const auto& i : s.interactions.parts) r.measured_volume += i.cut.removed_volume_mm3;
   }
-  std::printf("brep: %zu windows, %zu sweeps (%zu hulls); solids %.2f s, removal %.2f s, chips %.2f s, rounding %.2f s, "
+  std::printf("brep: %zu windows, %zu sweeps (%zu hulls), %zu removals; solids %.2f s, removal %.2f s, chips %.2f s, rounding %.2f s, "
               "contacts %.2f s; rock %zu faces, %zu vertices left exact\n",
-              r.work.windows, r.work.sweeps, r.work.hull_sweeps, r.work.sweeps_s, r.work.removal_s, r.work.chips_s,
+              r.work.windows, r.work.sweeps, r.work.hull_sweeps, r.work.removals, r.work.sweeps_s, r.work.removal_s, r.work.chips_s,
               r.work.settle_s, r.work.contacts_s, r.work.rock_faces.empty() ? 0 : r.work.rock_faces.back(),
               r.work.exact_vertices);
   return r;
@@ -178,6 +181,53 @@ TEST(BrepEngine, SingleCutterHelixConservesVolume) {
   std::printf("single cutter: %.3f mm3 expected %.3f (%.4f %%); the full annulus %.3f\n", r.measured_volume,
               expected, 100 * (r.measured_volume / expected - 1), annulus * revs);
   EXPECT_NEAR(r.measured_volume, expected, 0.001 * expected);
+}
+
+// The single cutter and a twin a third of a turn from it, in one groove. The bit turns
+// clockwise seen from above (about -z), so the twin, 120 degrees counter-clockwise of the
+// cutter, passes each point a third of a turn after it: it cuts the rock the cutter left a
+// third of a pitch above its own path, as one cutter of pitch p / 3 does each revolution, and
+// the cutter the rock the twin left two thirds of a pitch above. Within a window their sweeps
+// keep apart and are taken out of the rock together, each chip told to its own cutter.
+TEST(BrepEngine, TwinCuttersInOneGrooveEachCutWhatTheOtherLeft) {
+  const auto add_twin = [](core::Bit& bit) {
+    const core::Pose turn =
+        core::Pose::from(Eigen::AngleAxisd(2 * core::pi / 3, core::Vec3::UnitZ()).toRotationMatrix(), core::Vec3::Zero());
+    core::Cutter twin = bit.cutters.at(0);
+    twin.id = 2;
+    twin.angular_position_rad += 2 * core::pi / 3;
+    twin.face_centre = turn.apply(twin.face_centre);
+    twin.axis = turn.rotate(twin.axis);
+    bit.cutters.push_back(twin);
+    const std::size_t parts = bit.parts.size();
+    for (std::size_t p = 0; p < parts; ++p) {
+      if (bit.parts[p].cutter != 0) continue;
+      core::Part part = bit.parts[p];
+      part.name += "_twin";
+      part.cutter = 1;
+      part.mesh = core::transformed(part.mesh, turn);
+      for (core::TriangleMesh& piece : part.convex_pieces) piece = core::transformed(piece, turn);
+      bit.parts.push_back(part);
+    }
+  };
+  const SimulatedCase r =
+      simulate({"bit.template=single-cutter", "run.step_deg=6", "brep.tolerance=0.05"}, std::nullopt, add_twin);
+  ASSERT_EQ(r.bit.cutters.size(), 2u);
+  const core::TriangleMesh& table = r.bit.parts.at(r.bit.cutter_part(0)).mesh;
+  const double p = r.config.motion.rop_mm_s * 2 * core::pi / r.config.motion.rpm_rad_s;
+  const double revs = r.measured_time * r.config.motion.rpm_rad_s / (2 * core::pi);
+  const double a = r.config.run.step_rad / r.result.steps.front().substeps;
+  const double expected[2] = {std::sin(a) / a * helix_removal_per_revolution(table, 2 * p / 3) * revs,
+                              std::sin(a) / a * helix_removal_per_revolution(table, p / 3) * revs};
+  double removed[2] = {0, 0};
+  for (const auto& s : r.result.steps)
+    if (s.measured)
+      for (int c = 0; c < 2; ++c) removed[c] += s.interactions.parts.at(r.bit.cutter_part(c)).cut.removed_volume_mm3;
+  std::printf("cutter %.3f mm3, expected %.3f (%.4f %%); twin %.3f, expected %.3f (%.4f %%)\n", removed[0],
+              expected[0], 100 * (removed[0] / expected[0] - 1), removed[1], expected[1],
+              100 * (removed[1] / expected[1] - 1));
+  for (int c = 0; c < 2; ++c) EXPECT_NEAR(removed[c], expected[c], 0.001 * expected[c]) << "cutter " << c + 1;
+  EXPECT_LT(r.work.removals, r.work.sweeps);  // the twins' sweeps went together
 }
 
 // A region of interest: the half space x >= 0 (a box through the axis) over the measured
