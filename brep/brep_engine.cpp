@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
@@ -345,6 +346,15 @@ std::vector<std::vector<PlannedSweep>> groups_apart(const std::vector<PlannedSwe
   }
   std::vector<std::vector<PlannedSweep>> out(groups);
   for (std::size_t i = 0; i < planned.size(); ++i) out[group_of[i]].push_back(planned[i]);
+  // The chips are cut on the other core as the groups come out, and none come before the first
+  // group's boolean: the first quarter of it goes first, on its own (the default bit: 32 sweeps
+  // in the first group, 2 s for its boolean, the other core idle meanwhile).
+  if (!out.empty() && out.front().size() >= 4) {
+    const auto quarter = out.front().begin() + static_cast<std::ptrdiff_t>((out.front().size() + 3) / 4);
+    std::vector<PlannedSweep> first(out.front().begin(), quarter);
+    out.front().erase(out.front().begin(), quarter);
+    out.insert(out.begin(), std::move(first));
+  }
   return out;
 }
 
@@ -362,34 +372,51 @@ struct BrepEngine::Impl {
   // Whether `box` can matter: always without a region of interest, else when it meets its box.
   bool in_region(const core::Box& box) const { return !region || boxes_meet(box, region->box); }
 
-  // Plans `piece`'s sweeps over the window's `poses` into `kept` (whose elements keep their
-  // addresses) and lists in `planned` those that can matter (all but those clear of the region
-  // of interest).
-  void plan(std::size_t cutter, const CutterPiece& piece, const std::vector<core::Pose>& poses,
-            const std::vector<std::size_t>& step_end, std::deque<std::vector<Sweep>>& kept,
-            std::vector<PlannedSweep>& planned) {
+  // Plans the sweeps of every cutter's pieces over the window's `poses` into `kept` (whose
+  // elements keep their addresses) and lists, cutter by cutter, those that can matter (all but
+  // those clear of the region of interest). The pieces are swept on both cores: nothing else
+  // runs before the first removal.
+  std::vector<PlannedSweep> plan(const std::vector<core::Pose>& poses, const std::vector<std::size_t>& step_end,
+                                 std::deque<std::vector<Sweep>>& kept) {
     const WallClock::time_point phase = WallClock::now();
-    std::vector<Sweep>& sweeps = kept.emplace_back();
-    const SweptPart swept{scaled(piece.part.mesh, window_growth(work.windows)), piece.part.regions};
-    // Every sweep's vertices are the piece's at the window's poses: clear of the region of
-    // interest, none of them need be built.
-    if (region) {
-      core::Box placed;
-      for (const core::Pose& pose : poses) placed.extend(core::bounding_box(core::transformed(swept.mesh, pose)));
-      if (!in_region(placed)) {
-        ++work.skipped_sweeps;
-        return;
+    struct PieceSweeps {
+      std::size_t cutter;
+      const CutterPiece* piece;
+      std::vector<Sweep>* sweeps;
+      BrepWork counts;  // its sweeps, hulls and those skipped
+    };
+    std::vector<PieceSweeps> pieces;
+    for (std::size_t c = 0; c < cutters.size(); ++c)
+      for (const CutterPiece& piece : cutters[c].pieces) pieces.push_back({c, &piece, &kept.emplace_back(), {}});
+    tbb::parallel_for(std::size_t(0), pieces.size(), [&](std::size_t i) {
+      PieceSweeps& p = pieces[i];
+      const SweptPart swept{scaled(p.piece->part.mesh, window_growth(work.windows)), p.piece->part.regions};
+      // Every sweep's vertices are the piece's at the window's poses: clear of the region of
+      // interest, none of them need be built.
+      if (region) {
+        core::Box placed;
+        for (const core::Pose& pose : poses) placed.extend(core::bounding_box(core::transformed(swept.mesh, pose)));
+        if (!in_region(placed)) {
+          ++p.counts.skipped_sweeps;
+          return;
+        }
+      }
+      plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, options.tolerance_mm, *p.sweeps, p.counts);
+    });
+    std::vector<PlannedSweep> planned;
+    for (const PieceSweeps& p : pieces) {
+      work.sweeps += p.sweeps->size();
+      work.hull_sweeps += p.counts.hull_sweeps;
+      work.skipped_sweeps += p.counts.skipped_sweeps;
+      for (const Sweep& sweep : *p.sweeps) {
+        if (in_region(sweep.solid.bounding_box()))
+          planned.push_back({p.cutter, p.piece, &sweep});
+        else
+          ++work.skipped_sweeps;
       }
     }
-    plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, options.tolerance_mm, sweeps, work);
-    work.sweeps += sweeps.size();
     work.sweeps_s += seconds_since(phase);
-    for (const Sweep& sweep : sweeps) {
-      if (in_region(sweep.solid.bounding_box()))
-        planned.push_back({cutter, &piece, &sweep});
-      else
-        ++work.skipped_sweeps;
-    }
+    return planned;
   }
 
   // After a removal: the sweep's faces the rock keeps are its surface now (a later chip's faces
@@ -646,9 +673,7 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
   };
   try {
     tbb::this_task_arena::isolate([&] {
-      std::vector<PlannedSweep> planned;
-      for (std::size_t c = 0; c < m.cutters.size(); ++c)
-        for (const CutterPiece& piece : m.cutters[c].pieces) m.plan(c, piece, poses, step_end, kept, planned);
+      const std::vector<PlannedSweep> planned = m.plan(poses, step_end, kept);
       const RemovedChip removed = [&](const PlannedSweep& sweep, ExactSolid chip) {
         if (!replay) cut_chip(jobs.emplace_back(ChipJob{sweep.cutter, sweep.piece, sweep.sweep, std::move(chip)}));
       };

@@ -180,7 +180,8 @@ struct ContactParts::Part {
           continue;
         }
       }
-      const bool in_focus = focus && around.relation(placed(focus->outside, pose, true)) == IndexedSolid::Relation::apart;
+      const bool in_focus =
+          focus && around.relation(placed(focus->outside, pose, true)) == IndexedSolid::Relation::apart;
       ExactSolid overlap = [&] {
         if (in_focus) {
           if (!focused)

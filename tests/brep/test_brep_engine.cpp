@@ -51,11 +51,11 @@ SimulatedCase simulate(const std::vector<std::string>& overrides,
     r.measured_time += s.t1_s - s.t0_s;
     for (const auto& i : s.interactions.parts) r.measured_volume += i.cut.removed_volume_mm3;
   }
-  std::printf("brep: %zu windows, %zu sweeps (%zu hulls), %zu removals; solids %.2f s, removal %.2f s, chips %.2f s, rounding %.2f s, "
-              "contacts %.2f s; rock %zu faces, %zu vertices left exact\n",
-              r.work.windows, r.work.sweeps, r.work.hull_sweeps, r.work.removals, r.work.sweeps_s, r.work.removal_s, r.work.chips_s,
-              r.work.settle_s, r.work.contacts_s, r.work.rock_faces.empty() ? 0 : r.work.rock_faces.back(),
-              r.work.exact_vertices);
+  std::printf("brep: %zu windows, %zu sweeps (%zu hulls), %zu removals; solids %.2f s, removal %.2f s, "
+              "chips %.2f s, rounding %.2f s, contacts %.2f s; rock %zu faces, %zu vertices left exact\n",
+              r.work.windows, r.work.sweeps, r.work.hull_sweeps, r.work.removals, r.work.sweeps_s, r.work.removal_s,
+              r.work.chips_s, r.work.settle_s, r.work.contacts_s,
+              r.work.rock_faces.empty() ? 0 : r.work.rock_faces.back(), r.work.exact_vertices);
   return r;
 }
 
@@ -191,8 +191,8 @@ TEST(BrepEngine, SingleCutterHelixConservesVolume) {
 // keep apart and are taken out of the rock together, each chip told to its own cutter.
 TEST(BrepEngine, TwinCuttersInOneGrooveEachCutWhatTheOtherLeft) {
   const auto add_twin = [](core::Bit& bit) {
-    const core::Pose turn =
-        core::Pose::from(Eigen::AngleAxisd(2 * core::pi / 3, core::Vec3::UnitZ()).toRotationMatrix(), core::Vec3::Zero());
+    const core::Mat3 third = Eigen::AngleAxisd(2 * core::pi / 3, core::Vec3::UnitZ()).toRotationMatrix();
+    const core::Pose turn = core::Pose::from(third, core::Vec3::Zero());
     core::Cutter twin = bit.cutters.at(0);
     twin.id = 2;
     twin.angular_position_rad += 2 * core::pi / 3;
