@@ -419,16 +419,13 @@ struct BrepEngine::Impl {
     return planned;
   }
 
-  // After a removal: the sweep's faces the rock keeps are its surface now (a later chip's faces
-  // from the rock must be told from its sweep's: rock normal, depth; and a contact part's
-  // overlap's from the part's: penetration), and the rock is rounded about where the sweep was:
-  // after every removal, not once a window, for removals chained on the same rock in exact
-  // arithmetic pile constructions on constructions (the many cutters a window sweeps through a
-  // small region of interest made numbers of thousands of digits).
+  // After a removal that took out `taken`, whose faces the rock keeps are labelled as its
+  // surface now (a later chip's faces from the rock must be told from its sweep's: rock normal,
+  // depth; and a contact part's overlap's from the part's: penetration): the rock is rounded
+  // about where the sweeps were. After every removal, not once a window, for removals chained
+  // on the same rock in exact arithmetic pile constructions on constructions (the many cutters
+  // a window sweeps through a small region of interest made numbers of thousands of digits).
   void settle_after(const std::vector<const Sweep*>& taken) {
-    static_assert(face_label::sweep_wall == face_label::sweep_back + 1);
-    rock->relabel(face_label::sweep_back, 2, face_label::rock);
-    rock->relabel(face_label::sweep_front, core::cutter_region_count, face_label::rock);
     const WallClock::time_point phase = WallClock::now();
     std::vector<core::Box> boxes;
     for (const Sweep* sweep : taken) boxes.push_back(sweep->solid.bounding_box());
@@ -448,6 +445,9 @@ struct BrepEngine::Impl {
       ExactSolid chip = rock->remove(sweep.solid, what);
       work.removal_s += seconds_since(phase);
       ++work.removals;
+      static_assert(face_label::sweep_wall == face_label::sweep_back + 1);
+      rock->relabel(face_label::sweep_back, 2, face_label::rock);
+      rock->relabel(face_label::sweep_front, core::cutter_region_count, face_label::rock);
       settle_after({&sweep});
       removed({planned.cutter, planned.piece, &sweep}, std::move(chip));
     };

@@ -106,7 +106,7 @@ struct ContactParts::Part {
 
   struct Focus {
     core::Box box;        ///< in B
-    ExactSolid outside;   ///< the part without the box (shrunk by focus_inset_mm), frame B
+    ExactSolid outside;   ///< the part less the box shrunk by focus_inset_mm, frame B
   };
   std::optional<Focus> focus;  ///< from the overlaps of the windows before; none once too large
 

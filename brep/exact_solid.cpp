@@ -72,19 +72,15 @@ std::string defect(const Mesh& mesh) {
 using CheckKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CheckMesh = CGAL::Surface_mesh<CheckKernel::Point_3>;
 
-// Where an operation is confined to: boxes (the sweeps' just taken out, for a settle()), tested
-// against the boxes of points' and faces' intervals (which hold the exact ones). One pass over
-// the mesh serves them all: the passes, not the work inside the boxes, are most of a settle()
-// on a rock of 100,000s of faces.
+// Where an operation is confined to: boxes (those of the sweeps just taken out, for a settle()),
+// tested against the boxes of points' and faces' intervals (which hold the exact ones). One pass
+// over the mesh serves them all, where a settle() per box would pass over the rock's 100,000s of
+// faces for each.
 class Boxes {
 public:
-  explicit Boxes(const std::vector<core::Box>& boxes, double margin = 0) {
-    for (const core::Box& b : boxes) {
-      if (b.empty()) continue;
-      boxes_.emplace_back(b.min.x() - margin, b.min.y() - margin, b.min.z() - margin, b.max.x() + margin,
-                          b.max.y() + margin, b.max.z() + margin);
-      all_ += boxes_.back();
-    }
+  explicit Boxes(const std::vector<core::Box>& boxes) {
+    for (const core::Box& b : boxes)
+      if (!b.empty()) add({b.min.x(), b.min.y(), b.min.z(), b.max.x(), b.max.y(), b.max.z()});
   }
   bool meets(const CGAL::Bbox_3& b) const {
     if (boxes_.empty() || !CGAL::do_overlap(all_, b)) return false;
@@ -93,17 +89,18 @@ public:
   bool meets(const ExactPoint& p) const { return meets(p.bbox()); }
   /// The same boxes grown by `margin`.
   Boxes grown(double margin) const {
-    Boxes out;
-    for (const CGAL::Bbox_3& b : boxes_) {
-      out.boxes_.emplace_back(b.xmin() - margin, b.ymin() - margin, b.zmin() - margin, b.xmax() + margin,
-                              b.ymax() + margin, b.zmax() + margin);
-      out.all_ += out.boxes_.back();
-    }
+    Boxes out({});
+    for (const CGAL::Bbox_3& b : boxes_)
+      out.add({b.xmin() - margin, b.ymin() - margin, b.zmin() - margin, b.xmax() + margin, b.ymax() + margin,
+               b.zmax() + margin});
     return out;
   }
 
 private:
-  Boxes() = default;
+  void add(const CGAL::Bbox_3& b) {
+    boxes_.push_back(b);
+    all_ += b;
+  }
   std::vector<CGAL::Bbox_3> boxes_;
   CGAL::Bbox_3 all_;
 };
