@@ -9,6 +9,8 @@
 //   --windows FILE: the last case's last run, window by window (faces, seconds), as CSV.
 //   --region X0,Y0,Z0,X1,Y1,Z1,T0,T1: run every case in that region of interest (a world box,
 //   mm, over a time window, s), as `refine` does for a flag.
+//   --part NAME: with --region, measure only that part, as `refine` does for a flag's part
+//   (V/rev is then that part's, in the box).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -82,6 +84,7 @@ int main(int argc, char** argv) {
   int runs = 3;
   std::string windows_file;
   std::optional<brep::RegionOfInterest> region;
+  std::string part;
   std::vector<std::string> cases;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) {
@@ -100,9 +103,18 @@ int main(int argc, char** argv) {
       region->box.extend(core::Vec3(v[3], v[4], v[5]));
       region->t0_s = v[6];
       region->t1_s = v[7];
+    } else if (!std::strcmp(argv[i], "--part") && i + 1 < argc) {
+      part = argv[++i];
     } else {
       cases.push_back(argv[i]);
     }
+  }
+  if (!part.empty()) {
+    if (!region) {
+      std::fprintf(stderr, "--part wants --region\n");
+      return 2;
+    }
+    region->part = part;
   }
   if (cases.empty()) cases.push_back("bit.template=single-cutter");
   std::printf("| case | wall s | solids s | removal s | chips s | rounding s | contacts s | windows | sweeps (hulls) | "

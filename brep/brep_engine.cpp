@@ -306,9 +306,10 @@ struct PlannedSweep {
   std::size_t cutter = 0;
   const CutterPiece* piece = nullptr;
   const Sweep* sweep = nullptr;
+  bool chip_wanted = true;  ///< false where the window or the part is not measured
 };
 
-// What is handed each sweep taken out of the rock, with the rock it removed.
+// What is handed each sweep taken out of the rock whose chip is wanted, with the rock it removed.
 using RemovedChip = std::function<void(const PlannedSweep&, ExactSolid)>;
 
 // Sweeps taken out together have their labels moved, sweep m's by together_label(m), into a
@@ -369,8 +370,30 @@ struct BrepEngine::Impl {
   std::optional<RegionOfInterest> region;
   BrepWork work;
 
+  int region_part = -1;  ///< index in the bit of the region of interest's part, -1 for every part
+
   // Whether `box` can matter: always without a region of interest, else when it meets its box.
   bool in_region(const core::Box& box) const { return !region || boxes_meet(box, region->box); }
+
+  // Whether the steps of `window` are measured, or the window only takes its rock out: before a
+  // region of interest's time window; wholly in a warm-up, unless brep.warmup measures it (the
+  // warm-up builds the steady hole; no result sums over its steps, and measuring them, the
+  // chips' cuts and the contact parts' booleans, costs about as much again as taking out the
+  // rock: the default case's warm-up revolution TODO s with them, TODO s without).
+  bool measures(const std::vector<core::StepSpan>& window) const {
+    if (region) return window.back().times_s.back() > region->t0_s;
+    return options.measure_warmup ||
+           std::any_of(window.begin(), window.end(), [](const core::StepSpan& span) { return span.measured; });
+  }
+
+  // Whether step `span` of a window that measures() is: with a region of interest, the steps
+  // that overlap its time window.
+  bool records(const core::StepSpan& span) const {
+    return !region || (span.times_s.back() > region->t0_s && span.times_s.front() < region->t1_s);
+  }
+
+  // Whether bit part `part` is measured: every part, or the region of interest's.
+  bool measures_part(int part) const { return region_part < 0 || part == region_part; }
 
   // Plans the sweeps of every cutter's pieces over the window's `poses` into `kept` (whose
   // elements keep their addresses) and lists, cutter by cutter, those that can matter (all but
@@ -442,14 +465,18 @@ struct BrepEngine::Impl {
     const std::string what = steps + ", " + part + ": removing its sweep";
     const auto take_one = [&](const Sweep& sweep) {
       const WallClock::time_point phase = WallClock::now();
-      ExactSolid chip = rock->remove(sweep.solid, what);
+      std::optional<ExactSolid> chip;
+      if (planned.chip_wanted)
+        chip = rock->remove(sweep.solid, what);
+      else
+        rock->cut_away(sweep.solid, what);
       work.removal_s += seconds_since(phase);
       ++work.removals;
       static_assert(face_label::sweep_wall == face_label::sweep_back + 1);
       rock->relabel(face_label::sweep_back, 2, face_label::rock);
       rock->relabel(face_label::sweep_front, core::cutter_region_count, face_label::rock);
       settle_after({&sweep});
-      removed({planned.cutter, planned.piece, &sweep}, std::move(chip));
+      if (chip) removed({planned.cutter, planned.piece, &sweep, true}, std::move(*chip));
     };
     try {
       take_one(*planned.sweep);
@@ -492,10 +519,16 @@ struct BrepEngine::Impl {
       tools.back().shift_labels(0, together_block, together_label(m));
       taken.push_back(group[m].sweep);
     }
+    const bool chips_wanted =
+        std::any_of(group.begin(), group.end(), [](const PlannedSweep& p) { return p.chip_wanted; });
     const WallClock::time_point phase = WallClock::now();
     std::optional<ExactSolid> chips;
     try {
-      chips = rock->remove(ExactSolid::joined(std::move(tools)), steps + ": removing sweeps that keep apart");
+      const std::string what = steps + ": removing sweeps that keep apart";
+      if (chips_wanted)
+        chips = rock->remove(ExactSolid::joined(std::move(tools)), what);
+      else
+        rock->cut_away(ExactSolid::joined(std::move(tools)), what);
     } catch (const core::RunError&) {
       // remove() left the rock as it was.
       for (const PlannedSweep& planned : group)
@@ -506,6 +539,7 @@ struct BrepEngine::Impl {
     ++work.removals;
     rock->relabel(together_label(0), together_label(group.size()) - together_label(0), face_label::rock);
     settle_after(taken);
+    if (!chips) return;
     // A piece of the chips has faces of the one sweep it lies in, or none (rock the sweep holds
     // whole, cut off before): then the sweep that holds it is found.
     std::vector<std::vector<ExactSolid>> pieces(group.size());
@@ -522,6 +556,7 @@ struct BrepEngine::Impl {
       pieces.at(m).push_back(std::move(piece));
     }
     for (std::size_t m = 0; m < group.size(); ++m) {
+      if (!group[m].chip_wanted) continue;
       ExactSolid chip = ExactSolid::joined(std::move(pieces[m]));
       chip.shift_labels(together_label(m), together_block, -together_label(m));
       removed(group[m], std::move(chip));
@@ -549,6 +584,14 @@ void BrepEngine::start(const core::Bit& bit, const core::RockOptions& rock, cons
   m.bit = &bit;
   m.cutters.clear();
   m.work = {};
+  m.region_part = -1;
+  if (m.region && !m.region->part.empty()) {
+    for (std::size_t p = 0; p < bit.parts.size() && m.region_part < 0; ++p)
+      if (bit.parts[p].name == m.region->part) m.region_part = static_cast<int>(p);
+    if (m.region_part < 0)
+      throw core::InputError("brep engine: the region of interest's part '" + m.region->part +
+                             "' is not a part of the bit");
+  }
   for (std::size_t p = 0; p < bit.parts.size(); ++p) {
     const core::Part& part = bit.parts[p];
     if (core::removes_rock(part.role)) {
@@ -625,9 +668,12 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
   for (core::StepInteractions& step : out) step.parts.resize(part_count);
   // With a region of interest: nothing after its time window, and before it only what the
   // removals leave in its box.
-  const double t0 = window.front().times_s.front(), t1 = window.back().times_s.back();
-  if (m.region && t0 >= m.region->t1_s) return out;
-  const bool replay = m.region && t1 <= m.region->t0_s;
+  const double t0 = window.front().times_s.front();
+  if (m.region && t0 >= m.region->t1_s) {
+    for (core::StepInteractions& step : out) step.recorded = false;
+    return out;
+  }
+  const bool measuring = m.measures(window);
 
   // The window's poses (every step's substep boundaries) and where each step ends among them.
   std::vector<core::Pose> poses{window.front().poses.front()};
@@ -673,9 +719,10 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
   };
   try {
     tbb::this_task_arena::isolate([&] {
-      const std::vector<PlannedSweep> planned = m.plan(poses, step_end, kept);
+      std::vector<PlannedSweep> planned = m.plan(poses, step_end, kept);
+      for (PlannedSweep& sweep : planned) sweep.chip_wanted = measuring && m.measures_part(m.cutters[sweep.cutter].part);
       const RemovedChip removed = [&](const PlannedSweep& sweep, ExactSolid chip) {
-        if (!replay) cut_chip(jobs.emplace_back(ChipJob{sweep.cutter, sweep.piece, sweep.sweep, std::move(chip)}));
+        cut_chip(jobs.emplace_back(ChipJob{sweep.cutter, sweep.piece, sweep.sweep, std::move(chip)}));
       };
       for (const std::vector<PlannedSweep>& group : groups_apart(planned))
         m.take_together(group, names, poses, step_end, steps, kept, removed);
@@ -690,9 +737,10 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
     }
     throw;
   }
-  if (!replay)
+  if (measuring)
     m.contacts.measure(
-        *m.rock, window, steps, [&m](const core::Box& box) { return m.in_region(box); }, out, tasks,
+        *m.rock, window, steps,
+        [&m](int part, const core::Box& box) { return m.measures_part(part) && m.in_region(box); }, out, tasks,
         [&](double seconds) {
           const std::lock_guard<std::mutex> lock(timing);
           work.contacts_s += seconds;
@@ -701,10 +749,11 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
   for (std::size_t c = 0; c < m.cutters.size(); ++c)
     for (std::size_t k = 0; k < window.size(); ++k)
       out[k].parts[m.cutters[c].part].cut = cut_record(chips[c][k].sums, chips[c][k].front, chips[c][k].depth_mm);
-  if (m.region)
-    for (std::size_t k = 0; k < window.size(); ++k)
-      if (window[k].times_s.back() <= m.region->t0_s || window[k].times_s.front() >= m.region->t1_s)
-        out[k].parts.assign(part_count, core::Interaction{});
+  for (std::size_t k = 0; k < window.size(); ++k) {
+    if (measuring && m.records(window[k])) continue;
+    out[k].parts.assign(part_count, core::Interaction{});
+    out[k].recorded = false;
+  }
 
   ++work.windows;
   work.rock_faces.push_back(m.rock->face_count());

@@ -10,7 +10,8 @@
 /// over; cutters go leaders first, so rock two cutters reach within a window goes to the one
 /// that got there first. What a sweep removes (rock ∩ sweep, one boolean with the removal) is
 /// then cut at the steps' poses into the steps' chips, each measured exactly. Contact parts are
-/// measured at the end of every step against the rock as the window leaves it.
+/// measured at the end of every step against the rock as the window leaves it. A window wholly
+/// in a warm-up only takes its rock out (brep.warmup).
 
 #include <algorithm>
 #include <memory>
@@ -51,10 +52,14 @@ inline double real_contact_penetration_mm(double tolerance_mm) { return std::max
 /// `refine`). The run then keeps only the rock in the box, sweeps only the parts whose sweeps
 /// enter it, replays the steps before the window without measuring them (only the removals
 /// that reach the box), and measures the steps that overlap the window; the others report
-/// nothing. What it measures is what happens in the box: a chip is the rock removed there.
+/// nothing (StepInteractions::recorded false). What it measures is what happens in the box: a
+/// chip is the rock removed there. With `part` named, only that part is measured (a flag's
+/// part: the other parts' sweeps still take their rock out, but their chips are not cut into
+/// the steps' and their records stay empty).
 struct RegionOfInterest {
   core::Box box;
   double t0_s = 0, t1_s = 0;
+  std::string part;  ///< the one part measured; empty: every part
 };
 
 class BrepEngine final : public core::Engine {

@@ -236,7 +236,7 @@ ContactParts::ContactParts(const core::Bit& bit) {
 }
 
 void ContactParts::measure(const ExactSolid& rock, const std::vector<core::StepSpan>& window,
-                           const std::string& steps, const std::function<bool(const core::Box&)>& matters,
+                           const std::string& steps, const std::function<bool(int, const core::Box&)>& matters,
                            std::vector<core::StepInteractions>& out, tbb::task_group& tasks,
                            const std::function<void(double)>& spent) {
   for (const Region& region : regions_)
@@ -246,7 +246,7 @@ void ContactParts::measure(const ExactSolid& rock, const std::vector<core::StepS
       core::Box box;
       for (const std::size_t p : region->parts) {
         const core::Box part_box = parts_[p].window_box(window);
-        if (!matters(part_box)) continue;
+        if (!matters(parts_[p].index, part_box)) continue;
         members.emplace_back(&parts_[p], part_box);
         box.extend(part_box);
       }

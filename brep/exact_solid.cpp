@@ -696,15 +696,28 @@ ExactSolid ExactSolid::remove(const ExactSolid& tool, const std::string& what) {
   return ExactSolid(std::move(removed));
 }
 
+void ExactSolid::cut_away(const ExactSolid& tool, const std::string& what) {
+  ExactMesh cutter = tool.impl_->mesh;  // corefinement changes both operands
+  ExactMesh before = impl_->mesh;       // as in remove()
+  try {
+    const bool manifold = corefined(what, [&] {
+      return PMP::corefine_and_compute_difference(impl_->mesh, cutter, impl_->mesh,
+                                                  CGAL::parameters::visitor(LabelVisitor()));
+    });
+    impl_->mesh.collect_garbage();
+    check_output(impl_->mesh, manifold, what, "what is left");
+  } catch (const core::RunError&) {
+    impl_->mesh = std::move(before);
+    throw;
+  }
+  impl_->kept_exact = true;
+}
+
 double ExactSolid::subtract(const ExactSolid& tool, const std::string& what) {
-  ExactMesh cutter = tool.impl_->mesh, left = labelled_empty();
-  const bool manifold = corefined(what, [&] {
-    return PMP::corefine_and_compute_difference(impl_->mesh, cutter, left, CGAL::parameters::visitor(LabelVisitor()));
-  });
-  check_output(left, manifold, what, "what is left");
+  const Kernel::FT before = exact_volume(impl_->mesh);
+  cut_away(tool, what);
   // Measured before the rounding: exact.
-  const double removed = CGAL::to_double(exact_volume(impl_->mesh) - exact_volume(left));
-  impl_->mesh = std::move(left);
+  const double removed = CGAL::to_double(before - exact_volume(impl_->mesh));
   settle(tool.bounding_box());
   return removed;
 }

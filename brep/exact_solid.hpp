@@ -53,11 +53,15 @@ public:
   /// solid; this solid is then left as it was, so the caller may try another tool.
   ExactSolid remove(const ExactSolid& tool, const std::string& what);
 
-  /// Removes `tool`, settles the result (settle(), over the tool's box) and returns the volume
-  /// removed, exact then rounded: remove() for when what it removes is not wanted (one boolean
-  /// output, which may be a solid where what is removed is not: a sliver left where the tool's
-  /// faces run a rounding's width from this solid's).
-  /// @throw core::RunError as remove(); this solid is then the same solid, its faces maybe split.
+  /// Removes `tool` as remove() does, for when what it removes is not wanted: one boolean
+  /// output, whose check may pass where what is removed would fail its own (a sliver left where
+  /// the tool's faces run a rounding's width from this solid's).
+  /// @throw core::RunError as remove(); this solid is then left as it was.
+  void cut_away(const ExactSolid& tool, const std::string& what);
+
+  /// cut_away(), then settle() over the tool's box; returns the volume removed, exact then
+  /// rounded.
+  /// @throw core::RunError as remove(); this solid is then left as it was.
   double subtract(const ExactSolid& tool, const std::string& what);
 
   /// The common part of this solid and `other` (both unchanged), with exact coordinates.

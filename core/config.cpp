@@ -426,6 +426,7 @@ Config resolve_config(const json& user_in, const std::string& source, const std:
   c.voxel.size_mm = resolved["voxel"]["size"].get<double>();
   c.voxel.band_voxels = resolved["voxel"]["band"].get<int>();
   c.brep.tolerance_mm = resolved["brep"]["tolerance"].get<double>();
+  c.brep.measure_warmup = resolved["brep"]["warmup"].get<std::string>() == "measure";
   c.resolved = std::move(resolved);
   return c;
 }

@@ -171,6 +171,8 @@ std::vector<KeySpec> build_schema() {
   keys.push_back(quantity("voxel.size", Q::length, voxel.size_mm, Range::positive(), "voxel edge length"));
   keys.push_back(integer("voxel.band", voxel.band_voxels, {2, 64, false, false}, "narrow-band half-width, voxels"));
   keys.push_back(quantity("brep.tolerance", Q::length, brep.tolerance_mm, Range::positive(), "sagitta tolerance of rotating sweeps"));
+  keys.push_back(choice("brep.warmup", brep.measure_warmup ? "measure" : "remove", {"remove", "measure"},
+                        "warm-up steps: only the rock they remove taken out (their rows left blank), or measured"));
   return keys;
 }
 

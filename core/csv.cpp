@@ -44,6 +44,11 @@ CsvWriter& CsvWriter::text(std::string_view value) {
   return field(quoted + "\"");
 }
 
+void CsvWriter::end_row_blank() {
+  while (fields_ < columns_) field("");
+  end_row();
+}
+
 void CsvWriter::end_row() {
   assert(fields_ == columns_);
   out_ << '\n';

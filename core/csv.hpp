@@ -25,6 +25,8 @@ public:
   CsvWriter& count(long long value);
   CsvWriter& text(std::string_view value);  ///< quoted when it holds a comma, quote or line break
   void end_row();
+  /// Ends the row with its remaining fields empty (values not known).
+  void end_row_blank();
 
 private:
   CsvWriter& field(std::string_view value);

@@ -11,6 +11,9 @@ struct VoxelOptions {
 
 struct BrepOptions {
   double tolerance_mm = 0.01;  ///< largest sagitta of a rotating sweep's facets
+  /// Whether the steps of a warm-up are measured, or only the rock they remove is taken out
+  /// (they build the steady hole the measured revolutions cut; no result sums over them).
+  bool measure_warmup = false;
 };
 
 }  // namespace bitsim::core

@@ -57,6 +57,10 @@ struct Interaction {
 struct StepInteractions {
   std::vector<Interaction> parts;  ///< one per bit part, indexed like Bit::parts
   std::vector<Flag> flags;
+  /// False for a step the engine moved the bit through without measuring it (the exact engine
+  /// in a warm-up, brep.warmup; or outside its region of interest's time window): its records
+  /// are empty, not measured zeros, and the results files leave them blank.
+  bool recorded = true;
 };
 
 }  // namespace bitsim::core

@@ -91,15 +91,18 @@ nlohmann::ordered_json summary_json(const ResultsInputs& inputs);
 /// wob_N, tob_Nm, side_force_x_N, side_force_y_N (bit frame), side_force_N, moment_x_Nm,
 /// moment_y_Nm, moment_z_Nm (about the face centre, bit frame), mse_MPa, removed_volume_mm3
 /// (all cutters), contact_volume_mm3, contact_area_mm2 (all contact parts), imbalance_pct,
-/// aggressiveness, walk_angle_deg, bending_moment_Nm.
+/// aggressiveness, walk_angle_deg, bending_moment_Nm. A step the engine did not measure
+/// (StepInteractions::recorded) has the columns from wob_N on blank.
 void write_steps_csv(std::ostream& out, const ResultsInputs& inputs);
 
 /// cutters.csv, one row per cutter per step, zeros included: step, t_s, cutter (id), blade,
 /// volume_mm3, volume_face_mm3, volume_chamfer_mm3, volume_side_mm3, section_mm2, depth_mm,
-/// ft_N, fn_N, fx_N, fy_N, fz_N (force of the rock on the cutter, W).
+/// ft_N, fn_N, fx_N, fy_N, fz_N (force of the rock on the cutter, W); from volume_mm3 on blank
+/// for a step the engine did not measure.
 void write_cutters_csv(std::ostream& out, const ResultsInputs& inputs);
 
-/// contacts.csv, one row per contact part per step in which it touches (area > 0): step, t_s,
+/// contacts.csv, one row per contact part per step in which it touches (area > 0; none for a
+/// step the engine did not measure): step, t_s,
 /// part (name), role, volume_mm3, area_mm2, max_penetration_mm, mean_penetration_mm, patches,
 /// fn_N, ft_N, fx_N, fy_N, fz_N (force of the rock on the part, W), nx, ny, nz (mean outward
 /// normal of the part over the patch, W).

@@ -36,6 +36,10 @@ void write_steps_csv(std::ostream& out, const ResultsInputs& in) {
     csv.count(as_count(step.index)).number(step.t1_s).count(step.measured ? 1 : 0).number(step.bit_angle_rad / deg);
     csv.number(step.pose.translation.x()).number(step.pose.translation.y()).number(step.pose.translation.z());
     csv.number(q.w()).number(q.x()).number(q.y()).number(q.z());
+    if (!step.interactions.recorded) {
+      csv.end_row_blank();  // what the engine did not measure
+      continue;
+    }
     csv.number(l.wob_N).number(l.tob_Nmm * Nm_per_Nmm);
     csv.number(l.force_bit_N.x()).number(l.force_bit_N.y()).number(l.side_force_N);
     for (int i = 0; i < 3; ++i) csv.number(l.moment_bit_Nmm[i] * Nm_per_Nmm);
@@ -61,6 +65,10 @@ void write_cutters_csv(std::ostream& out, const ResultsInputs& in) {
       const CutRecord& cut = parts[c] >= 0 ? step.interactions.parts.at(p).cut : no_cut;
       const PartForce& force = parts[c] >= 0 ? step.forces.at(p) : no_force;
       csv.count(as_count(step.index)).number(step.t1_s).count(bit.cutters[c].id).count(bit.cutters[c].blade);
+      if (!step.interactions.recorded) {
+        csv.end_row_blank();
+        continue;
+      }
       csv.number(cut.removed_volume_mm3);
       for (const CutterRegion region : {CutterRegion::face, CutterRegion::chamfer, CutterRegion::side})
         csv.number(cut.region_volume_mm3[static_cast<std::size_t>(region)]);
@@ -77,6 +85,7 @@ void write_contacts_csv(std::ostream& out, const ResultsInputs& in) {
   CsvWriter csv(out, {"step", "t_s", "part", "role", "volume_mm3", "area_mm2", "max_penetration_mm",
                       "mean_penetration_mm", "patches", "fn_N", "ft_N", "fx_N", "fy_N", "fz_N", "nx", "ny", "nz"});
   for (const StepResult& step : in.run->steps) {
+    if (!step.interactions.recorded) continue;
     for (std::size_t p = 0; p < bit.parts.size(); ++p) {
       const Part& part = bit.parts[p];
       const ContactRecord& c = step.interactions.parts.at(p).contact;

@@ -72,7 +72,8 @@ OrderedJson values_json(const WindowValues& v) {
 }
 
 // The flag's box, padded so that what the voxel engine saw at its edge (a voxel or two off the
-// exact surface) lies inside.
+// exact surface) lies inside, over the flag's time window, measuring only the flag's part (its
+// records are all the refined results take from the run).
 brep::RegionOfInterest flag_region(const Json& flag, double margin_mm) {
   const Json& b = flag.at("box_mm");
   brep::RegionOfInterest region;
@@ -80,6 +81,7 @@ brep::RegionOfInterest flag_region(const Json& flag, double margin_mm) {
   region.box.extend(core::Vec3(b.at(3), b.at(4), b.at(5)) + core::Vec3::Constant(margin_mm));
   region.t0_s = flag.at("t0_s");
   region.t1_s = flag.at("t1_s");
+  region.part = flag.at("part").get<std::string>();
   return region;
 }
 

@@ -11,9 +11,10 @@
 
 #include "core/bit_file.hpp"
 #include "core/closed_forms.hpp"
+#include "core/config.hpp"
+#include "core/error.hpp"
 #include "core/profile.hpp"
 #include "core/run_reach.hpp"
-#include "core/config.hpp"
 #include "core/simulation.hpp"
 #include "core/units.hpp"
 
@@ -183,6 +184,28 @@ TEST(BrepEngine, SingleCutterHelixConservesVolume) {
   EXPECT_NEAR(r.measured_volume, expected, 0.001 * expected);
 }
 
+// The single cutter's bit with a twin of its cutter a third of a turn counter-clockwise of it.
+void add_twin(core::Bit& bit) {
+  const core::Mat3 third = Eigen::AngleAxisd(2 * core::pi / 3, core::Vec3::UnitZ()).toRotationMatrix();
+  const core::Pose turn = core::Pose::from(third, core::Vec3::Zero());
+  core::Cutter twin = bit.cutters.at(0);
+  twin.id = 2;
+  twin.angular_position_rad += 2 * core::pi / 3;
+  twin.face_centre = turn.apply(twin.face_centre);
+  twin.axis = turn.rotate(twin.axis);
+  bit.cutters.push_back(twin);
+  const std::size_t parts = bit.parts.size();
+  for (std::size_t p = 0; p < parts; ++p) {
+    if (bit.parts[p].cutter != 0) continue;
+    core::Part part = bit.parts[p];
+    part.name += "_twin";
+    part.cutter = 1;
+    part.mesh = core::transformed(part.mesh, turn);
+    for (core::TriangleMesh& piece : part.convex_pieces) piece = core::transformed(piece, turn);
+    bit.parts.push_back(part);
+  }
+}
+
 // The single cutter and a twin a third of a turn from it, in one groove. The bit turns
 // clockwise seen from above (about -z), so the twin, 120 degrees counter-clockwise of the
 // cutter, passes each point a third of a turn after it: it cuts the rock the cutter left a
@@ -190,26 +213,6 @@ TEST(BrepEngine, SingleCutterHelixConservesVolume) {
 // the cutter the rock the twin left two thirds of a pitch above. Within a window their sweeps
 // keep apart and are taken out of the rock together, each chip told to its own cutter.
 TEST(BrepEngine, TwinCuttersInOneGrooveEachCutWhatTheOtherLeft) {
-  const auto add_twin = [](core::Bit& bit) {
-    const core::Mat3 third = Eigen::AngleAxisd(2 * core::pi / 3, core::Vec3::UnitZ()).toRotationMatrix();
-    const core::Pose turn = core::Pose::from(third, core::Vec3::Zero());
-    core::Cutter twin = bit.cutters.at(0);
-    twin.id = 2;
-    twin.angular_position_rad += 2 * core::pi / 3;
-    twin.face_centre = turn.apply(twin.face_centre);
-    twin.axis = turn.rotate(twin.axis);
-    bit.cutters.push_back(twin);
-    const std::size_t parts = bit.parts.size();
-    for (std::size_t p = 0; p < parts; ++p) {
-      if (bit.parts[p].cutter != 0) continue;
-      core::Part part = bit.parts[p];
-      part.name += "_twin";
-      part.cutter = 1;
-      part.mesh = core::transformed(part.mesh, turn);
-      for (core::TriangleMesh& piece : part.convex_pieces) piece = core::transformed(piece, turn);
-      bit.parts.push_back(part);
-    }
-  };
   const SimulatedCase r =
       simulate({"bit.template=single-cutter", "run.step_deg=6", "brep.tolerance=0.05"}, std::nullopt, add_twin);
   ASSERT_EQ(r.bit.cutters.size(), 2u);
@@ -258,6 +261,81 @@ TEST(BrepEngine, ARegionOfInterestRemovesItsShareOfTheHelix) {
     if (s.t1_s > half.t0_s) continue;
     for (const auto& i : s.interactions.parts) EXPECT_FALSE(i.active());
   }
+}
+
+// By default (brep.warmup=remove) a warm-up only takes its rock out: its steps come back
+// unrecorded, and the measured steps as when the warm-up is measured too, the rock they cut
+// being the same.
+TEST(BrepEngine, AWarmUpOnlyTakesItsRockOut) {
+  const std::vector<std::string> single{"bit.template=single-cutter", "run.step_deg=6", "brep.tolerance=0.05",
+                                        "run.revolutions=0.2"};
+  const SimulatedCase removing = simulate(single);
+  std::vector<std::string> measuring_options = single;
+  measuring_options.push_back("brep.warmup=measure");
+  const SimulatedCase measuring = simulate(measuring_options);
+  ASSERT_EQ(removing.result.steps.size(), measuring.result.steps.size());
+  const std::size_t table = static_cast<std::size_t>(removing.bit.cutter_part(0));
+  double warmup_volume = 0;
+  for (std::size_t k = 0; k < removing.result.steps.size(); ++k) {
+    const core::StepResult& a = removing.result.steps[k];
+    const core::StepResult& b = measuring.result.steps[k];
+    EXPECT_EQ(a.interactions.recorded, a.measured) << "step " << k;
+    EXPECT_TRUE(b.interactions.recorded) << "step " << k;
+    if (!a.measured) {
+      for (const auto& i : a.interactions.parts) EXPECT_FALSE(i.active()) << "step " << k;
+      warmup_volume += b.interactions.parts[table].cut.removed_volume_mm3;
+      continue;
+    }
+    for (std::size_t p = 0; p < a.interactions.parts.size(); ++p) {
+      const core::Interaction &x = a.interactions.parts[p], &y = b.interactions.parts[p];
+      EXPECT_NEAR(x.cut.removed_volume_mm3, y.cut.removed_volume_mm3, 1e-9 * (1 + y.cut.removed_volume_mm3));
+      EXPECT_NEAR(x.cut.depth_mm, y.cut.depth_mm, 1e-9);
+      EXPECT_NEAR(x.contact.overlap_volume_mm3, y.contact.overlap_volume_mm3, 1e-9 * (1 + y.contact.overlap_volume_mm3));
+    }
+  }
+  std::printf("measured %.6f mm3 either way (%.6f); the warm-up, measured, %.3f mm3\n", removing.measured_volume,
+              measuring.measured_volume, warmup_volume);
+  EXPECT_GT(removing.measured_volume, 0);
+  EXPECT_GT(warmup_volume, removing.measured_volume);  // a revolution against a fifth of one
+  EXPECT_LT(removing.work.chips_s + removing.work.contacts_s, measuring.work.chips_s + measuring.work.contacts_s);
+}
+
+// A region of interest that names a part measures that part alone: the twin's chips as in the
+// whole run, nothing of the cutter before it, whose sweeps still take their rock out first.
+TEST(BrepEngine, ARegionOfInterestWithAPartMeasuresItAlone) {
+  const std::vector<std::string> twins{"bit.template=single-cutter", "run.step_deg=6", "brep.tolerance=0.05",
+                                       "run.revolutions=0.2"};
+  const SimulatedCase whole = simulate(twins, std::nullopt, add_twin);
+  const std::size_t cutter = static_cast<std::size_t>(whole.bit.cutter_part(0));
+  const std::size_t twin = static_cast<std::size_t>(whole.bit.cutter_part(1));
+  // A box about the tables' annulus, down past where the run takes them (1.2 pitches of 2.8 mm).
+  const core::TriangleMesh& table = whole.bit.parts[cutter].mesh;
+  const double reach = core::radial_extent(table).second + 1;
+  const core::Box table_box = core::bounding_box(table);
+  RegionOfInterest everywhere;
+  everywhere.box.extend(core::Vec3(-reach, -reach, table_box.min.z() - 5));
+  everywhere.box.extend(core::Vec3(reach, reach, table_box.max.z() + 1));
+  for (const auto& s : whole.result.steps)
+    if (!s.measured) everywhere.t0_s = s.t1_s;
+  everywhere.t1_s = whole.result.steps.back().t1_s;
+  everywhere.part = whole.bit.parts[twin].name;
+  const SimulatedCase region = simulate(twins, everywhere, add_twin);
+  double twin_volume = 0, cutter_volume = 0;
+  for (std::size_t k = 0; k < whole.result.steps.size(); ++k) {
+    const core::StepResult& s = region.result.steps[k];
+    if (!whole.result.steps[k].measured) continue;
+    const double expected = whole.result.steps[k].interactions.parts[twin].cut.removed_volume_mm3;
+    EXPECT_NEAR(s.interactions.parts[twin].cut.removed_volume_mm3, expected, 1e-9 * (1 + expected)) << "step " << k;
+    EXPECT_FALSE(s.interactions.parts[cutter].active()) << "step " << k;
+    twin_volume += expected;
+    cutter_volume += whole.result.steps[k].interactions.parts[cutter].cut.removed_volume_mm3;
+  }
+  std::printf("twin %.4f mm3 (the cutter before it %.4f, not measured in the region)\n", twin_volume, cutter_volume);
+  EXPECT_GT(twin_volume, 0);
+  EXPECT_GT(cutter_volume, 0);
+
+  everywhere.part = "no_such_part";
+  EXPECT_THROW(simulate(twins, everywhere, add_twin), core::InputError);
 }
 
 // Regression: the default bit whirling backward, from a steady hole, stopped at its first window

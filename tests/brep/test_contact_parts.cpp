@@ -51,7 +51,7 @@ std::vector<core::ContactRecord> measured(ContactParts& parts, const ExactSolid&
   for (core::StepInteractions& step : out) step.parts.resize(1);
   tbb::task_group tasks;
   parts.measure(
-      rock, window, "the test's steps", [](const core::Box&) { return true; }, out, tasks, [](double) {});
+      rock, window, "the test's steps", [](int, const core::Box&) { return true; }, out, tasks, [](double) {});
   tasks.wait();
   std::vector<core::ContactRecord> records;
   for (const core::StepInteractions& step : out) records.push_back(step.parts[0].contact);

@@ -462,6 +462,32 @@ TEST(Results, CuttersAndContactsCsvRows) {
   EXPECT_TRUE(body_seen);
 }
 
+// A step the engine moved through without measuring it (the exact engine's warm-up) keeps its
+// time and pose; what would have been measured is left blank, not written as zeros.
+TEST(Results, StepsTheEngineDidNotMeasureAreLeftBlank) {
+  RotaryCase c;
+  c.run.steps[0].interactions.recorded = false;  // a warm-up step, the gauge's deepest contact
+  TempDir dir;
+  write_results(dir.path().string(), c.inputs);
+  const auto steps = parse_csv(read_text(dir.path() / "steps.csv"));
+  const auto& h = steps[0];
+  ASSERT_EQ(steps[1].size(), h.size());
+  EXPECT_EQ(steps[1][column(h, "step")], "0");
+  EXPECT_DOUBLE_EQ(std::stod(steps[1][column(h, "z_mm")]), -dt);
+  for (std::size_t i = column(h, "wob_N"); i < h.size(); ++i) EXPECT_EQ(steps[1][i], "") << h[i];
+  EXPECT_DOUBLE_EQ(std::stod(steps[2][column(h, "wob_N")]), 2000);  // step 1, recorded
+
+  const auto cutters = parse_csv(read_text(dir.path() / "cutters.csv"));
+  const auto& hc = cutters[0];
+  for (const std::size_t row : {1, 2}) {  // step 0's two cutters
+    ASSERT_EQ(cutters[row].size(), hc.size());
+    EXPECT_EQ(cutters[row][column(hc, "cutter")], std::to_string(row));
+    for (std::size_t i = column(hc, "volume_mm3"); i < hc.size(); ++i) EXPECT_EQ(cutters[row][i], "") << hc[i];
+  }
+  const auto contacts = parse_csv(read_text(dir.path() / "contacts.csv"));
+  for (std::size_t i = 1; i < contacts.size(); ++i) EXPECT_NE(contacts[i][column(contacts[0], "step")], "0");
+}
+
 TEST(Results, SameRunGivesSameBytes) {
   RotaryCase c;
   TempDir dir;

@@ -126,6 +126,7 @@ TEST_P(BothEngines, GaugeOffsetPenetration) {
     span.t0_s = 0;
     span.t1_s = 1e-3;
     span.times_s = {0, 1e-3};
+    span.measured = true;
     core::Pose offset;
     offset.translation = core::Vec3(offset_mm * std::cos(azimuth), offset_mm * std::sin(azimuth), 0);
     span.poses = {offset, offset};
