@@ -349,7 +349,11 @@ std::vector<std::vector<PlannedSweep>> groups_apart(const std::vector<PlannedSwe
   for (std::size_t i = 0; i < planned.size(); ++i) out[group_of[i]].push_back(planned[i]);
   // The chips are cut on the other core as the groups come out, and none come before the first
   // group's boolean: the first quarter of it goes first, on its own (the default bit: 32 sweeps
-  // in the first group, 2 s for its boolean, the other core idle meanwhile).
+  // in the first group, 2 s for its boolean, the other core idle meanwhile), those whose chips
+  // are wanted in front (a region of interest's part: its chips' cuts are the window's last
+  // work when they start late).
+  if (!out.empty())
+    std::stable_partition(out.front().begin(), out.front().end(), [](const PlannedSweep& p) { return p.chip_wanted; });
   if (!out.empty() && out.front().size() >= 4) {
     const auto quarter = out.front().begin() + static_cast<std::ptrdiff_t>((out.front().size() + 3) / 4);
     std::vector<PlannedSweep> first(out.front().begin(), quarter);
@@ -378,8 +382,8 @@ struct BrepEngine::Impl {
   // Whether the steps of `window` are measured, or the window only takes its rock out: before a
   // region of interest's time window; wholly in a warm-up, unless brep.warmup measures it (the
   // warm-up builds the steady hole; no result sums over its steps, and measuring them, the
-  // chips' cuts and the contact parts' booleans, costs about as much again as taking out the
-  // rock: the default case's warm-up revolution TODO s with them, TODO s without).
+  // chips' cuts and the contact parts' booleans, costs twice as much again as taking out the
+  // rock: the default case's warm-up revolution took 254 s with them, 82 - 85 s without).
   bool measures(const std::vector<core::StepSpan>& window) const {
     if (region) return window.back().times_s.back() > region->t0_s;
     return options.measure_warmup ||

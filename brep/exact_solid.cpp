@@ -108,9 +108,16 @@ private:
 // The faces with a vertex inside `where`, or crossing it: the only ones an operation confined to
 // it can have changed.
 std::vector<Face> faces_meeting(const ExactMesh& mesh, const Boxes& where) {
+  // Each vertex's box read once, not by each of the six faces or so around it: the pass over
+  // the rock's faces is a removal's rounding's share of its cost that grows with the rock.
+  std::vector<CGAL::Bbox_3> at(mesh.num_vertices());
+  for (const Vertex v : mesh.vertices()) at[v.idx()] = mesh.point(v).bbox();
   std::vector<Face> out;
-  for (const Face f : mesh.faces())
-    if (where.meets(face_box(mesh, f))) out.push_back(f);
+  for (const Face f : mesh.faces()) {
+    const auto h = mesh.halfedge(f);
+    if (where.meets(at[mesh.source(h).idx()] + at[mesh.target(h).idx()] + at[mesh.target(mesh.next(h)).idx()]))
+      out.push_back(f);
+  }
   return out;
 }
 
