@@ -11,6 +11,7 @@
 #include <string>
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
@@ -300,6 +301,41 @@ void split_chip(const ExactSolid& chip, const CutterPiece& piece, const Sweep& s
   bisect(rounded, cut, 0, cuts.size() - 1);
 }
 
+// The union of `sweeps` (a piece's, one after another over a window), for when their chips are
+// not wanted: one removal instead of one a sweep, where each removal's boolean passes over the
+// whole rock (the central table's 9 hulls a window). United in halves on both cores, each
+// union rounded as the rock is after a removal; none when a union fails (the sweeps then go
+// one by one).
+std::optional<Sweep> united_sweeps(const std::vector<Sweep>& sweeps) {
+  const std::function<ExactSolid(std::size_t, std::size_t)> unite = [&](std::size_t first, std::size_t last) {
+    if (last - first == 1) return sweeps[first].solid;
+    const std::size_t middle = (first + last) / 2;
+    std::optional<ExactSolid> earlier, later;
+    tbb::parallel_invoke([&] { earlier = unite(first, middle); }, [&] { later = unite(middle, last); });
+    ExactSolid both = earlier->united(*later, "uniting a piece's sweeps");
+    both.settle(both.bounding_box());
+    return both;
+  };
+  try {
+    return Sweep{sweeps.front().first, sweeps.back().last, {}, unite(0, sweeps.size())};
+  } catch (const core::RunError&) {
+    return std::nullopt;
+  }
+}
+
+// A window's poses (every step's substep boundaries) and where each step ends among them.
+struct WindowPoses {
+  std::vector<core::Pose> poses;
+  std::vector<std::size_t> step_end;
+
+  explicit WindowPoses(const std::vector<core::StepSpan>& window) : poses{window.front().poses.front()} {
+    for (const core::StepSpan& span : window) {
+      poses.insert(poses.end(), span.poses.begin() + 1, span.poses.end());
+      step_end.push_back(poses.size() - 1);
+    }
+  }
+};
+
 // One sweep of a window to take out of the rock: of cutter `cutter` (in Impl::cutters), of its
 // piece `piece`.
 struct PlannedSweep {
@@ -401,23 +437,28 @@ struct BrepEngine::Impl {
 
   // Plans the sweeps of every cutter's pieces over the window's `poses` into `kept` (whose
   // elements keep their addresses) and lists, cutter by cutter, those that can matter (all but
-  // those clear of the region of interest). The pieces are swept on both cores: nothing else
-  // runs before the first removal.
-  std::vector<PlannedSweep> plan(const std::vector<core::Pose>& poses, const std::vector<std::size_t>& step_end,
-                                 std::deque<std::vector<Sweep>>& kept) {
+  // those clear of the region of interest), their chips wanted where `measuring` and the
+  // cutter is measured. The pieces are swept on both cores: nothing else runs before the first
+  // removal. A piece whose chips are not wanted has its sweeps of the window united into one.
+  std::vector<PlannedSweep> plan(const WindowPoses& at, std::size_t window_index, bool measuring,
+                                 std::deque<std::vector<Sweep>>& kept, BrepWork& counts) const {
     const WallClock::time_point phase = WallClock::now();
+    const std::vector<core::Pose>& poses = at.poses;
+    const std::vector<std::size_t>& step_end = at.step_end;
     struct PieceSweeps {
       std::size_t cutter;
       const CutterPiece* piece;
       std::vector<Sweep>* sweeps;
+      bool chip_wanted;
       BrepWork counts;  // its sweeps, hulls and those skipped
     };
     std::vector<PieceSweeps> pieces;
     for (std::size_t c = 0; c < cutters.size(); ++c)
-      for (const CutterPiece& piece : cutters[c].pieces) pieces.push_back({c, &piece, &kept.emplace_back(), {}});
+      for (const CutterPiece& piece : cutters[c].pieces)
+        pieces.push_back({c, &piece, &kept.emplace_back(), measuring && measures_part(cutters[c].part), {}});
     tbb::parallel_for(std::size_t(0), pieces.size(), [&](std::size_t i) {
       PieceSweeps& p = pieces[i];
-      const SweptPart swept{scaled(p.piece->part.mesh, window_growth(work.windows)), p.piece->part.regions};
+      const SweptPart swept{scaled(p.piece->part.mesh, window_growth(window_index)), p.piece->part.regions};
       // Every sweep's vertices are the piece's at the window's poses: clear of the region of
       // interest, none of them need be built.
       if (region) {
@@ -428,23 +469,73 @@ struct BrepEngine::Impl {
           return;
         }
       }
-      plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, options.tolerance_mm, *p.sweeps, p.counts);
+      std::vector<Sweep> sweeps;
+      plan_sweeps(swept, poses, step_end, 0, poses.size() - 1, options.tolerance_mm, sweeps, p.counts);
+      p.counts.sweeps += sweeps.size();
+      for (Sweep& sweep : sweeps) {
+        if (in_region(sweep.solid.bounding_box()))
+          p.sweeps->push_back(std::move(sweep));
+        else
+          ++p.counts.skipped_sweeps;
+      }
+      if (!p.chip_wanted && p.sweeps->size() >= 2)
+        if (std::optional<Sweep> one = united_sweeps(*p.sweeps)) {
+          p.sweeps->clear();
+          p.sweeps->push_back(std::move(*one));
+        }
     });
     std::vector<PlannedSweep> planned;
     for (const PieceSweeps& p : pieces) {
-      work.sweeps += p.sweeps->size();
-      work.hull_sweeps += p.counts.hull_sweeps;
-      work.skipped_sweeps += p.counts.skipped_sweeps;
-      for (const Sweep& sweep : *p.sweeps) {
-        if (in_region(sweep.solid.bounding_box()))
-          planned.push_back({p.cutter, p.piece, &sweep});
-        else
-          ++work.skipped_sweeps;
-      }
+      counts.sweeps += p.counts.sweeps;
+      counts.hull_sweeps += p.counts.hull_sweeps;
+      counts.skipped_sweeps += p.counts.skipped_sweeps;
+      for (const Sweep& sweep : *p.sweeps) planned.push_back({p.cutter, p.piece, &sweep, p.chip_wanted});
     }
-    work.sweeps_s += seconds_since(phase);
+    counts.sweeps_s += seconds_since(phase);
     return planned;
   }
+
+  // A later window's sweeps, planned while the windows before it run (look_ahead()).
+  struct Ahead {
+    std::size_t first_step;
+    WindowPoses at;
+    std::deque<std::vector<Sweep>> kept;
+    std::vector<PlannedSweep> planned;
+    BrepWork counts;
+    tbb::task_group planning;  ///< runs the plan
+
+    explicit Ahead(const std::vector<core::StepSpan>& window) : first_step(window.front().index), at(window) {}
+    Ahead(const Ahead&) = delete;
+    Ahead& operator=(const Ahead&) = delete;
+    ~Ahead() {
+      try {
+        planning.wait();
+      } catch (...) {  // the run has failed already, or ends here: this plan's failure goes unseen
+      }
+    }
+  };
+
+  // The sweeps of `window` (at `at`): those look_ahead() planned, else planned now. Their
+  // solids go into `kept`.
+  std::vector<PlannedSweep> planned(const std::vector<core::StepSpan>& window, const WindowPoses& at, bool measuring,
+                                    std::deque<std::vector<Sweep>>& kept) {
+    while (!aheads.empty() && aheads.front()->first_step < window.front().index) aheads.pop_front();
+    if (!aheads.empty() && aheads.front()->first_step == window.front().index) {
+      const std::unique_ptr<Ahead> done = std::move(aheads.front());
+      aheads.pop_front();
+      done->planning.wait();  // rethrows the plan's failure
+      kept = std::move(done->kept);  // the elements keep their addresses
+      work.sweeps += done->counts.sweeps;
+      work.hull_sweeps += done->counts.hull_sweeps;
+      work.skipped_sweeps += done->counts.skipped_sweeps;
+      work.sweeps_s += done->counts.sweeps_s;
+      return std::move(done->planned);
+    }
+    return plan(at, work.windows, measuring, kept, work);
+  }
+
+  // Declared last, so destroyed first: their plans read the members above.
+  std::deque<std::unique_ptr<Ahead>> aheads;  ///< by window, the earliest first
 
   // After a removal that took out `taken`, whose faces the rock keeps are labelled as its
   // surface now (a later chip's faces from the rock must be told from its sweep's: rock normal,
@@ -460,9 +551,10 @@ struct BrepEngine::Impl {
     work.settle_s += seconds_since(phase);
   }
 
-  // Takes `planned`'s sweep out of the rock and hands it to `removed` with its chip. A sweep
-  // whose removal fails is swept again from the piece grown (what the rock is left as is then
-  // those sweeps' doing). `part` and `steps` name the piece and the window in errors.
+  // Takes `planned`'s sweep out of the rock and, if its chip is wanted, hands it to `removed`
+  // with its chip. A sweep whose removal fails is swept again from the piece grown (what the
+  // rock is left as is then those sweeps' doing). `part` and `steps` name the piece and the
+  // window in errors.
   void take(const PlannedSweep& planned, const std::string& part, const std::vector<core::Pose>& poses,
             const std::vector<std::size_t>& step_end, const std::string& steps, std::deque<std::vector<Sweep>>& kept,
             const RemovedChip& removed) {
@@ -506,7 +598,7 @@ struct BrepEngine::Impl {
   }
 
   // Takes the sweeps of `group`, pairwise apart, out of the rock with one boolean, and hands
-  // each to `removed` with its chip: the boolean's cost grows with the rock's faces, nearly all
+  // each whose chip is wanted to `removed` with its chip: the boolean's cost grows with the rock's faces, nearly all
   // of them far from any one sweep (a sweep of the default bit's cutters: 0.09 s on the rock of
   // 130,000 faces, 0.02 s on the rock around it). Where that boolean fails, the sweeps are
   // taken one by one (take()). `names` name the cutters in errors.
@@ -585,6 +677,7 @@ double BrepEngine::sagitta_tolerance_mm() const { return impl_->options.toleranc
 void BrepEngine::start(const core::Bit& bit, const core::RockOptions& rock, const core::Motion& motion,
                        double end_time_s) {
   Impl& m = *impl_;
+  m.aheads.clear();
   m.bit = &bit;
   m.cutters.clear();
   m.work = {};
@@ -663,6 +756,19 @@ std::size_t BrepEngine::window_steps(const core::Motion& motion, const core::Sch
 
 core::StepInteractions BrepEngine::advance(const core::StepSpan& span) { return advance_window({span}).front(); }
 
+void BrepEngine::look_ahead(const std::vector<core::StepSpan>& next_window) {
+  Impl& m = *impl_;
+  if (next_window.empty()) return;
+  if (!m.aheads.empty() && m.aheads.back()->first_step >= next_window.front().index) return;
+  if (m.region && next_window.front().times_s.front() >= m.region->t1_s) return;  // not run
+  const std::size_t index = m.work.windows + 1;  // the one after the current window, m.work.windows
+  const bool measuring = m.measures(next_window);
+  Impl::Ahead* ahead = m.aheads.emplace_back(std::make_unique<Impl::Ahead>(next_window)).get();
+  ahead->planning.run([&m, ahead, index, measuring] {
+    ahead->planned = m.plan(ahead->at, index, measuring, ahead->kept, ahead->counts);
+  });
+}
+
 std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector<core::StepSpan>& window) {
   Impl& m = *impl_;
   BrepWork& work = m.work;
@@ -679,13 +785,9 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
   }
   const bool measuring = m.measures(window);
 
-  // The window's poses (every step's substep boundaries) and where each step ends among them.
-  std::vector<core::Pose> poses{window.front().poses.front()};
-  std::vector<std::size_t> step_end;
-  for (const core::StepSpan& span : window) {
-    poses.insert(poses.end(), span.poses.begin() + 1, span.poses.end());
-    step_end.push_back(poses.size() - 1);
-  }
+  const WindowPoses at(window);
+  const std::vector<core::Pose>& poses = at.poses;
+  const std::vector<std::size_t>& step_end = at.step_end;
   const std::string steps = window.size() == 1 ? step_name(window, 0)
                                                : "steps " + std::to_string(window.front().index) + " to " +
                                                      std::to_string(window.back().index);
@@ -721,10 +823,9 @@ std::vector<core::StepInteractions> BrepEngine::advance_window(const std::vector
       timed(work.chips_s, start);
     });
   };
+  const std::vector<PlannedSweep> planned = m.planned(window, at, measuring, kept);
   try {
     tbb::this_task_arena::isolate([&] {
-      std::vector<PlannedSweep> planned = m.plan(poses, step_end, kept);
-      for (PlannedSweep& sweep : planned) sweep.chip_wanted = measuring && m.measures_part(m.cutters[sweep.cutter].part);
       const RemovedChip removed = [&](const PlannedSweep& sweep, ExactSolid chip) {
         cut_chip(jobs.emplace_back(ChipJob{sweep.cutter, sweep.piece, sweep.sweep, std::move(chip)}));
       };

@@ -83,6 +83,9 @@ public:
   std::vector<core::StepInteractions> advance_window(const std::vector<core::StepSpan>& window) override;
   /// One step as a window of its own.
   core::StepInteractions advance(const core::StepSpan& span) override;
+  /// Starts building the next window's sweeps (on the cores the current window's removals,
+  /// one after another, leave idle); advance_window() takes them, or builds its own.
+  void look_ahead(const std::vector<core::StepSpan>& next_window) override;
   core::EngineWork work() const override;
   const BrepWork& brep_work() const;
 

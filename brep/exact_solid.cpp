@@ -745,6 +745,18 @@ ExactSolid ExactSolid::intersection(const ExactSolid& other, const std::string& 
   return ExactSolid(std::move(common));
 }
 
+ExactSolid ExactSolid::united(const ExactSolid& other, const std::string& what) const {
+  ExactMesh first = impl_->mesh, second = other.impl_->mesh;
+  auto both = std::make_unique<Impl>();
+  both->mesh = labelled_empty();
+  both->kept_exact = true;
+  const bool manifold = corefined(what, [&] {
+    return PMP::corefine_and_compute_union(first, second, both->mesh, CGAL::parameters::visitor(LabelVisitor()));
+  });
+  check_output(both->mesh, manifold, what, "the boolean's result");
+  return ExactSolid(std::move(both));
+}
+
 ExactSolid ExactSolid::transformed(const core::Pose& pose) const {
   const core::Mat3 r = pose.matrix();
   const core::Vec3& t = pose.translation;

@@ -68,6 +68,10 @@ public:
   /// @throw core::RunError "<what>: ..." as remove().
   ExactSolid intersection(const ExactSolid& other, const std::string& what) const;
 
+  /// This solid and `other` as one (both unchanged), with exact coordinates.
+  /// @throw core::RunError "<what>: ..." as remove().
+  ExactSolid united(const ExactSolid& other, const std::string& what) const;
+
   /// Between operations: within `where`, merges away the vertices inside flat regions (the
   /// splits corefinement leaves on faces cut again and again) and rounds the coordinates to
   /// double, undoing the rounding on the faces where it would make the surface intersect itself;

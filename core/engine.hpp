@@ -69,6 +69,11 @@ public:
     for (const StepSpan& span : window) out.push_back(advance(span));
     return out;
   }
+  /// The window after the one the next advance_window() call takes, given just before that
+  /// call (not after the last window): an engine may start on what depends only on its poses
+  /// while the current window runs (the exact engine builds its sweeps on the cores its
+  /// removals leave idle). advance_window() must not depend on it. The default does nothing.
+  virtual void look_ahead(const std::vector<StepSpan>& next_window) { (void)next_window; }
   /// The account of the work done so far; zeros for an engine that keeps none.
   virtual EngineWork work() const { return {}; }
 };

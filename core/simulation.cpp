@@ -94,17 +94,25 @@ RunResult run_simulation(const SimulationInputs& inputs, Engine& engine, Progres
   const std::size_t total = result.schedule.step_count();
   const std::size_t window_steps = std::max<std::size_t>(1, engine.window_steps(motion, result.schedule));
   result.steps.reserve(total);
-  for (std::size_t first = 0; first < total; first += window_steps) {
-    if (progress && progress->cancelled()) throw RunError("cancelled at step " + std::to_string(first));
-    phase = Clock::now();
-    const std::size_t end = std::min(total, first + window_steps);
+  const auto window_from = [&](std::size_t first) {
     std::vector<StepSpan> window;
-    for (std::size_t k = first; k < end; ++k) {
+    for (std::size_t k = first; k < std::min(total, first + window_steps); ++k) {
       const double t0 = result.schedule.times_s[k], t1 = result.schedule.times_s[k + 1];
       const int substeps = substep_count(motion, t0, t1, radius, engine.sagitta_tolerance_mm());
       window.push_back(make_span(motion, result.schedule, k, substeps));
     }
+    return window;
+  };
+  phase = Clock::now();
+  std::vector<StepSpan> window = window_from(0);
+  times.kinematics_s += seconds_since(phase);
+  for (std::size_t first = 0; first < total; first += window_steps) {
+    if (progress && progress->cancelled()) throw RunError("cancelled at step " + std::to_string(first));
+    const std::size_t end = std::min(total, first + window_steps);
+    phase = Clock::now();
+    std::vector<StepSpan> next = window_from(end);
     times.kinematics_s += seconds_since(phase);
+    if (!next.empty()) engine.look_ahead(next);
     phase = Clock::now();
     std::vector<StepInteractions> interactions = engine.advance_window(window);
     times.engine_s += seconds_since(phase);
@@ -134,6 +142,7 @@ RunResult run_simulation(const SimulationInputs& inputs, Engine& engine, Progres
     }
     times.forces_s += seconds_since(phase);
     if (progress) progress->on_step(end, total);
+    window = std::move(next);
   }
   result.work = engine.work();
   return result;

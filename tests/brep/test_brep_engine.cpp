@@ -290,7 +290,8 @@ TEST(BrepEngine, AWarmUpOnlyTakesItsRockOut) {
       const core::Interaction &x = a.interactions.parts[p], &y = b.interactions.parts[p];
       EXPECT_NEAR(x.cut.removed_volume_mm3, y.cut.removed_volume_mm3, 1e-9 * (1 + y.cut.removed_volume_mm3));
       EXPECT_NEAR(x.cut.depth_mm, y.cut.depth_mm, 1e-9);
-      EXPECT_NEAR(x.contact.overlap_volume_mm3, y.contact.overlap_volume_mm3, 1e-9 * (1 + y.contact.overlap_volume_mm3));
+      EXPECT_NEAR(x.contact.overlap_volume_mm3, y.contact.overlap_volume_mm3,
+                  1e-9 * (1 + y.contact.overlap_volume_mm3));
     }
   }
   std::printf("measured %.6f mm3 either way (%.6f); the warm-up, measured, %.3f mm3\n", removing.measured_volume,
@@ -336,6 +337,86 @@ TEST(BrepEngine, ARegionOfInterestWithAPartMeasuresItAlone) {
 
   everywhere.part = "no_such_part";
   EXPECT_THROW(simulate(twins, everywhere, add_twin), core::InputError);
+}
+
+// A piece whose chips are not wanted has its window's sweeps united and taken out at once: the
+// default bit's central table (cutter_b1_01), swept as hulls (4 a window here), in a region
+// about the axis that measures cutter_b3_01 alone, beside the same region measuring every part
+// (the table's hulls then taken out one by one, each chip cut into the steps'). The cutter's
+// chips are the same either way: the table takes the same rock before it.
+TEST(BrepEngine, SweepsWhoseChipsAreNotWantedGoOutUnited) {
+  const std::vector<std::string> centre_cut{"run.warmup_revolutions=0", "run.revolutions=0.2", "run.step_deg=6",
+                                            "brep.tolerance=0.05"};
+  RegionOfInterest centre;
+  centre.box.extend(core::Vec3(-16, -16, -20));
+  centre.box.extend(core::Vec3(16, 16, 5));
+  centre.t0_s = 0;
+  centre.t1_s = 1;
+  const SimulatedCase every_part = simulate(centre_cut, centre);
+  centre.part = "cutter_b3_01";
+  const SimulatedCase one_part = simulate(centre_cut, centre);
+  std::size_t part = 0;
+  while (every_part.bit.parts[part].name != centre.part) ++part;
+  double volume = 0;
+  for (std::size_t k = 0; k < every_part.result.steps.size(); ++k) {
+    const double expected = every_part.result.steps[k].interactions.parts[part].cut.removed_volume_mm3;
+    EXPECT_NEAR(one_part.result.steps[k].interactions.parts[part].cut.removed_volume_mm3, expected,
+                1e-9 * (1 + expected))
+        << "step " << k;
+    volume += expected;
+  }
+  std::printf("cutter_b3_01: %.4f mm3 in the region; %zu removals with every part measured, %zu with it alone\n",
+              volume, every_part.work.removals, one_part.work.removals);
+  EXPECT_GT(volume, 1.0);
+  EXPECT_GT(every_part.work.hull_sweeps, every_part.work.windows);  // the table: several hulls a window
+  EXPECT_LT(one_part.work.removals, every_part.work.removals);  // the hulls of a window in one
+}
+
+// The engine as run_simulation() drives it, without its look-ahead: each window's sweeps built
+// when the window comes.
+class WithoutLookAhead final : public core::Engine {
+public:
+  explicit WithoutLookAhead(BrepEngine& engine) : engine_(engine) {}
+  std::string name() const override { return engine_.name(); }
+  double sagitta_tolerance_mm() const override { return engine_.sagitta_tolerance_mm(); }
+  void start(const core::Bit& bit, const core::RockOptions& rock, const core::Motion& motion,
+             double end_time_s) override {
+    engine_.start(bit, rock, motion, end_time_s);
+  }
+  core::StepInteractions advance(const core::StepSpan& span) override { return engine_.advance(span); }
+  std::size_t window_steps(const core::Motion& motion, const core::Schedule& schedule) const override {
+    return engine_.window_steps(motion, schedule);
+  }
+  std::vector<core::StepInteractions> advance_window(const std::vector<core::StepSpan>& window) override {
+    return engine_.advance_window(window);
+  }
+
+private:
+  BrepEngine& engine_;
+};
+
+// The sweeps built ahead (look_ahead(), while the window before runs) are the ones built when
+// their window comes: the records are the same, but for the order in which a step's chip pieces,
+// cut on both cores, are summed.
+TEST(BrepEngine, SweepsBuiltAheadAreTheSame) {
+  const core::Config config = core::resolve_config(
+      nlohmann::json::object(), "test",
+      {"bit.template=single-cutter", "run.step_deg=6", "brep.tolerance=0.05", "run.warmup_revolutions=0",
+       "run.revolutions=0.3"});
+  const core::Bit bit = core::load_bit(config.bit);
+  const auto motion = core::make_motion(config.motion, bit);
+  const core::SimulationInputs in{&bit, motion.get(), &config.rock, config.run, 0};
+  BrepEngine ahead(config.brep), when_due(config.brep);
+  WithoutLookAhead plain(when_due);
+  const core::RunResult a = core::run_simulation(in, ahead), b = core::run_simulation(in, plain);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (std::size_t k = 0; k < a.steps.size(); ++k)
+    for (std::size_t p = 0; p < bit.parts.size(); ++p) {
+      const core::Interaction &x = a.steps[k].interactions.parts[p], &y = b.steps[k].interactions.parts[p];
+      EXPECT_NEAR(x.cut.removed_volume_mm3, y.cut.removed_volume_mm3, 1e-12 * (1 + y.cut.removed_volume_mm3));
+      EXPECT_NEAR(x.contact.area_mm2, y.contact.area_mm2, 1e-12 * (1 + y.contact.area_mm2));
+    }
+  EXPECT_GT(ahead.brep_work().windows, 2u);
 }
 
 // Regression: the default bit whirling backward, from a steady hole, stopped at its first window
