@@ -435,11 +435,13 @@ struct BrepEngine::Impl {
   // Whether bit part `part` is measured: every part, or the region of interest's.
   bool measures_part(int part) const { return region_part < 0 || part == region_part; }
 
-  // Plans the sweeps of every cutter's pieces over the window's `poses` into `kept` (whose
-  // elements keep their addresses) and lists, cutter by cutter, those that can matter (all but
-  // those clear of the region of interest), their chips wanted where `measuring` and the
-  // cutter is measured. The pieces are swept on both cores: nothing else runs before the first
-  // removal. A piece whose chips are not wanted has its sweeps of the window united into one.
+  // Plans the sweeps of every cutter's pieces over window `window_index` (its poses `at`) into
+  // `kept` (whose elements keep their addresses) and lists, cutter by cutter, those that can
+  // matter (all but those clear of the region of interest), their chips wanted where
+  // `measuring` and the cutter is measured; adds its counts and seconds to `counts`. The pieces
+  // are swept on all cores (beside the window before, from look_ahead()). A piece whose chips
+  // are not wanted has its sweeps of the window united into one. Reads only what stays as it
+  // is over a run.
   std::vector<PlannedSweep> plan(const WindowPoses& at, std::size_t window_index, bool measuring,
                                  std::deque<std::vector<Sweep>>& kept, BrepWork& counts) const {
     const WallClock::time_point phase = WallClock::now();
