@@ -209,6 +209,34 @@ TEST(Simulation, WrongRecordCountIsARunError) {
   }
 }
 
+// An engine of windows of 7 steps that notes what the loop tells it, in order.
+class WindowedEngine final : public FakeEngine {
+public:
+  std::vector<std::string> calls;  // "ahead K" or "window K", K its first step
+  std::size_t window_steps(const Motion&, const Schedule&) const override { return 7; }
+  std::vector<StepInteractions> advance_window(const std::vector<StepSpan>& window) override {
+    calls.push_back("window " + std::to_string(window.front().index));
+    return FakeEngine::advance_window(window);
+  }
+  void look_ahead(const std::vector<StepSpan>& next_window) override {
+    calls.push_back("ahead " + std::to_string(next_window.front().index));
+    EXPECT_LE(next_window.size(), 7u);
+  }
+};
+
+// Before each window the engine is given the one after it (what the exact engine builds its
+// sweeps for while the window runs), and nothing after the last.
+TEST(Simulation, EachWindowIsPreviewedBeforeTheOneBeforeItRuns) {
+  Case c;
+  c.inputs.run.warmup_revolutions = 0;
+  c.inputs.run.revolutions = 20.0 / 360;
+  c.inputs.run.step_rad = 1 * pi / 180;  // 20 steps: windows at 0, 7, 14
+  WindowedEngine engine;
+  const RunResult r = run_simulation(c.inputs, engine);
+  ASSERT_EQ(r.steps.size(), 20u);
+  EXPECT_EQ(engine.calls, (std::vector<std::string>{"ahead 7", "window 0", "ahead 14", "window 7", "window 14"}));
+}
+
 TEST(Schedule, LinearPassIsSteppedByDistance) {
   Bit bit = two_cutter_bit();
   MotionOptions o;
