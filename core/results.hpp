@@ -102,10 +102,9 @@ void write_steps_csv(std::ostream& out, const ResultsInputs& inputs);
 void write_cutters_csv(std::ostream& out, const ResultsInputs& inputs);
 
 /// contacts.csv, one row per contact part per step in which it touches (area > 0; none for a
-/// step the engine did not measure): step, t_s,
-/// part (name), role, volume_mm3, area_mm2, max_penetration_mm, mean_penetration_mm, patches,
-/// fn_N, ft_N, fx_N, fy_N, fz_N (force of the rock on the part, W), nx, ny, nz (mean outward
-/// normal of the part over the patch, W).
+/// step the engine did not measure): step, t_s, part (name), role, volume_mm3, area_mm2,
+/// max_penetration_mm, mean_penetration_mm, patches, fn_N, ft_N, fx_N, fy_N, fz_N (force of
+/// the rock on the part, W), nx, ny, nz (mean outward normal of the part over the patch, W).
 void write_contacts_csv(std::ostream& out, const ResultsInputs& inputs);
 
 /// Indices (into RunResult::steps, increasing) of the steps cutter `cutter_index` (into
