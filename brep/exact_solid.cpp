@@ -620,6 +620,18 @@ void check_output(const ExactMesh& output, bool manifold, const std::string& wha
 
 Kernel::FT exact_volume(const ExactMesh& mesh) { return mesh.is_empty() ? Kernel::FT(0) : PMP::volume(mesh); }
 
+// What `boolean` (one of PMP's corefine_and_compute_* into its third argument) gives on copies
+// of `a` and `b`, checked. Not tested for self-intersection, like remove()'s operands: they come
+// checked (from_mesh) or from corefinement, and on a chip's coplanar triangles the test is
+// decided on constructed points, at several times the boolean's cost.
+template <class Boolean>
+ExactMesh combined(const ExactMesh& a, const ExactMesh& b, const std::string& what, Boolean&& boolean) {
+  ExactMesh first = a, second = b, out = labelled_empty();
+  const bool manifold = corefined(what, [&] { return boolean(first, second, out); });
+  check_output(out, manifold, what, "the boolean's result");
+  return out;
+}
+
 }  // namespace
 
 FaceLabels face_labels(ExactMesh& mesh) { return mesh.add_property_map<Face, int>("f:label", 0).first; }
@@ -730,30 +742,20 @@ double ExactSolid::subtract(const ExactSolid& tool, const std::string& what) {
 }
 
 ExactSolid ExactSolid::intersection(const ExactSolid& other, const std::string& what) const {
-  ExactMesh first = impl_->mesh, second = other.impl_->mesh;
   auto common = std::make_unique<Impl>();
-  common->mesh = labelled_empty();
-  common->kept_exact = true;
-  // Not tested for self-intersection, like remove()'s operands: they come checked (from_mesh)
-  // or from corefinement, and on a chip's coplanar triangles the test is decided on constructed
-  // points, at several times the boolean's cost.
-  const bool manifold = corefined(what, [&] {
-    return PMP::corefine_and_compute_intersection(first, second, common->mesh,
-                                                  CGAL::parameters::visitor(LabelVisitor()));
+  common->mesh = combined(impl_->mesh, other.impl_->mesh, what, [](ExactMesh& a, ExactMesh& b, ExactMesh& out) {
+    return PMP::corefine_and_compute_intersection(a, b, out, CGAL::parameters::visitor(LabelVisitor()));
   });
-  check_output(common->mesh, manifold, what, "the boolean's result");
+  common->kept_exact = true;
   return ExactSolid(std::move(common));
 }
 
 ExactSolid ExactSolid::united(const ExactSolid& other, const std::string& what) const {
-  ExactMesh first = impl_->mesh, second = other.impl_->mesh;
   auto both = std::make_unique<Impl>();
-  both->mesh = labelled_empty();
-  both->kept_exact = true;
-  const bool manifold = corefined(what, [&] {
-    return PMP::corefine_and_compute_union(first, second, both->mesh, CGAL::parameters::visitor(LabelVisitor()));
+  both->mesh = combined(impl_->mesh, other.impl_->mesh, what, [](ExactMesh& a, ExactMesh& b, ExactMesh& out) {
+    return PMP::corefine_and_compute_union(a, b, out, CGAL::parameters::visitor(LabelVisitor()));
   });
-  check_output(both->mesh, manifold, what, "the boolean's result");
+  both->kept_exact = true;
   return ExactSolid(std::move(both));
 }
 
