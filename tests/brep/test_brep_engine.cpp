@@ -396,8 +396,10 @@ private:
 };
 
 // The sweeps built ahead (look_ahead(), while the window before runs) are the ones built when
-// their window comes: the records are the same, but for the order in which a step's chip pieces,
-// cut on both cores, are summed.
+// their window comes: the records are the same to 1e-12 of themselves (two runs without it
+// differ in their last digits too: what both cores do finishes in a different order from run
+// to run, a step's chip pieces summed so, and points evaluated exactly on one core before or
+// after the rock's rounding reads their intervals on the other).
 TEST(BrepEngine, SweepsBuiltAheadAreTheSame) {
   const core::Config config = core::resolve_config(
       nlohmann::json::object(), "test",
