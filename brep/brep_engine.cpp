@@ -323,6 +323,14 @@ std::optional<Sweep> united_sweeps(const std::vector<Sweep>& sweeps) {
   }
 }
 
+// Adds to `to` the sweeps counted in `from` and the seconds spent building them.
+void add_sweep_counts(BrepWork& to, const BrepWork& from) {
+  to.sweeps += from.sweeps;
+  to.hull_sweeps += from.hull_sweeps;
+  to.skipped_sweeps += from.skipped_sweeps;
+  to.sweeps_s += from.sweeps_s;
+}
+
 // A window's poses (every step's substep boundaries) and where each step ends among them.
 struct WindowPoses {
   std::vector<core::Pose> poses;
@@ -488,9 +496,7 @@ struct BrepEngine::Impl {
     });
     std::vector<PlannedSweep> planned;
     for (const PieceSweeps& p : pieces) {
-      counts.sweeps += p.counts.sweeps;
-      counts.hull_sweeps += p.counts.hull_sweeps;
-      counts.skipped_sweeps += p.counts.skipped_sweeps;
+      add_sweep_counts(counts, p.counts);
       for (const Sweep& sweep : *p.sweeps) planned.push_back({p.cutter, p.piece, &sweep, p.chip_wanted});
     }
     counts.sweeps_s += seconds_since(phase);
@@ -527,10 +533,7 @@ struct BrepEngine::Impl {
       aheads.pop_front();
       done->planning.wait();  // rethrows the plan's failure
       kept = std::move(done->kept);  // the elements keep their addresses
-      work.sweeps += done->counts.sweeps;
-      work.hull_sweeps += done->counts.hull_sweeps;
-      work.skipped_sweeps += done->counts.skipped_sweeps;
-      work.sweeps_s += done->counts.sweeps_s;
+      add_sweep_counts(work, done->counts);
       return std::move(done->planned);
     }
     return plan(at, work.windows, measuring, kept, work);
