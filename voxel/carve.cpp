@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "voxel/chord_search.hpp"
+#include "voxel/rock_sampler.hpp"
 
 namespace bitsim::voxel {
 namespace {
@@ -13,6 +14,14 @@ namespace {
 using openvdb::Index;
 
 constexpr int max_cuts = 40;  // cutting-plane steps per chord; a few suffice, this only guards
+constexpr std::size_t max_chip_lines = 32;  // thickest lines tried for one that ends in the table's path
+// The surface an edge leaves runs along the cutting direction; the rock a face stands against
+// faces it. A normal within 30 deg of square to the cutting direction counts as the first.
+const double along_cut_sin = std::sin(30 * core::deg);
+// How far ahead of the table a chip's thickness is read: past the corner the table's face
+// leaves rounded in the interpolated rock, which spans a few voxels (nearer, the inner
+// cutters' thin slow chips read thin; much further, the chip the table meets is not this one).
+constexpr double depth_look_ahead_voxels = 4;
 
 // The least distance to the swept table at one point: its value, and where it is reached
 // (chord, parameter along it, table gradient and nearest segment there).
@@ -135,7 +144,10 @@ struct Workspace {
   ChordSearch searches;               // of the points screen_chords left open
   std::vector<SweepPoint> least;      // of each point over a step's substep intervals
   std::vector<float> interval_stop;   // each point's stop for the next interval
-  std::vector<Coord> mostly_removed;  // voxels that lost at least half their rock (finish())
+  // Points of the surface the sweep leaves, each with that surface's normal out of the rock
+  // (finish() measures the chip's thickness from them).
+  std::vector<std::pair<core::Vec3, core::Vec3>> new_surface;
+  std::vector<std::pair<double, core::Vec3>> chip_lines;  // finish()'s thickness measures
 };
 
 // One carve() call. The sweep's box is walked in cubes of three sizes: every leaf-sized cube
@@ -147,7 +159,7 @@ struct Workspace {
 class Carver {
 public:
   Carver(const Grid& rock, const TableSweep& sweep, const VoxelFrame& frame, Workspace& work, Carving& out)
-      : sweep_(sweep), frame_(frame), accessor_(rock.getConstAccessor()), bg_(frame.background),
+      : sweep_(sweep), frame_(frame), accessor_(rock.getConstAccessor()), rock_before_(rock, frame), bg_(frame.background),
         eps_(frame.eps()), voxel_volume_(frame.h * frame.h * frame.h), tolerance_(0.002 * frame.h),
         cube_voxels_(make_cube_voxels(frame.h)), work_(work), out_(out) {
     out_.changes.clear();  // keeps its capacity for the next step's changes
@@ -157,7 +169,7 @@ public:
     out_.giveback_moment = core::Vec3::Zero();
     out_.box = core::Box{};
     out_.voxels_tested = out_.table_evaluations = 0;
-    work_.mostly_removed.clear();
+    work_.new_surface.clear();
   }
 
   void run() {
@@ -416,15 +428,11 @@ private:
       out_.cut.removed_volume_mm3 += dv;
       out_.cut.region_volume_mm3[static_cast<int>(region)] += dv;
       centroid_sum_ += dv * x;
-      if (dv >= 0.5 * voxel_volume_) work_.mostly_removed.push_back(ijk);
     }
     // The new rock surface is the sweep's: its normal, out of the rock, is minus the sweep's
     // gradient.
     normal_sum_ += after.delta * voxel_volume_ * outward;
-    if (std::abs(phi_new) <= frame_.h) {
-      depth_band_ = std::max(depth_band_, double(phi_new) - double(phi_old));
-      if (phi_old <= -bg_ + 1e-6f) depth_clamped_ = true;
-    }
+    if (std::abs(phi_new) <= 0.5 * frame_.h) work_.new_surface.emplace_back(x - double(phi_new) * outward, outward);
   }
 
   // A voxel of a smallest cube: its index offsets from the cube's first voxel, the matching
@@ -458,32 +466,98 @@ private:
     out_.centroid_weight = cut.removed_volume_mm3;
     out_.normal_weight = normal_sum_.norm();
     if (normal_sum_.norm() > 0) cut.rock_normal = normal_sum_.normalized();
-    // Depth of cut: the old and new surfaces' separation where the band reaches; a chip deeper
-    // than the band is measured by its extent along the rock normal instead.
-    if (!depth_clamped_) {
-      cut.depth_mm = depth_band_;
-      return;
+    // Depth of cut (core::CutRecord): the chip's largest thickness along the normal of the
+    // surface the table's edge leaves. A step's chip is a slice the table's travel long, at the
+    // centre of a bit less than a voxel, which the rock's interpolated distance cannot see
+    // across: each point of the new surface is carried ahead with the table, over as many
+    // steps as make depth_look_ahead_voxels, into rock the step began with uncut, and the
+    // thickness is measured there, in the chip the table is coming to. A line that meets the old surface
+    // outside the table's path (one from a flank, across the groove) has left the chip through
+    // the side of the sweep: the deepest lines are taken in turn until one ends in the path.
+    const RigidMap& start_to_table = sweep_.world_to_table.front();
+    const RigidMap& table_to_end = sweep_.table_to_world.back();
+    const core::Mat3 turn = table_to_end.rotation * start_to_table.rotation;  // the step's motion
+    const core::Vec3 shift = table_to_end.apply(start_to_table.translation);
+    const core::Vec3 table_centre = sweep_.table_to_world.front().translation;
+    const double travel = (turn * table_centre + shift - table_centre).norm();
+    const int steps_ahead =
+        travel > 0 ? std::clamp(static_cast<int>(std::ceil(depth_look_ahead_voxels * frame_.h / travel)), 1, 64) : 0;
+    const core::Box table = sweep_.sdf->local_box();
+    const double longest = (table.max - table.min).norm();
+    std::vector<std::pair<double, core::Vec3>>& lines = work_.chip_lines;  // thickness, where it ends
+    lines.clear();
+    for (auto [point, normal] : work_.new_surface) {
+      // Only where the surface runs along the cutting direction, as the table's edge leaves it
+      // (not where the table's face stands against the rock it is about to cut), and along its
+      // normal made square to that direction.
+      const core::Vec3 cutting = (turn * point + shift - point).normalized();
+      if (!(std::abs(normal.dot(cutting)) <= along_cut_sin)) continue;
+      normal = (normal - normal.dot(cutting) * cutting).normalized();
+      for (int k = 0; k < steps_ahead; ++k) {
+        point = turn * point + shift;
+        normal = turn * normal;
+      }
+      const double thickness = thickness_before(point, normal, longest);
+      if (thickness > 0) lines.emplace_back(thickness, point + thickness * normal);
     }
-    double lo_n = 1e300, hi_n = -1e300;
-    for (const Coord& ijk : work_.mostly_removed) {
-      const core::Vec3 x = frame_.centre(ijk);
-      lo_n = std::min(lo_n, x.dot(cut.rock_normal));
-      hi_n = std::max(hi_n, x.dot(cut.rock_normal));
+    std::sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (std::size_t i = 0; i < std::min(lines.size(), max_chip_lines); ++i) {
+      core::Vec3 end = lines[i].second;  // carried back to the step
+      for (int k = 0; k < steps_ahead; ++k) end = turn.transpose() * (end - shift);
+      if (in_sweep(end)) {
+        cut.depth_mm = lines[i].first;
+        break;
+      }
     }
-    cut.depth_mm = hi_n >= lo_n ? hi_n - lo_n + frame_.h : depth_band_;
+  }
+
+  // Whether `point` lies in the sweep, to within half a voxel: the least table distance along
+  // its chords, as the carving finds it.
+  bool in_sweep(const core::Vec3& point) {
+    const double within = 0.5 * frame_.h;
+    const auto end_at = [&](std::size_t i) {
+      const core::Vec3 local = sweep_.world_to_table[i].apply(point);
+      const CutterDistance d = sweep_.sdf->evaluate(local);
+      return ChordEnd{local, d.phi, d.gradient, d.segment};
+    };
+    ChordEnd a = end_at(0);
+    for (std::size_t i = 1; i < sweep_.world_to_table.size(); ++i) {
+      const ChordEnd b = end_at(i);
+      SweepPoint best;
+      if (chord_minimum(*sweep_.sdf, a, b, within, -bg_, tolerance_, best, out_.table_evaluations) < within) return true;
+      a = b;
+    }
+    return false;
+  }
+
+  // How far the rock the step started from goes on from `point` along `direction`: stepping
+  // through its distance field, each step as long as the distance read (no surface is nearer;
+  // beyond the band it reads the band's width, still a bound), until it is left, the crossing
+  // then interpolated. 0 where it goes on past `longest` (the line runs out of the sweep
+  // through its ends, not through the rock surface the chip was cut from).
+  double thickness_before(const core::Vec3& point, const core::Vec3& direction, double longest) {
+    const double least_step = 0.25 * frame_.h;
+    double s = 0, s_before = 0, phi_before = 0;
+    for (;;) {
+      const double phi = rock_before_(point + s * direction);
+      if (phi >= 0) return s == 0 ? 0.0 : s_before + (s - s_before) * -phi_before / (phi - phi_before);
+      s_before = s;
+      phi_before = phi;
+      s += std::max(-phi, least_step);
+      if (s > longest) return 0;
+    }
   }
 
   const TableSweep& sweep_;
   const VoxelFrame& frame_;
   Grid::ConstAccessor accessor_;
+  RockSampler rock_before_;  ///< the rock at the step's start, which carve() does not change
   const float bg_;
   const double eps_, voxel_volume_, tolerance_;
   const std::array<CubeVoxel, cube_voxel_count> cube_voxels_;
   Workspace& work_;
   Carving& out_;
   core::Vec3 centroid_sum_ = core::Vec3::Zero(), normal_sum_ = core::Vec3::Zero();
-  double depth_band_ = 0;
-  bool depth_clamped_ = false;
 };
 
 }  // namespace

@@ -25,8 +25,10 @@ BitDesign pdc_8_5in_6blade() {
   d.cutter.chamfer_angle_rad = 45 * deg;
   d.cutter.back_rake_rad = 20 * deg;     // the usual face-cutter back rake
   d.layout.spacing_fraction = 0.2;       // <= 3.2 mm between neighbouring positions: each radius cut by
-                                         // two to three cutters, 32 cutters in all
+                                         // two to three cutters, 32 along the profile
   d.layout.innermost_radius_mm = 4;      // the centre cutter's table crosses the axis: no core left
+  d.layout.gauge_cutters_per_blade = 1;  // every blade cuts the wall to full gauge: a bent motor's bit
+                                         // reaches the wall at each blade in turn
   d.blades.count = 6;
   d.blades.primary_count = 3;
   d.blades.secondary_start_mm = 35;      // secondary blades start inside the nose

@@ -44,7 +44,7 @@ Table<ProfileDesign> profile_table() {
       quantity<T>("nose_radius", &T::nose_radius_mm, Q::length, Range::positive(), "nose arc radius"),
       quantity<T>("nose_position", &T::nose_position_mm, Q::length, Range::positive(), "radial position of the nose"),
       quantity<T>("shoulder_radius", &T::shoulder_radius_mm, Q::length, Range::positive(), "shoulder arc radius"),
-      quantity<T>("gauge_length", &T::gauge_length_mm, Q::length, Range::non_negative(), "axial length of the gauge"),
+      quantity<T>("gauge_length", &T::gauge_length_mm, Q::length, Range::positive(), "axial length of the gauge"),
   };
 }
 
@@ -52,7 +52,7 @@ Table<GaugeDesign> gauge_table() {
   using T = GaugeDesign;
   return {
       quantity<T>("relief", &T::relief_mm, Q::length, Range::non_negative(), "gauge pads' radial relief under the gauge radius"),
-      quantity<T>("angular_width", &T::angular_width_rad, Q::angle, {0, 90, false, true}, "gauge pad width about the axis"),
+      quantity<T>("angular_width", &T::angular_width_rad, Q::angle, {0, 90, true, true}, "gauge pad width about the axis"),
       quantity<T>("thickness", &T::thickness_mm, Q::length, Range::positive(), "gauge pad radial thickness"),
   };
 }

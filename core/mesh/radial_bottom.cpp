@@ -12,7 +12,7 @@ constexpr double unreached = std::numeric_limits<double>::infinity();
 }  // namespace
 
 RadialBottom::RadialBottom(double bin_mm, double reach_mm)
-    : bin_(bin_mm), lowest_(static_cast<std::size_t>(std::ceil(reach_mm / bin_mm)) + 1, unreached) {}
+    : bin_(bin_mm), lowest_(std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(reach_mm / bin_mm))), unreached) {}
 
 void RadialBottom::lower(double x, double y, double z) {
   const auto k = std::min(lowest_.size() - 1, static_cast<std::size_t>(std::sqrt(x * x + y * y) / bin_));

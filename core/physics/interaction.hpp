@@ -26,7 +26,7 @@ struct CutRecord {
   double removed_volume_mm3 = 0;
   std::array<double, cutter_region_count> region_volume_mm3{};  ///< split by CutterRegion
   double section_mm2 = 0;      ///< removed_volume / (|v_c| dt)
-  double depth_mm = 0;         ///< max depth of cut
+  double depth_mm = 0;         ///< depth of cut: the chip's largest thickness along the normal of the surface the cutter leaves, which is square to the cutting direction
   Vec3 rock_normal = Vec3::Zero();   ///< unit mean outward rock normal over the removed region
   Vec3 centroid = Vec3::Zero();      ///< of the removed volume, mm
   Vec3 velocity_mm_s = Vec3::Zero(); ///< of the bit material point at the centroid

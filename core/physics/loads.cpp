@@ -29,15 +29,35 @@ std::optional<double> lateral_azimuth_world(const Vec3& force_w, const Vec3& axi
 
 }  // namespace
 
-StepLoads bit_loads(const std::vector<PartForce>& forces, const Pose& pose, const LoadContext& context) {
-  assert(context.bit_diameter_mm > 0);
+StepLoads bit_loads(const std::vector<PartForce>& forces, const std::vector<PartRole>& roles, const Pose& pose,
+                    const LoadContext& context) {
+  assert(context.bit_diameter_mm > 0 && roles.size() == forces.size());
   StepLoads loads;
   const Vec3& centre = pose.translation;
-  for (const PartForce& f : forces) {
+  std::array<Vec3, part_role_count> role_force, role_moment;
+  role_force.fill(Vec3::Zero());
+  role_moment.fill(Vec3::Zero());
+  for (std::size_t i = 0; i < forces.size(); ++i) {
+    const PartForce& f = forces[i];
+    const Vec3 moment = (f.point - centre).cross(f.force_N);
     loads.force_world_N += f.force_N;
-    loads.moment_world_Nmm += (f.point - centre).cross(f.force_N);
+    loads.moment_world_Nmm += moment;
+    role_force[static_cast<std::size_t>(roles[i])] += f.force_N;
+    role_moment[static_cast<std::size_t>(roles[i])] += moment;
   }
   const Eigen::Quaterniond world_to_bit = pose.rotation.conjugate();
+  const auto share = [&](const Vec3& force_w, const Vec3& moment_w) {
+    const Vec3 f = world_to_bit * force_w, m = world_to_bit * moment_w;
+    return LoadShare{f.z(), m.z(), std::hypot(f.x(), f.y())};
+  };
+  Vec3 rubbing_force = Vec3::Zero(), rubbing_moment = Vec3::Zero();
+  for (std::size_t r = 0; r < part_role_count; ++r) {
+    loads.by_role[r] = share(role_force[r], role_moment[r]);
+    if (removes_rock(static_cast<PartRole>(r))) continue;
+    rubbing_force += role_force[r];
+    rubbing_moment += role_moment[r];
+  }
+  loads.rubbing = share(rubbing_force, rubbing_moment);
   loads.force_bit_N = world_to_bit * loads.force_world_N;
   loads.moment_bit_Nmm = world_to_bit * loads.moment_world_Nmm;
 
@@ -71,6 +91,24 @@ StepLoads bit_loads(const std::vector<PartForce>& forces, const Pose& pose, cons
       lateral_azimuth_world(loads.force_world_N, pose.rotate(Vec3::UnitZ()));
   if (azimuth) loads.walk_angle_rad = wrap_angle(*azimuth - context.build_direction_rad);
   return loads;
+}
+
+namespace {
+constexpr std::array<PartRole, 4> rubbing_roles{PartRole::blade, PartRole::gauge, PartRole::substrate, PartRole::body};
+}  // namespace
+
+const std::array<const char*, reported_share_count>& reported_share_names() {
+  static const std::array<const char*, reported_share_count> names{
+      "cutting", "rubbing", to_string(rubbing_roles[0]), to_string(rubbing_roles[1]), to_string(rubbing_roles[2]),
+      to_string(rubbing_roles[3])};
+  return names;
+}
+
+std::array<LoadShare, reported_share_count> reported_shares(const StepLoads& loads) {
+  std::array<LoadShare, reported_share_count> out{loads.cutting(), loads.rubbing};
+  for (std::size_t i = 0; i < rubbing_roles.size(); ++i)
+    out[2 + i] = loads.by_role[static_cast<std::size_t>(rubbing_roles[i])];
+  return out;
 }
 
 Statistics statistics(std::vector<double> values) {

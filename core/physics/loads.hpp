@@ -2,8 +2,10 @@
 /// @file loads.hpp
 /// @brief Bit-scale loads from per-part forces (docs/physics.md, "Bit loads") and run statistics.
 
+#include <array>
 #include <vector>
 
+#include "core/bit/bit.hpp"
 #include "core/physics/forces.hpp"
 #include "core/base/pose.hpp"
 
@@ -15,6 +17,13 @@ struct LoadContext {
   double rop_mm_s = 0;              ///< for MSE and depth of cut per revolution
   double spin_rate_rad_s = 0;       ///< bit speed relative to the rock (>= 0; 2 pi N), for MSE and depth of cut
   double build_direction_rad = 0;   ///< azimuth (W, from +X toward +Y) the walk angle is measured from
+};
+
+/// The part of the bit's loads that some of its parts bear.
+struct LoadShare {
+  double wob_N = 0;         ///< axial force, as StepLoads::wob_N
+  double tob_Nmm = 0;       ///< torque about the bit axis, as StepLoads::tob_Nmm
+  double side_force_N = 0;  ///< magnitude of these parts' force normal to the bit axis
 };
 
 /// Loads on the bit over one step. Forces are those of the rock on the bit; moments are about
@@ -36,12 +45,28 @@ struct StepLoads {
   /// on the horizontal plane, minus the build direction, wrapped to (-pi, pi]; 0 without one.
   double walk_angle_rad = 0;
   double doc_per_rev_mm = 0;            ///< ROP / N (0 when the bit does not spin)
+  /// The shares of the parts of each role, indexed by PartRole: the cutters' tables cutting,
+  /// and each kind of contact part rubbing. Their WOB and TOB add up to the bit's; their side
+  /// forces, magnitudes of vectors, do not.
+  std::array<LoadShare, part_role_count> by_role{};
+  LoadShare rubbing;                    ///< every contact part together
+  const LoadShare& cutting() const { return by_role[static_cast<std::size_t>(PartRole::cutter)]; }
 };
 
+/// The shares results report, in this order: the cutting, the rubbing, then the rubbing of each
+/// kind of contact part.
+constexpr std::size_t reported_share_count = 6;
+constexpr std::size_t rubbing_share_index = 1;
+/// "cutting", "rubbing", "blade", "gauge", "substrate", "body".
+const std::array<const char*, reported_share_count>& reported_share_names();
+std::array<LoadShare, reported_share_count> reported_shares(const StepLoads& loads);
+
 /// Integrates the part forces of one step at bit pose `pose` (B -> W): sums forces and their
-/// moments about the face centre pose.translation in W, then expresses both in B. The bit is
-/// taken to turn about its own -z (clockwise seen from the surface, as drill strings turn).
-StepLoads bit_loads(const std::vector<PartForce>& forces, const Pose& pose, const LoadContext& context);
+/// moments about the face centre pose.translation in W, then expresses both in B; the same for
+/// the forces of each role (`roles`, one per force). The bit is taken to turn about its own -z
+/// (clockwise seen from the surface, as drill strings turn).
+StepLoads bit_loads(const std::vector<PartForce>& forces, const std::vector<PartRole>& roles, const Pose& pose,
+                    const LoadContext& context);
 
 /// Summary of a series (docs/results.md).
 struct Statistics {

@@ -1,6 +1,6 @@
 #pragma once
 /// @file rock.hpp
-/// @brief The rock a run drills: its initial shape and its layers (docs/voxel-engine.md, "The initial rock").
+/// @brief The rock a run drills: its initial shape and its layers (docs/motions.md, "The initial rock").
 
 #include <string>
 #include <vector>

@@ -1,4 +1,5 @@
 // The per-step CSV files of a results folder (results.hpp).
+#include <cmath>
 #include <cassert>
 #include <ostream>
 #include <string>
@@ -18,10 +19,14 @@ long long as_count(std::size_t n) { return static_cast<long long>(n); }
 
 void write_steps_csv(std::ostream& out, const Case& c, const RunResult& run) {
   const Bit& bit = c.bit();
-  CsvWriter csv(out, {"step", "t_s", "measured", "bit_angle_deg", "x_mm", "y_mm", "z_mm", "qw", "qx", "qy", "qz",
-                      "wob_N", "tob_Nm", "side_force_x_N", "side_force_y_N", "side_force_N", "moment_x_Nm",
-                      "moment_y_Nm", "moment_z_Nm", "mse_MPa", "removed_volume_mm3", "contact_volume_mm3",
-                      "contact_area_mm2", "imbalance_pct", "aggressiveness", "walk_angle_deg", "bending_moment_Nm"});
+  std::vector<std::string> columns{"step", "t_s", "measured", "bit_angle_deg", "x_mm", "y_mm", "z_mm", "qw", "qx",
+                                   "qy", "qz", "wob_N", "tob_Nm", "side_force_x_N", "side_force_y_N",
+                                   "side_force_N", "moment_x_Nm", "moment_y_Nm", "moment_z_Nm", "mse_MPa",
+                                   "removed_volume_mm3", "contact_volume_mm3", "contact_area_mm2", "imbalance_pct",
+                                   "aggressiveness", "walk_angle_deg", "bending_moment_Nm"};
+  for (const char* share : reported_share_names())
+    for (const char* load : {"_wob_N", "_tob_Nm", "_side_force_N"}) columns.push_back(share + std::string(load));
+  CsvWriter csv(out, columns);
   for (const StepResult& step : run.steps) {
     assert(step.interactions.parts.size() == bit.parts.size());
     double contact_volume = 0, contact_area = 0;
@@ -45,6 +50,8 @@ void write_steps_csv(std::ostream& out, const Case& c, const RunResult& run) {
     csv.number(l.mse_MPa).number(removed_volume_mm3(bit, step)).number(contact_volume).number(contact_area);
     csv.number(100 * l.imbalance).number(l.aggressiveness).number(l.walk_angle_rad / deg);
     csv.number(l.bending_moment_Nmm * Nm_per_Nmm);
+    for (const LoadShare& s : reported_shares(l))
+      csv.number(s.wob_N).number(s.tob_Nmm * Nm_per_Nmm).number(s.side_force_N);
     csv.end_row();
   }
 }
@@ -80,7 +87,8 @@ void write_cutters_csv(std::ostream& out, const Case& c, const RunResult& run) {
 void write_contacts_csv(std::ostream& out, const Case& c, const RunResult& run) {
   const Bit& bit = c.bit();
   CsvWriter csv(out, {"step", "t_s", "part", "role", "volume_mm3", "area_mm2", "max_penetration_mm",
-                      "mean_penetration_mm", "patches", "fn_N", "ft_N", "fx_N", "fy_N", "fz_N", "nx", "ny", "nz"});
+                      "mean_penetration_mm", "patches", "fn_N", "ft_N", "fx_N", "fy_N", "fz_N", "nx", "ny", "nz",
+                      "x_mm", "y_mm", "z_mm", "radius_mm", "height_mm"});
   for (const StepResult& step : run.steps) {
     if (!step.interactions.recorded) continue;
     for (std::size_t p = 0; p < bit.parts.size(); ++p) {
@@ -93,6 +101,10 @@ void write_contacts_csv(std::ostream& out, const Case& c, const RunResult& run) 
       csv.count(c.patches).number(force.normal_N).number(force.tangential_N);
       csv.number(force.force_N.x()).number(force.force_N.y()).number(force.force_N.z());
       csv.number(c.normal.x()).number(c.normal.y()).number(c.normal.z());
+      // Where on the bit it rubs: the patch's centroid in B, as a radius and a height.
+      const Vec3 on_bit = step.pose.inverse().apply(c.centroid);
+      csv.number(c.centroid.x()).number(c.centroid.y()).number(c.centroid.z());
+      csv.number(std::hypot(on_bit.x(), on_bit.y())).number(on_bit.z());
       csv.end_row();
     }
   }

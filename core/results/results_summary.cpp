@@ -76,6 +76,25 @@ Json loads_json(const std::vector<const StepResult*>& measured) {
   loads["aggressiveness"] = statistics_json(aggressiveness);
   loads["walk_angle_deg"] = statistics_json(walk);
   loads["doc_per_rev_mm"] = statistics(doc).mean;
+  // Who bears them: the cutters cutting and the contact parts rubbing, all and by role.
+  std::array<std::vector<double>, reported_share_count> share_wob, share_tob, share_side;
+  for (const StepResult* step : measured) {
+    const std::array<LoadShare, reported_share_count> shares = reported_shares(step->loads);
+    for (std::size_t i = 0; i < reported_share_count; ++i) {
+      share_wob[i].push_back(shares[i].wob_N);
+      share_tob[i].push_back(shares[i].tob_Nmm * Nm_per_Nmm);
+      share_side[i].push_back(shares[i].side_force_N);
+    }
+  }
+  Json shares = Json::object();
+  for (std::size_t i = 0; i < reported_share_count; ++i)
+    shares[reported_share_names()[i]] = Json{{"wob_N", statistics_json(share_wob[i])},
+                                             {"tob_Nm", statistics_json(share_tob[i])},
+                                             {"side_force_N", statistics_json(share_side[i])}};
+  loads["shares"] = shares;
+  // The rubbing's part of the mean WOB, the share a bit designer reads first.
+  const double mean_wob = statistics(wob).mean;
+  loads["rubbing_wob_pct"] = mean_wob > 0 ? 100 * statistics(share_wob[rubbing_share_index]).mean / mean_wob : 0.0;
   return loads;
 }
 

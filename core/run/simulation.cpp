@@ -73,7 +73,9 @@ void complete_step(StepResult& step, const Case& c) {
       step.forces[p] = contact_force(record.contact, layer.contact);
     }
   }
-  step.loads = bit_loads(step.forces, pose_mid, load_context(c));
+  std::vector<PartRole> roles;
+  for (const Part& part : bit.parts) roles.push_back(part.role);
+  step.loads = bit_loads(step.forces, roles, pose_mid, load_context(c));
 }
 
 RunResult run_simulation(const Case& c, Engine& engine, ProgressHook* progress) {

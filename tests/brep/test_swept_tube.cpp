@@ -185,7 +185,7 @@ TEST(SweptTube, TablesTurningWithTheBitSweepTubesThatAreSolids) {
     if (!swept_tube({part.mesh, part.triangle_regions}, sides, window, face_label::sweep_front))
       folding.push_back(part.name);
   }
-  EXPECT_EQ(tables, 32);
+  EXPECT_EQ(tables, static_cast<int>(bit.cutters.size()));
   EXPECT_EQ(folding, std::vector<std::string>{"cutter_b1_01"});
 }
 

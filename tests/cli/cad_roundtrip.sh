@@ -9,9 +9,9 @@ source "$(dirname "$0")/lib.bash"
 columns() { awk '$2 ~ /^[0-9]+$/ && ($3 == "main" || $3 == "backup") { print $1, $2, $4, $5, $6, $7, $10, $11 }' "$1"; }
 columns "$WORK/generated.txt" > "$WORK/a"
 columns "$WORK/imported.txt" > "$WORK/b"
-[ "$(wc -l < "$WORK/a")" -eq 32 ] || fail "expected 32 cutters, got $(wc -l < "$WORK/a")"
+[ "$(wc -l < "$WORK/a")" -eq 38 ] || fail "expected 38 cutters, got $(wc -l < "$WORK/a")"
 diff "$WORK/a" "$WORK/b" || fail "imported cutters differ from the generated ones"
-head -n 1 "$WORK/imported.txt" | grep -q "diameter 215.9 mm, 6 blades, 32 cutters, reach radius 107.95 mm" \
+head -n 1 "$WORK/imported.txt" | grep -q "diameter 215.9 mm, 6 blades, 38 cutters, reach radius 107.95 mm" \
   || fail "imported bit summary: $(head -n 1 "$WORK/imported.txt")"
 
 # The imported cutters are taken as the chamfered cylinders they are: the voxel engine sweeps

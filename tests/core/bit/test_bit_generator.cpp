@@ -457,9 +457,11 @@ TEST(BitGenerator, OverlappingExplicitPositionsAreRejected) {
 
 TEST(BitGenerator, GaugeCuttersSitOnTheGaugeLine) {
   BitDesign d = template_design("pdc-8.5in-6blade");
-  d.layout.gauge_cutters_per_blade = 1;
+  ASSERT_EQ(d.layout.gauge_cutters_per_blade, 1);  // the template's: every blade cuts the wall
   const Bit bit = generate_bit(d);
-  const Bit& plain = generated("pdc-8.5in-6blade");
+  d.layout.gauge_cutters_per_blade = 0;
+  const Bit plain = generate_bit(d);
+  d.layout.gauge_cutters_per_blade = 1;
   ASSERT_EQ(bit.cutters.size(), plain.cutters.size() + 6);
   std::map<int, int> on_gauge;
   for (const Cutter& c : bit.cutters) {

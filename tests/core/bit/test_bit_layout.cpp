@@ -97,6 +97,7 @@ TEST(BitLayout, TheAutomaticLayoutCoversTheProfileToTheGauge) {
 TEST(BitLayout, ExplicitPositionsAreTakenAsGivenOrRefusedNamingTheEntry) {
   BitDesign design = template_design("pdc-8.5in-6blade");
   design.layout.radial_positions = {{10, 60}, {}, {30}, {}, {80}, {}};
+  design.layout.gauge_cutters_per_blade = 0;
   const Profile profile(design.profile, design.diameter_mm);
   const std::vector<BladeInfo> blades = blade_arrangement(design.blades);
   const std::vector<PlacedCutter> cutters = lay_out_cutters(design, profile, blades);

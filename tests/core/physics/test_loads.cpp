@@ -19,6 +19,11 @@ PartForce force_at(const Vec3& force, const Vec3& point) {
   return f;
 }
 
+// The bit loads of forces all borne by cutters.
+StepLoads loads_of(const std::vector<PartForce>& forces, const Pose& pose, const LoadContext& c) {
+  return bit_loads(forces, std::vector<PartRole>(forces.size(), PartRole::cutter), pose, c);
+}
+
 LoadContext context(double diameter, double rop, double spin, double build_direction = 0) {
   LoadContext c;
   c.bit_diameter_mm = diameter;
@@ -33,7 +38,7 @@ LoadContext context(double diameter, double rop, double spin, double build_direc
 // M = p x F = (0, -15000, 25000) N mm.
 TEST(BitLoads, SingleCutterByHand) {
   const std::vector<PartForce> forces{force_at(Vec3(0, 500, 300), Vec3(50, 0, 0))};
-  const StepLoads l = bit_loads(forces, Pose::identity(), context(200, 10, 2 * pi));
+  const StepLoads l = loads_of(forces, Pose::identity(), context(200, 10, 2 * pi));
   EXPECT_NEAR(l.wob_N, 300, 1e-12);
   EXPECT_NEAR(l.tob_Nmm, 25000, 1e-12);
   EXPECT_GT(l.wob_N, 0);
@@ -49,16 +54,46 @@ TEST(BitLoads, SingleCutterByHand) {
   EXPECT_NEAR(l.doc_per_rev_mm, 10, 1e-12);  // 10 mm/s at 1 rev/s
 }
 
+// A cutter, a gauge pad and a blade: each role's share by hand, WOB and TOB adding up to the
+// bit's, the rubbing share the pad's and blade's together.
+TEST(BitLoads, CuttingAndRubbingShares) {
+  const std::vector<PartForce> forces{force_at(Vec3(0, 500, 300), Vec3(50, 0, 0)),
+                                      force_at(Vec3(-800, 100, 40), Vec3(100, 0, 30)),
+                                      force_at(Vec3(0, -60, 200), Vec3(0, 20, 5))};
+  const StepLoads l =
+      bit_loads(forces, {PartRole::cutter, PartRole::gauge, PartRole::blade}, Pose::identity(), context(200, 10, 2 * pi));
+  const LoadShare& cutting = l.cutting();
+  const LoadShare& gauge = l.by_role[static_cast<std::size_t>(PartRole::gauge)];
+  const LoadShare& blade = l.by_role[static_cast<std::size_t>(PartRole::blade)];
+  EXPECT_NEAR(cutting.wob_N, 300, 1e-12);
+  EXPECT_NEAR(cutting.tob_Nmm, 25000, 1e-12);  // 50 x 500
+  EXPECT_NEAR(cutting.side_force_N, 500, 1e-12);
+  EXPECT_NEAR(gauge.wob_N, 40, 1e-12);
+  EXPECT_NEAR(gauge.tob_Nmm, 100 * 100, 1e-12);
+  EXPECT_NEAR(gauge.side_force_N, std::hypot(800, 100), 1e-12);
+  EXPECT_NEAR(blade.wob_N, 200, 1e-12);
+  EXPECT_NEAR(blade.tob_Nmm, 0, 1e-12);  // the blade's point lies on the force's line about z
+  EXPECT_NEAR(l.rubbing.wob_N, 240, 1e-12);
+  EXPECT_NEAR(l.rubbing.tob_Nmm, 10000, 1e-12);
+  EXPECT_NEAR(l.rubbing.side_force_N, std::hypot(800, 40), 1e-12);
+  EXPECT_NEAR(cutting.wob_N + l.rubbing.wob_N, l.wob_N, 1e-12);
+  EXPECT_NEAR(cutting.tob_Nmm + l.rubbing.tob_Nmm, l.tob_Nmm, 1e-9);
+  for (const PartRole role : {PartRole::substrate, PartRole::body}) {
+    EXPECT_EQ(l.by_role[static_cast<std::size_t>(role)].wob_N, 0);
+    EXPECT_EQ(l.by_role[static_cast<std::size_t>(role)].side_force_N, 0);
+  }
+}
+
 TEST(BitLoads, WithoutPenetrationMseKeepsOnlyTheThrustTerm) {
   const std::vector<PartForce> forces{force_at(Vec3(0, 500, 300), Vec3(50, 0, 0))};
-  const StepLoads l = bit_loads(forces, Pose::identity(), context(200, 0, 2 * pi));
+  const StepLoads l = loads_of(forces, Pose::identity(), context(200, 0, 2 * pi));
   EXPECT_NEAR(l.mse_MPa, 300 / (pi * 1e4), 1e-15);
   EXPECT_EQ(l.doc_per_rev_mm, 0);
 }
 
 TEST(BitLoads, NoWeightGivesNoImbalanceNorAggressiveness) {
   const std::vector<PartForce> forces{force_at(Vec3(0, 500, -300), Vec3(50, 0, 0))};
-  const StepLoads l = bit_loads(forces, Pose::identity(), context(200, 10, 2 * pi));
+  const StepLoads l = loads_of(forces, Pose::identity(), context(200, 10, 2 * pi));
   EXPECT_LT(l.wob_N, 0);
   EXPECT_EQ(l.imbalance, 0);
   EXPECT_EQ(l.aggressiveness, 0);
@@ -71,8 +106,8 @@ TEST(BitLoads, BitFrameLoadsDoNotDependOnWhereTheBitIs) {
   std::vector<PartForce> moved;
   for (const PartForce& f : local) moved.push_back(force_at(pose.rotate(f.force_N), pose.apply(f.point)));
   const LoadContext c = context(215.9, 5, 12);
-  const StepLoads a = bit_loads(local, Pose::identity(), c);
-  const StepLoads b = bit_loads(moved, pose, c);
+  const StepLoads a = loads_of(local, Pose::identity(), c);
+  const StepLoads b = loads_of(moved, pose, c);
   test::expect_vec_near(b.force_bit_N, a.force_bit_N, 1e-9);
   test::expect_vec_near(b.moment_bit_Nmm, a.moment_bit_Nmm, 1e-8);
   test::expect_vec_near(b.force_world_N, pose.rotate(a.force_bit_N), 1e-9);
@@ -140,7 +175,7 @@ TEST(BitLoads, EvenlySpacedCuttersCancelSideForceAndBendingMoment) {
   ring.model = detournay(50, 0.6);
   double removed = 0;
   const Pose pose = helix_pose(ring, 0.37);
-  const StepLoads l = bit_loads(ring_forces(ring, pose, 1e-3, &removed), pose, context(200, 0, ring.spin_rad_s));
+  const StepLoads l = loads_of(ring_forces(ring, pose, 1e-3, &removed), pose, context(200, 0, ring.spin_rad_s));
   EXPECT_GT(l.wob_N, 100);
   EXPECT_GT(l.tob_Nmm, 1000);
   EXPECT_LT(l.side_force_N, 1e-9 * l.wob_N);
@@ -155,7 +190,7 @@ void expect_work_equals_epsilon_volume(const Ring& ring, double epsilon) {
   double removed = 0, torque_work = 0, weight_work = 0;
   for (int k = 0; k < steps; ++k) {
     const Pose pose = helix_pose(ring, (k + 0.5) * step);  // mid-step, as the stepping loop does
-    const StepLoads l = bit_loads(ring_forces(ring, pose, step, &removed), pose,
+    const StepLoads l = loads_of(ring_forces(ring, pose, step, &removed), pose,
                                   context(200, ring.rop_mm_s, ring.spin_rad_s));
     torque_work += l.tob_Nmm * ring.spin_rad_s * step;   // TOB * dtheta
     weight_work += l.wob_N * ring.rop_mm_s * step;       // WOB * dz
@@ -172,7 +207,7 @@ TEST(BitLoads, TorqueWorkOfOneRevolutionEqualsEpsilonTimesRemovedVolume) {
   // and the torque is the hand value n eps A r, so V = n A 2 pi r over the revolution
   double removed = 0;
   const Pose pose = helix_pose(ring, 0);
-  const StepLoads l = bit_loads(ring_forces(ring, pose, 1, &removed), pose, context(200, 0, ring.spin_rad_s));
+  const StepLoads l = loads_of(ring_forces(ring, pose, 1, &removed), pose, context(200, 0, ring.spin_rad_s));
   EXPECT_NEAR(l.tob_Nmm, 5 * 50 * 4 * 60.0, 1e-8);
 }
 
@@ -204,7 +239,7 @@ TEST(BitLoads, MseEqualsEpsilonWhenTheCuttersRemoveTheWholeHoleSection) {
   ring.section_mm2 = bit_area * ring.rop_mm_s / (ring.cutters * speed);
   double removed = 0;
   const Pose pose = helix_pose(ring, 0.21);
-  const StepLoads l = bit_loads(ring_forces(ring, pose, 1e-3, &removed), pose,
+  const StepLoads l = loads_of(ring_forces(ring, pose, 1e-3, &removed), pose,
                                 context(diameter, ring.rop_mm_s, ring.spin_rad_s));
   const double expected = l.wob_N / bit_area + ring.spin_rad_s * l.tob_Nmm / (bit_area * ring.rop_mm_s);
   EXPECT_NEAR(l.mse_MPa, expected, 1e-12 * expected);
@@ -218,15 +253,15 @@ TEST(BitLoads, WalkAngleIsWrappedIntoMinusPiPi) {
   // side force toward azimuth -170 deg, build direction +170 deg: 20 deg, not -340 deg.
   const Vec3 toward(std::cos(-170 * deg), std::sin(-170 * deg), 0);
   const std::vector<PartForce> forces{force_at(Vec3(0, 0, 1000) + 200 * toward, Vec3::Zero())};
-  const StepLoads l = bit_loads(forces, Pose::identity(), context(200, 1, 1, 170 * deg));
+  const StepLoads l = loads_of(forces, Pose::identity(), context(200, 1, 1, 170 * deg));
   EXPECT_NEAR(l.walk_angle_rad, 20 * deg, 1e-12);
-  const StepLoads back = bit_loads(forces, Pose::identity(), context(200, 1, 1, -150 * deg));
+  const StepLoads back = loads_of(forces, Pose::identity(), context(200, 1, 1, -150 * deg));
   EXPECT_NEAR(back.walk_angle_rad, -20 * deg, 1e-12);
 }
 
 TEST(BitLoads, WalkAngleOfMinusPiIsReportedAsPi) {
   const std::vector<PartForce> forces{force_at(Vec3(200, 0, 1000), Vec3::Zero())};
-  const StepLoads l = bit_loads(forces, Pose::identity(), context(200, 1, 1, pi));
+  const StepLoads l = loads_of(forces, Pose::identity(), context(200, 1, 1, pi));
   EXPECT_GT(l.walk_angle_rad, 0);
   EXPECT_NEAR(l.walk_angle_rad, pi, 1e-15);
 }
@@ -238,9 +273,9 @@ TEST(BitLoads, WalkAngleUsesTheSideForceNormalToATiltedBitAxis) {
   const Pose pose{axis_angle(Vec3::UnitX(), 10 * deg), Vec3(0, 0, -500)};
   const Vec3 axis = pose.rotate(Vec3::UnitZ());
   const std::vector<PartForce> along_x{force_at(1000 * axis + 200 * pose.rotate(Vec3::UnitX()), pose.translation)};
-  EXPECT_NEAR(bit_loads(along_x, pose, context(200, 1, 1)).walk_angle_rad, 0, 1e-12);
+  EXPECT_NEAR(loads_of(along_x, pose, context(200, 1, 1)).walk_angle_rad, 0, 1e-12);
   const std::vector<PartForce> along_y{force_at(1000 * axis + 200 * pose.rotate(Vec3::UnitY()), pose.translation)};
-  const StepLoads l = bit_loads(along_y, pose, context(200, 1, 1, 30 * deg));
+  const StepLoads l = loads_of(along_y, pose, context(200, 1, 1, 30 * deg));
   EXPECT_NEAR(l.walk_angle_rad, 60 * deg, 1e-12);
   EXPECT_NEAR(l.side_force_N, 200, 1e-9);
   EXPECT_NEAR(l.wob_N, 1000, 1e-9);
@@ -248,7 +283,7 @@ TEST(BitLoads, WalkAngleUsesTheSideForceNormalToATiltedBitAxis) {
 
 TEST(BitLoads, NoSideForceMeansNoWalk) {
   const std::vector<PartForce> forces{force_at(Vec3(0, 0, 1000), Vec3::Zero())};
-  EXPECT_EQ(bit_loads(forces, Pose::identity(), context(200, 1, 1, 1.0)).walk_angle_rad, 0);
+  EXPECT_EQ(loads_of(forces, Pose::identity(), context(200, 1, 1, 1.0)).walk_angle_rad, 0);
 }
 
 // ---- statistics ----

@@ -140,6 +140,7 @@ RunResult rotary_run(const Bit& bit) {
       gauge.mean_penetration_mm = 0.01 * i;
       gauge.patches = 1;
       gauge.normal = Vec3(1, 0, 0);
+      gauge.centroid = Vec3(3, 4, 20 - s.t1_s);
       s.forces[4].normal_N = 7.0 * i;
       s.forces[4].force_N = Vec3(-7.0 * i, 0, 0);
     }
@@ -158,6 +159,10 @@ RunResult rotary_run(const Bit& bit) {
     l.mse_MPa = 20.0 + i;
     l.aggressiveness = 0.5;
     l.doc_per_rev_mm = 1;
+    // Cutting bears 80 % of it, the gauge pad the rest.
+    l.by_role[static_cast<std::size_t>(PartRole::cutter)] = {0.8 * l.wob_N, 0.9 * l.tob_Nmm, 40};
+    l.by_role[static_cast<std::size_t>(PartRole::gauge)] = {0.2 * l.wob_N, 0.1 * l.tob_Nmm, 7.0 * i};
+    l.rubbing = l.by_role[static_cast<std::size_t>(PartRole::gauge)];
     if (i == 1) {
       Flag f;
       f.part = 4;
@@ -282,6 +287,13 @@ TEST(Results, LoadStatisticsAreInOutputUnits) {
   expect_statistics(loads.at("walk_angle_deg"), 0.3 / deg, 0.3 / deg, 0.2 / deg, 0.4 / deg);
   expect_statistics(loads.at("side_force_N"), 50, 50, 0, 100);
   EXPECT_DOUBLE_EQ(loads.at("doc_per_rev_mm").get<double>(), 1);
+  // Who bears them: 80 % of the WOB the cutting, 20 % the gauge pad's rubbing.
+  const Json& shares = loads.at("shares");
+  expect_statistics(shares.at("cutting").at("wob_N"), 3600, 3600, 2400, 4800);
+  expect_statistics(shares.at("rubbing").at("tob_Nm"), 0.675, 0.675, 0.45, 0.9);
+  expect_statistics(shares.at("gauge").at("side_force_N"), 24.5, 24.5, 14, 35);
+  expect_statistics(shares.at("body").at("wob_N"), 0, 0, 0, 0);
+  EXPECT_DOUBLE_EQ(loads.at("rubbing_wob_pct").get<double>(), 20);
 }
 
 TEST(Results, CutterSummaryHasReachSumsStatisticsAndRubbing) {
@@ -395,7 +407,7 @@ TEST(Results, StepsCsvHasOneRowPerStepInOutputUnits) {
   const auto rows = parse_csv(read_text(dir.path() / "steps.csv"));
   ASSERT_EQ(rows.size(), 1 + step_count);
   const auto& h = rows[0];
-  EXPECT_EQ(h.size(), 27u);
+  EXPECT_EQ(h.size(), 27u + 6 * 3);  // and WOB, TOB, side force of the cutting, rubbing and four roles
   for (const auto& row : rows) EXPECT_EQ(row.size(), h.size());
   const auto& r3 = rows[1 + 3];
   EXPECT_EQ(r3[column(h, "step")], "3");
@@ -412,6 +424,10 @@ TEST(Results, StepsCsvHasOneRowPerStepInOutputUnits) {
   // Contact parts on step 3: substrate 2 (0.75 mm^3, 1 mm^2) and the gauge (1.5, 6).
   EXPECT_DOUBLE_EQ(std::stod(r3[column(h, "contact_volume_mm3")]), 2.25);
   EXPECT_DOUBLE_EQ(std::stod(r3[column(h, "contact_area_mm2")]), 7);
+  EXPECT_DOUBLE_EQ(std::stod(r3[column(h, "cutting_wob_N")]), 3200);
+  EXPECT_DOUBLE_EQ(std::stod(r3[column(h, "gauge_tob_Nm")]), 0.6);
+  EXPECT_DOUBLE_EQ(std::stod(r3[column(h, "rubbing_side_force_N")]), 21);
+  EXPECT_DOUBLE_EQ(std::stod(r3[column(h, "blade_wob_N")]), 0);
 }
 
 TEST(Results, CuttersAndContactsCsvRows) {
@@ -433,7 +449,7 @@ TEST(Results, CuttersAndContactsCsvRows) {
 
   const auto contacts = parse_csv(read_text(dir.path() / "contacts.csv"));
   const auto& hc = contacts[0];
-  EXPECT_EQ(hc.size(), 17u);
+  EXPECT_EQ(hc.size(), 22u);
   // In contact: substrate 2 on steps 1..5, the gauge on 0, 3, 5, the body on 4.
   ASSERT_EQ(contacts.size(), 1u + 5 + 3 + 1);
   std::size_t gauge_rows = 0;
@@ -450,6 +466,10 @@ TEST(Results, CuttersAndContactsCsvRows) {
       EXPECT_DOUBLE_EQ(std::stod(r[column(hc, "fx_N")]), -35);
       EXPECT_DOUBLE_EQ(std::stod(r[column(hc, "nx")]), 1);
       EXPECT_EQ(r[column(hc, "patches")], "1");
+      // The centroid in W, and in B (the bit 0.75 mm lower at step 5's end) as radius and height.
+      EXPECT_DOUBLE_EQ(std::stod(r[column(hc, "z_mm")]), 19.25);
+      EXPECT_DOUBLE_EQ(std::stod(r[column(hc, "radius_mm")]), 5);
+      EXPECT_DOUBLE_EQ(std::stod(r[column(hc, "height_mm")]), 20);
     }
   }
   EXPECT_EQ(gauge_rows, 3u);

@@ -100,19 +100,35 @@ std::vector<double> closest_approach(const std::vector<std::string>& overrides, 
 // No cutter of the default bit cuts into the hole over the motion's phases, and every cutter
 // comes to it (`every` cutter, where the bit turns on its own axis) or one does (where the bit is
 // carried round unturned, the others following in its track): the hole is what the motion's
-// periodic part sweeps.
-void expect_hole_swept(const std::vector<std::string>& overrides, double revolutions, int samples, bool every,
-                       double touching_mm) {
+// periodic part sweeps. Returns how near each came.
+std::vector<double> expect_hole_swept(const std::vector<std::string>& overrides, double revolutions, int samples,
+                                      bool every, double touching_mm) {
   const std::vector<double> closest = closest_approach(overrides, revolutions, samples);
   for (std::size_t c = 0; c < closest.size(); ++c) {
     EXPECT_GT(closest[c], -0.02) << "cutter " << c + 1 << " cuts into the rock";
-    if (every) EXPECT_LT(closest[c], touching_mm) << "cutter " << c + 1 << " never comes to the rock";
+    if (every) {
+      EXPECT_LT(closest[c], touching_mm) << "cutter " << c + 1 << " never comes to the rock";
+    }
   }
   EXPECT_LT(*std::min_element(closest.begin(), closest.end()), touching_mm);
+  return closest;
 }
 
+// The bend leans the bit's top back toward the hole axis: of the cutters on the gauge line, the
+// lowest cuts the wall and each one higher stands back from it by its height above that one
+// times the sine of the bend; every other cutter comes to the hole.
 TEST(SteadyHole, ARotatingBentMotorsHoleIsWhatItsHousingAndRotorSweep) {
-  expect_hole_swept({"motion.type=motor"}, 12, 3000, true, 0.1);
+  const std::vector<double> closest = closest_approach({"motion.type=motor"}, 12, 3000);
+  const Bit& bit = default_bit();
+  double lowest_gauge = 1e300;
+  for (const Cutter& c : bit.cutters)
+    if (c.profile_angle_rad > 89.9 * deg) lowest_gauge = std::min(lowest_gauge, c.face_centre.z());
+  for (std::size_t c = 0; c < closest.size(); ++c) {
+    const Cutter& cutter = bit.cutters[c];
+    EXPECT_GT(closest[c], -0.02) << "cutter " << c + 1 << " cuts into the rock";
+    const double back = cutter.profile_angle_rad > 89.9 * deg ? (cutter.face_centre.z() - lowest_gauge) * std::sin(1 * deg) : 0.0;
+    EXPECT_NEAR(closest[c], back, 0.02) << "cutter " << c + 1;
+  }
 }
 
 TEST(SteadyHole, ASlidingMotorsHoleIsItsTiltedBitsOwn) {
