@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 
 #include <tbb/task_group.h>
 
 #include "brep/face_labels.hpp"
+#include "brep/scaled_mesh.hpp"
 #include "brep/step_name.hpp"
 #include "brep/swept_hull.hpp"
 #include "brep/swept_tube.hpp"
@@ -63,9 +65,23 @@ void bisect(const ExactSolid& chip, const ChipCut& cut, std::size_t first, std::
   const std::string what = step_name(cut.window, cuts[middle].k) + ", " + cut.part + ": the chip cut at the step's end";
   const ExactSolid cutter =
       step_sweep(cut.piece, cut.sweep, pose_range(cut.poses, cuts[first].from, cuts[middle].to), what);
+  // Where the step's sweep meets the chip's surface edge to edge, what the cut leaves is not a
+  // 2-manifold; that step's sweep grown a little more passes the edge by.
+  std::optional<ExactSolid> regrown;
+  const auto cut_before = [&](ExactSolid& lump) {
+    try {
+      return lump.remove(cutter, what);
+    } catch (const core::RunError&) {
+      if (!regrown) {
+        const CutterPiece again{cut.piece.part, {scaled(cut.piece.part.mesh, step_sweep_regrowth), cut.piece.part.regions}};
+        regrown = step_sweep(again, cut.sweep, pose_range(cut.poses, cuts[first].from, cuts[middle].to), what);
+      }
+      return lump.remove(*regrown, what + " (its sweep grown again)");
+    }
+  };
   tbb::task_group halves;
   for (ExactSolid lump : chip.pieces()) {
-    auto before = std::make_shared<ExactSolid>(lump.remove(cutter, what));
+    auto before = std::make_shared<ExactSolid>(cut_before(lump));
     auto after = std::make_shared<ExactSolid>(std::move(lump));
     // The cut is the earlier half's front and the later half's start; the later half's front,
     // step_front from a cut before this one, stays.

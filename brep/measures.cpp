@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -47,6 +48,20 @@ double triangle_distance(const Vec3& p, const Corners& t) {
     return (p - (t.b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (t.c - t.b))).norm();
   const double denominator = 1 / (va + vb + vc);
   return (p - (t.a + ab * (vb * denominator) + ac * (vc * denominator))).norm();
+}
+
+// The foot of `p` on the plane of `t` when it falls inside `t`.
+std::optional<Vec3> foot_on(const Vec3& p, const Corners& t) {
+  const Vec3 n = (t.b - t.a).cross(t.c - t.a);
+  const double n2 = n.squaredNorm();
+  const Vec3 foot = p - (p - t.a).dot(n) / n2 * n;
+  // Inside when it is on the inner side of each edge, or on the edge to within rounding (a crest
+  // ending on the patch's edge has its foot there).
+  const auto inner = [&](const Vec3& from, const Vec3& to) {
+    return (to - from).cross(foot - from).dot(n) >= -1e-9 * n2;
+  };
+  if (inner(t.a, t.b) && inner(t.b, t.c) && inner(t.c, t.a)) return foot;
+  return std::nullopt;
 }
 
 // A triangle lower over its longest edge than 1e-7 mm: its normal, from corners rounded to
@@ -227,17 +242,35 @@ core::ContactRecord contact_record(const LabelledMesh& overlap) {
   contact.centroid = centre / contact.area_mm2;
   contact.patches = patch_count(overlap, on_part);
   // Penetration: how far the part's surface inside the rock lies below the rock's surface
-  // there (the rock's faces within the part).
-  std::vector<bool> seen(overlap.mesh.vertices.size(), false);
-  for (std::size_t t = 0; t < on_part.size(); ++t) {
-    if (!on_part[t]) continue;
-    for (const std::uint32_t v : overlap.mesh.triangles[t]) {
-      if (seen[v] || rock.empty()) continue;
-      seen[v] = true;
-      double nearest = 1e300;
-      for (const std::size_t r : rock)
-        nearest = std::min(nearest, triangle_distance(overlap.mesh.vertices[v], corners(overlap, r)));
-      contact.max_penetration_mm = std::max(contact.max_penetration_mm, nearest);
+  // there (the rock's faces within the part): the largest distance to those faces over the
+  // part's faces in the rock. It is taken at the part's vertices and at the feet of the rock's
+  // vertices on the part's faces: under a crest of rock that a part's flat face rests on, whose
+  // only vertices lie on the patch's edge, the deepest point is the crest's foot.
+  std::vector<std::size_t> part;
+  std::vector<bool> rock_vertex(overlap.mesh.vertices.size(), false);
+  for (std::size_t t = 0; t < on_part.size(); ++t)
+    if (on_part[t]) part.push_back(t);
+  for (const std::size_t r : rock)
+    for (const std::uint32_t v : overlap.mesh.triangles[r]) rock_vertex[v] = true;
+  const auto depth_at = [&](const Vec3& p) {
+    double nearest = 1e300;
+    for (const std::size_t r : rock) nearest = std::min(nearest, triangle_distance(p, corners(overlap, r)));
+    contact.max_penetration_mm = std::max(contact.max_penetration_mm, nearest);
+  };
+  if (!rock.empty()) {
+    std::vector<bool> seen(overlap.mesh.vertices.size(), false);
+    for (const std::size_t t : part)
+      for (const std::uint32_t v : overlap.mesh.triangles[t])
+        if (!seen[v]) {
+          seen[v] = true;
+          depth_at(overlap.mesh.vertices[v]);
+        }
+    for (const std::size_t t : part) {
+      const Corners c = corners(overlap, t);
+      if (sliver(c)) continue;
+      for (std::size_t v = 0; v < rock_vertex.size(); ++v)
+        if (rock_vertex[v])
+          if (const std::optional<Vec3> foot = foot_on(overlap.mesh.vertices[v], c)) depth_at(*foot);
     }
   }
   return contact;

@@ -28,6 +28,8 @@ namespace bitsim::brep {
 /// corefinement decides in exact arithmetic, and the chips' cuts cost more (bench/README.md,
 /// "Choices measured"). Used by step_sweep (chip_split.hpp).
 constexpr double step_sweep_growth = 1e-5;
+/// The growth a step's sweep is built with again when cutting a chip with it fails (chip_split.cpp).
+constexpr double step_sweep_regrowth = 2 * step_sweep_growth;
 
 /// The fraction the piece is grown by for window `window`'s sweep: 0 for the first, then in
 /// [1e-8, 2e-8), no two consecutive windows alike.

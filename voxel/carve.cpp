@@ -471,9 +471,10 @@ private:
     // centre of a bit less than a voxel, which the rock's interpolated distance cannot see
     // across: each point of the new surface is carried ahead with the table, over as many
     // steps as make depth_look_ahead_voxels, into rock the step began with uncut, and the
-    // thickness is measured there, in the chip the table is coming to. A line that meets the old surface
-    // outside the table's path (one from a flank, across the groove) has left the chip through
-    // the side of the sweep: the deepest lines are taken in turn until one ends in the path.
+    // thickness is measured there, in the chip the table is coming to. A line that meets the
+    // old surface outside the table's path (one from a flank, across the groove) has left the
+    // chip through the side of the sweep: the deepest lines are taken in turn until one ends in
+    // the path.
     const RigidMap& start_to_table = sweep_.world_to_table.front();
     const RigidMap& table_to_end = sweep_.table_to_world.back();
     const core::Mat3 turn = table_to_end.rotation * start_to_table.rotation;  // the step's motion

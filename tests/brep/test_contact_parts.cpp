@@ -5,6 +5,7 @@
 // not miss.
 #include "brep/contact_parts.hpp"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,8 @@
 #include <tbb/task_group.h>
 
 #include "brep/exact_solid.hpp"
+#include "core/base/pose.hpp"
+#include "core/base/units.hpp"
 #include "core/bit/bit.hpp"
 #include "core/mesh/mesh.hpp"
 
@@ -85,6 +88,22 @@ TEST(ContactParts, ABarRubbingABlockAtItsEndOverlapsItAsTheBoxesDo) {
     EXPECT_NEAR(records[k].overlap_volume_mm3, length * 2 * 0.5, 1e-6);
     EXPECT_NEAR(records[k].area_mm2, 3 * length + 1, 1e-6);
   }
+}
+
+// The bar's flat bottom resting on a crest of rock (a block turned 45 deg about y, its top edge
+// 0.3 mm into the bar): the overlap is a wedge whose vertices all lie on the patch's edge, and
+// the deepest point of the bar's face is the crest's foot, 0.3 cos 45 deg from the rock's faces.
+TEST(ContactParts, AFlatFaceOnACrestOfRockIsAsDeepAsTheCrestsFoot) {
+  const core::Bit bit = bar_bit();
+  ContactParts parts(bit);
+  core::Pose turned;
+  turned.rotation = Eigen::AngleAxisd(45 * core::deg, Vec3::UnitY()).toRotationMatrix();
+  turned.translation = Vec3(50, 0, -0.2 - 5 * std::sqrt(2.0));  // the crest at z = -0.2, over x = 50
+  const ExactSolid rock = ExactSolid::from_mesh(core::transformed(core::box_mesh({-5, -3, -5}, {5, 3, 5}), turned), "crest");
+  const std::vector<core::ContactRecord> records = measured(parts, rock, steps_to({Vec3::Zero()}, 0));
+  // The wedge: 0.3 mm high, 0.6 mm across at the bar's bottom, 2 mm long.
+  EXPECT_NEAR(records[0].overlap_volume_mm3, 0.5 * 0.6 * 0.3 * 2, 1e-6);
+  EXPECT_NEAR(records[0].max_penetration_mm, 0.3 * std::cos(45 * core::deg), 1e-6);
 }
 
 // A part the rock buries whole, and one that stays clear of it: no boolean tells either.

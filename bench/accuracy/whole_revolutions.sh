@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The engines side by side on whole measured revolutions after a warm-up: the default case (1 + 1
+# revolutions at 1 deg, the defaults of both engines) and the 8.75 in deep-cone bit on its bent
+# motor (examples/motor.json, 1 + 4 revolutions at 3 deg). Each case runs once on each engine;
+# bench/accuracy/compare_results.py prints the bit loads and their shares, the cutters' removed
+# volume and depth of cut, and the contact parts, voxel against exact.
+#   bench/accuracy/whole_revolutions.sh BUILD_DIR [OUT_DIR]
+# OUT_DIR (default: a temporary folder, removed at the end) keeps both engines' results.
+set -euo pipefail
+build="${1:?usage: bench/accuracy/whole_revolutions.sh BUILD_DIR [OUT_DIR]}"
+root="$(cd "$(dirname "$0")/../.." && pwd)"
+bitsim="$build/tools/bitsim"
+if [ $# -ge 2 ]; then
+  work="$2"
+  mkdir -p "$work"
+else
+  work="$(mktemp -d)"
+  trap 'rm -rf "$work"' EXIT
+fi
+
+echo "machine: $(nproc) cores, $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -n 1), $(free -g | awk '/^Mem/ { print $2 }') GiB"
+echo "bitsim $("$bitsim" --version | awk '{ print $2 }'), $(date -u +%Y-%m-%d)"
+seconds_of() { local start=$(date +%s%N); "$@"; awk -v a="$start" -v b="$(date +%s%N)" 'BEGIN { printf "%.1f", (b - a) / 1e9 }'; }
+
+run_case() {  # name, then simulate's arguments
+  local name="$1"
+  shift
+  for engine in brep voxel; do
+    [ -f "$work/$name-$engine/summary.json" ] && continue  # kept from an earlier run into OUT_DIR
+    echo "$name on $engine: $(seconds_of "$bitsim" simulate "$@" --engine "$engine" --quiet --out "$work/$name-$engine") s"
+  done
+  echo
+  echo "### $name"
+  /usr/bin/python3 "$root/bench/accuracy/compare_results.py" "$work/$name-voxel" "$work/$name-brep"
+  echo
+}
+
+run_case default
+run_case motor "$root/examples/motor.json" --set run.step_deg=3
