@@ -50,7 +50,6 @@ Simulated simulate(const std::string& engine_name, std::vector<std::string> over
   Simulated r;
   r.config = core::resolve_config(nlohmann::json::object(), "test", overrides);
   r.bit = core::load_bit(r.config.bit);
-  const auto motion = core::make_motion(r.config.motion, r.bit);
   const std::unique_ptr<core::Engine> engine = make_engine(engine_name, r.config);
   r.result = core::run_simulation(core::Case(r.config, r.bit, core::make_motion(r.config.motion, r.bit)), *engine);
   for (const auto& s : r.result.steps) {
@@ -186,8 +185,8 @@ TEST(BothEngines, TheVoxelEngineIsWithinTwoPercentOfTheExactOne) {
   // before them: both have to be told from the sweep's own faces. Its depth of cut is the
   // helix's pitch, the groove's bottom a revolution's advance below the last pass's, measured
   // along the normals of the groove's facets, which lean by up to half the table polygon's
-  // angle (its sagitta is brep.tolerance). (The voxel engine's chip is deeper than its band:
-  // it gives the chip's extent along the normal instead, not compared.)
+  // angle (its sagitta is brep.tolerance); the voxel engine's, read ahead of the table in the
+  // interpolated rock, to within a quarter of a voxel.
   const auto outward = [](const core::CutRecord& cut) {
     const core::Vec3 v = cut.velocity_mm_s.normalized();
     return (cut.rock_normal - cut.rock_normal.dot(v) * v).normalized();
@@ -196,7 +195,7 @@ TEST(BothEngines, TheVoxelEngineIsWithinTwoPercentOfTheExactOne) {
   const double half_facet =
       std::acos(1 - exact.config.brep.tolerance_mm / (0.5 * exact.bit.cutters[0].design.diameter_mm));
   int compared = 0;
-  double most_degrees = 0, most_depth = 0;
+  double most_degrees = 0, most_depth = 0, most_voxel_depth = 0;
   for (std::size_t k = 0; k < exact.result.steps.size(); ++k) {
     if (!exact.result.steps[k].measured) continue;
     const core::CutRecord& b = exact.result.steps[k].interactions.parts[0].cut;
@@ -205,13 +204,32 @@ TEST(BothEngines, TheVoxelEngineIsWithinTwoPercentOfTheExactOne) {
     const double degrees = std::acos(std::min(1.0, outward(b).dot(outward(v)))) / core::deg;
     EXPECT_LT(degrees, 2.0) << "step " << k;
     EXPECT_NEAR(b.depth_mm, pitch, pitch * (1 / std::cos(half_facet) - 1)) << "step " << k;
+    EXPECT_NEAR(v.depth_mm, pitch, 0.25 * voxels.config.voxel.size_mm) << "step " << k;
     most_degrees = std::max(most_degrees, degrees);
     most_depth = std::max(most_depth, std::abs(b.depth_mm / pitch - 1));
+    most_voxel_depth = std::max(most_voxel_depth, std::abs(v.depth_mm / pitch - 1));
     ++compared;
   }
-  std::printf("normal force directions within %.2f deg; depth within %.3f %% of the pitch, %.4f mm\n", most_degrees,
-              100 * most_depth, pitch);
+  std::printf("normal force directions within %.2f deg; depth within %.3f %% (exact), %.3f %% (voxel) of the pitch, %.4f mm\n",
+              most_degrees, 100 * most_depth, 100 * most_voxel_depth, pitch);
   EXPECT_EQ(compared, 60);
+}
+
+// The shallow-cone bit on its bent motor, at the robustness bench's coarse steps: at step 109 a
+// cone cutter's sweep up to the step's end met its chip's surface edge to edge, and the cut
+// left a surface that was not a 2-manifold. Cut again with that sweep grown a little more, the
+// run goes through, removing what the voxel engine removes.
+TEST(ExactEngine, AChipCutThatLeavesNoManifoldIsCutAgain) {
+  const std::vector<std::string> motor{"bit.template=pdc-8.75in-7blade-shallow-cone", "motion.type=motor",
+                                       "motion.rop=25 m/h", "motion.string_rpm=40", "motion.motor_rpm=160",
+                                       "motion.bend_angle=1 deg", "motion.bend_distance=300 mm", "run.step_deg=6",
+                                       "run.warmup_revolutions=1", "run.revolutions=1"};
+  const Simulated exact = simulate("brep", motor, {"brep.tolerance=0.05"});
+  const Simulated voxels = simulate("voxel", motor, {"voxel.size=0.5"});
+  ASSERT_GT(exact.result.steps.size(), 109u);
+  std::printf("voxel %.1f mm3, brep %.1f (%.3f %%)\n", voxels.measured_volume, exact.measured_volume,
+              100 * (voxels.measured_volume / exact.measured_volume - 1));
+  EXPECT_NEAR(voxels.measured_volume, exact.measured_volume, 0.01 * exact.measured_volume);
 }
 
 }  // namespace
