@@ -71,12 +71,16 @@ void bisect(const ExactSolid& chip, const ChipCut& cut, std::size_t first, std::
   const auto cut_before = [&](ExactSolid& lump) {
     try {
       return lump.remove(cutter, what);
-    } catch (const core::RunError&) {
+    } catch (const core::RunError& first_try) {
       if (!regrown) {
         const CutterPiece again{cut.piece.part, {scaled(cut.piece.part.mesh, step_sweep_regrowth), cut.piece.part.regions}};
         regrown = step_sweep(again, cut.sweep, pose_range(cut.poses, cuts[first].from, cuts[middle].to), what);
       }
-      return lump.remove(*regrown, what + " (its sweep grown again)");
+      try {
+        return lump.remove(*regrown, what);
+      } catch (const core::RunError& second_try) {
+        throw core::RunError(std::string(first_try.what()) + "; with its sweep grown again: " + second_try.what());
+      }
     }
   };
   tbb::task_group halves;

@@ -247,11 +247,18 @@ core::ContactRecord contact_record(const LabelledMesh& overlap) {
   // vertices on the part's faces: under a crest of rock that a part's flat face rests on, whose
   // only vertices lie on the patch's edge, the deepest point is the crest's foot.
   std::vector<std::size_t> part;
-  std::vector<bool> rock_vertex(overlap.mesh.vertices.size(), false);
+  std::vector<std::uint32_t> rock_vertices;
   for (std::size_t t = 0; t < on_part.size(); ++t)
     if (on_part[t]) part.push_back(t);
-  for (const std::size_t r : rock)
-    for (const std::uint32_t v : overlap.mesh.triangles[r]) rock_vertex[v] = true;
+  {
+    std::vector<bool> listed(overlap.mesh.vertices.size(), false);
+    for (const std::size_t r : rock)
+      for (const std::uint32_t v : overlap.mesh.triangles[r])
+        if (!listed[v]) {
+          listed[v] = true;
+          rock_vertices.push_back(v);
+        }
+  }
   const auto depth_at = [&](const Vec3& p) {
     double nearest = 1e300;
     for (const std::size_t r : rock) nearest = std::min(nearest, triangle_distance(p, corners(overlap, r)));
@@ -268,9 +275,8 @@ core::ContactRecord contact_record(const LabelledMesh& overlap) {
     for (const std::size_t t : part) {
       const Corners c = corners(overlap, t);
       if (sliver(c)) continue;
-      for (std::size_t v = 0; v < rock_vertex.size(); ++v)
-        if (rock_vertex[v])
-          if (const std::optional<Vec3> foot = foot_on(overlap.mesh.vertices[v], c)) depth_at(*foot);
+      for (const std::uint32_t v : rock_vertices)
+        if (const std::optional<Vec3> foot = foot_on(overlap.mesh.vertices[v], c)) depth_at(*foot);
     }
   }
   return contact;

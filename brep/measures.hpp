@@ -66,8 +66,9 @@ private:
 core::CutRecord cut_record(const ChipSums& sums, const ChipFront& front, double depth_mm);
 
 /// The record of a contact part's overlap with the rock (part ∩ rock):
-/// the part's faces inside the rock give the area, normal, centroid and patches; the depth of
-/// their vertices below the rock's faces the penetration.
+/// the part's faces inside the rock give the area, normal, centroid and patches; the penetration
+/// is the largest distance to the rock's faces of their vertices and of the feet of the rock's
+/// vertices on them.
 core::ContactRecord contact_record(const LabelledMesh& overlap);
 
 }  // namespace bitsim::brep

@@ -22,6 +22,9 @@ const double along_cut_sin = std::sin(30 * core::deg);
 // leaves rounded in the interpolated rock, which spans a few voxels (nearer, the inner
 // cutters' thin slow chips read thin; much further, the chip the table meets is not this one).
 constexpr double depth_look_ahead_voxels = 4;
+// Never further than this turn of the table, wherever it travels slowly (near the axis): the chip
+// read must stay this blade's, not the rock ahead of the next blade round.
+const double depth_look_ahead_most_rad = 15 * core::deg;
 
 // The least distance to the swept table at one point: its value, and where it is reached
 // (chord, parameter along it, table gradient and nearest segment there).
@@ -480,11 +483,14 @@ private:
     const core::Mat3 turn = table_to_end.rotation * start_to_table.rotation;  // the step's motion
     const core::Vec3 shift = table_to_end.apply(start_to_table.translation);
     const core::Vec3 table_centre = sweep_.table_to_world.front().translation;
-    const double travel = (turn * table_centre + shift - table_centre).norm();
-    const int steps_ahead =
-        travel > 0 ? std::clamp(static_cast<int>(std::ceil(depth_look_ahead_voxels * frame_.h / travel)), 1, 64) : 0;
+    const double travel_mm = (turn * table_centre + shift - table_centre).norm();
+    const double step_turn_rad = std::acos(std::clamp(0.5 * (turn.trace() - 1), -1.0, 1.0));
+    const int most_steps = step_turn_rad > 0 ? std::max(1, static_cast<int>(depth_look_ahead_most_rad / step_turn_rad)) : 64;
+    const int steps_ahead = travel_mm > 0 ? std::clamp(static_cast<int>(std::ceil(depth_look_ahead_voxels * frame_.h / travel_mm)),
+                                                       1, std::min(most_steps, 64))
+                                          : 0;
     const core::Box table = sweep_.sdf->local_box();
-    const double longest = (table.max - table.min).norm();
+    const double longest_mm = (table.max - table.min).norm();
     std::vector<std::pair<double, core::Vec3>>& lines = work_.chip_lines;  // thickness, where it ends
     lines.clear();
     for (auto [point, normal] : work_.new_surface) {
@@ -498,11 +504,15 @@ private:
         point = turn * point + shift;
         normal = turn * normal;
       }
-      const double thickness = thickness_before(point, normal, longest);
-      if (thickness > 0) lines.emplace_back(thickness, point + thickness * normal);
+      const double thickness_mm = thickness_before(point, normal, longest_mm);
+      if (thickness_mm > 0) lines.emplace_back(thickness_mm, point + thickness_mm * normal);
     }
-    std::sort(lines.begin(), lines.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-    for (std::size_t i = 0; i < std::min(lines.size(), max_chip_lines); ++i) {
+    // No line ending in the path (a chip the table enters or leaves the rock with, seen from
+    // beside it) leaves the depth 0: the chip is then flagged thin_chip.
+    const std::size_t tried = std::min(lines.size(), max_chip_lines);
+    std::partial_sort(lines.begin(), lines.begin() + static_cast<std::ptrdiff_t>(tried), lines.end(),
+                      [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (std::size_t i = 0; i < tried; ++i) {
       core::Vec3 end = lines[i].second;  // carried back to the step
       for (int k = 0; k < steps_ahead; ++k) end = turn.transpose() * (end - shift);
       if (in_sweep(end)) {
@@ -513,9 +523,11 @@ private:
   }
 
   // Whether `point` lies in the sweep, to within half a voxel: the least table distance along
-  // its chords, as the carving finds it.
+  // its chords, as the carving finds it (its table evaluations are the depth's, not counted as
+  // the carving's).
   bool in_sweep(const core::Vec3& point) {
-    const double within = 0.5 * frame_.h;
+    const double within_mm = 0.5 * frame_.h;
+    std::size_t evaluations = 0;
     const auto end_at = [&](std::size_t i) {
       const core::Vec3 local = sweep_.world_to_table[i].apply(point);
       const CutterDistance d = sweep_.sdf->evaluate(local);
@@ -525,7 +537,7 @@ private:
     for (std::size_t i = 1; i < sweep_.world_to_table.size(); ++i) {
       const ChordEnd b = end_at(i);
       SweepPoint best;
-      if (chord_minimum(*sweep_.sdf, a, b, within, -bg_, tolerance_, best, out_.table_evaluations) < within) return true;
+      if (chord_minimum(*sweep_.sdf, a, b, within_mm, -bg_, tolerance_, best, evaluations) < within_mm) return true;
       a = b;
     }
     return false;
@@ -534,18 +546,18 @@ private:
   // How far the rock the step started from goes on from `point` along `direction`: stepping
   // through its distance field, each step as long as the distance read (no surface is nearer;
   // beyond the band it reads the band's width, still a bound), until it is left, the crossing
-  // then interpolated. 0 where it goes on past `longest` (the line runs out of the sweep
+  // then interpolated. 0 where it goes on past `longest_mm` (the line runs out of the sweep
   // through its ends, not through the rock surface the chip was cut from).
-  double thickness_before(const core::Vec3& point, const core::Vec3& direction, double longest) {
-    const double least_step = 0.25 * frame_.h;
+  double thickness_before(const core::Vec3& point, const core::Vec3& direction, double longest_mm) {
+    const double least_step_mm = 0.25 * frame_.h;
     double s = 0, s_before = 0, phi_before = 0;
     for (;;) {
       const double phi = rock_before_(point + s * direction);
       if (phi >= 0) return s == 0 ? 0.0 : s_before + (s - s_before) * -phi_before / (phi - phi_before);
       s_before = s;
       phi_before = phi;
-      s += std::max(-phi, least_step);
-      if (s > longest) return 0;
+      s += std::max(-phi, least_step_mm);
+      if (s > longest_mm) return 0;
     }
   }
 

@@ -20,14 +20,15 @@ fi
 
 echo "machine: $(nproc) cores, $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -n 1), $(free -g | awk '/^Mem/ { print $2 }') GiB"
 echo "bitsim $("$bitsim" --version | awk '{ print $2 }'), $(date -u +%Y-%m-%d)"
-seconds_of() { local start=$(date +%s%N); "$@"; awk -v a="$start" -v b="$(date +%s%N)" 'BEGIN { printf "%.1f", (b - a) / 1e9 }'; }
 
 run_case() {  # name, then simulate's arguments
   local name="$1"
   shift
   for engine in brep voxel; do
     [ -f "$work/$name-$engine/summary.json" ] && continue  # kept from an earlier run into OUT_DIR
-    echo "$name on $engine: $(seconds_of "$bitsim" simulate "$@" --engine "$engine" --quiet --out "$work/$name-$engine") s"
+    start=$(date +%s%N)
+    "$bitsim" simulate "$@" --engine "$engine" --quiet --out "$work/$name-$engine"  # set -e stops on a failure
+    echo "$name on $engine: $(awk -v a="$start" -v b="$(date +%s%N)" 'BEGIN { printf "%.1f", (b - a) / 1e9 }') s"
   done
   echo
   echo "### $name"

@@ -24,7 +24,7 @@ enum class PartRole {
   gauge,      ///< contact part: a gauge pad
   body,       ///< contact part: the bit body
 };
-constexpr std::size_t part_role_count = 5;
+constexpr std::size_t part_role_count = static_cast<std::size_t>(PartRole::body) + 1;  // body is the last
 
 /// "cutter", "substrate", "blade", "gauge", "body".
 const char* to_string(PartRole role);

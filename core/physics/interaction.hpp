@@ -39,7 +39,7 @@ struct ContactRecord {
   double max_penetration_mm = 0;
   double mean_penetration_mm = 0;    ///< overlap_volume / area
   Vec3 normal = Vec3::Zero();        ///< unit area-weighted mean outward normal of the part over the patch
-  Vec3 centroid = Vec3::Zero();      ///< of the contact patch, mm
+  Vec3 centroid = Vec3::Zero();      ///< of the contact patch, mm, W
   Vec3 velocity_mm_s = Vec3::Zero(); ///< of the bit material point at the centroid
   int patches = 0;                   ///< connected contact patches
 };

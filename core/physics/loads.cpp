@@ -95,6 +95,8 @@ StepLoads bit_loads(const std::vector<PartForce>& forces, const std::vector<Part
 
 namespace {
 constexpr std::array<PartRole, 4> rubbing_roles{PartRole::blade, PartRole::gauge, PartRole::substrate, PartRole::body};
+static_assert(reported_share_count == 2 + rubbing_roles.size(), "the cutting, the rubbing, then each rubbing role");
+static_assert(rubbing_roles.size() + 1 == part_role_count, "every role but the cutter's rubs");
 }  // namespace
 
 const std::array<const char*, reported_share_count>& reported_share_names() {

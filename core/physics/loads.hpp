@@ -46,8 +46,8 @@ struct StepLoads {
   double walk_angle_rad = 0;
   double doc_per_rev_mm = 0;            ///< ROP / N (0 when the bit does not spin)
   /// The shares of the parts of each role, indexed by PartRole: the cutters' tables cutting,
-  /// and each kind of contact part rubbing. Their WOB and TOB add up to the bit's; their side
-  /// forces, magnitudes of vectors, do not.
+  /// and each kind of contact part rubbing. Their WOB and TOB add up to the bit's (as do the
+  /// cutting's and the rubbing's); their side forces, magnitudes of vectors, do not.
   std::array<LoadShare, part_role_count> by_role{};
   LoadShare rubbing;                    ///< every contact part together
   const LoadShare& cutting() const { return by_role[static_cast<std::size_t>(PartRole::cutter)]; }

@@ -12,8 +12,8 @@
 namespace bitsim::core {
 
 enum class InitialRock {
-  steady,  ///< surface of revolution of the bit's cutting profile, touching the cutters at t = 0
-  flat,    ///< half-space below Z = 0
+  steady,  ///< the hole the motion leaves in steady state, every cutter just touching it (core/run/steady_hole.hpp)
+  flat,    ///< half-space below the plane through the bit's lowest cutting point at t = 0 (Z = 0 for linear)
   mesh,    ///< a closed mesh read from a file
 };
 const char* to_string(InitialRock initial);

@@ -32,7 +32,9 @@
 /// measured_revolutions, removed_volume_mm3, removed_volume_per_rev_mm3,
 /// bit {name, diameter_mm, cutters, blades, reach_radius_mm},
 /// loads {wob_N, tob_Nm, side_force_N, imbalance_pct, bending_moment_Nm, mse_MPa,
-///        aggressiveness, walk_angle_deg (statistics objects), doc_per_rev_mm (mean, a number)},
+///        aggressiveness, walk_angle_deg (statistics objects), doc_per_rev_mm (mean, a number),
+///        shares {<share>: {wob_N, tob_Nm, side_force_N}} (reported_share_names()),
+///        rubbing_wob_pct},
 /// cutters [{id, blade, radius_mm, reach_mm [min, max], removed_volume_mm3, section_mm2,
 ///           depth_mm, ft_N, fn_N (statistics objects), substrate_rubbing_mm3}],
 /// contacts [{part, role, max_volume_mm3, max_area_mm2, max_penetration_mm,
@@ -87,7 +89,8 @@ nlohmann::ordered_json summary_json(const Case& c, const RunResult& run, const R
 /// wob_N, tob_Nm, side_force_x_N, side_force_y_N (bit frame), side_force_N, moment_x_Nm,
 /// moment_y_Nm, moment_z_Nm (about the face centre, bit frame), mse_MPa, removed_volume_mm3
 /// (all cutters), contact_volume_mm3, contact_area_mm2 (all contact parts), imbalance_pct,
-/// aggressiveness, walk_angle_deg, bending_moment_Nm. A step the engine did not measure
+/// aggressiveness, walk_angle_deg, bending_moment_Nm, then <share>_wob_N, <share>_tob_Nm,
+/// <share>_side_force_N for each of reported_share_names(). A step the engine did not measure
 /// (StepInteractions::recorded) has the columns from wob_N on blank.
 void write_steps_csv(std::ostream& out, const Case& c, const RunResult& run);
 
@@ -100,7 +103,9 @@ void write_cutters_csv(std::ostream& out, const Case& c, const RunResult& run);
 /// contacts.csv, one row per contact part per step in which it touches (area > 0; none for a
 /// step the engine did not measure): step, t_s, part (name), role, volume_mm3, area_mm2,
 /// max_penetration_mm, mean_penetration_mm, patches, fn_N, ft_N, fx_N, fy_N, fz_N (force of
-/// the rock on the part, W), nx, ny, nz (mean outward normal of the part over the patch, W).
+/// the rock on the part, W), nx, ny, nz (mean outward normal of the part over the patch, W),
+/// x_mm, y_mm, z_mm (the patch's centroid, W), radius_mm, height_mm (that centroid in B: from the
+/// axis, and z).
 void write_contacts_csv(std::ostream& out, const Case& c, const RunResult& run);
 
 /// Indices (into RunResult::steps, increasing) of the steps cutter `cutter_index` (into

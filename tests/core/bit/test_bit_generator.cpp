@@ -420,7 +420,9 @@ TEST(BitGenerator, BladeTopsKeepClearOfTheRockTheCuttersLeave) {
         if (r < start + 1) nearest_at_start = std::min(nearest_at_start, d);
       }
       EXPECT_GT(nearest_at_start, clearance - 0.05) << name << " " << blade->name;
-      if (name == "pdc-8.5in-6blade") EXPECT_GT(nearest, clearance - 0.05) << blade->name;
+      if (name == "pdc-8.5in-6blade") {
+        EXPECT_GT(nearest, clearance - 0.05) << blade->name;
+      }
     }
   }
 }
