@@ -60,6 +60,13 @@ double Bit::reach_radius_mm() const {
   return reach;
 }
 
+RadialBottom Bit::cutting_bottom(double bin_mm) const {
+  RadialBottom bottom(bin_mm, reach_radius_mm());
+  for (const Part& part : parts)
+    if (removes_rock(part.role)) bottom.add_mesh(part.mesh);
+  return bottom;
+}
+
 int Bit::cutter_part(int cutter_index) const {
   for (std::size_t i = 0; i < parts.size(); ++i)
     if (parts[i].role == PartRole::cutter && parts[i].cutter == cutter_index) return static_cast<int>(i);

@@ -13,6 +13,7 @@
 
 #include "core/bit/bit_design.hpp"
 #include "core/mesh/mesh.hpp"
+#include "core/mesh/radial_bottom.hpp"
 
 namespace bitsim::core {
 
@@ -87,6 +88,9 @@ struct Bit {
 
   /// Largest radial distance any cutting part reaches, mm (the helix conservation radius).
   double reach_radius_mm() const;
+  /// The bottom of the surface of revolution the cutting parts sweep turning about B's axis, in
+  /// annuli `bin_mm` wide out to the reach radius.
+  RadialBottom cutting_bottom(double bin_mm) const;
   /// Index of the diamond-table part of cutter `cutter_index`, or -1.
   int cutter_part(int cutter_index) const;
 };

@@ -68,13 +68,7 @@ void validate_body(const BitDesign& d, const Profile& profile, const std::vector
 // The cutters' tables turning on the bit's axis: the rock they leave, as its bottom per annulus
 // (the (r, z) points of the annuli's middles that they reach).
 std::vector<Vec2> cutters_envelope(const Bit& bit) {
-  double reach = 0;
-  for (const Part& part : bit.parts)
-    if (part.role == PartRole::cutter)
-      for (const Vec3& v : part.mesh.vertices) reach = std::max(reach, std::hypot(v.x(), v.y()));
-  RadialBottom bottom(envelope_bin_mm, reach);
-  for (const Part& part : bit.parts)
-    if (part.role == PartRole::cutter) bottom.add_mesh(part.mesh);
+  const RadialBottom bottom = bit.cutting_bottom(envelope_bin_mm);
   std::vector<Vec2> curve;
   for (std::size_t k = 0; k < bottom.lowest_z().size(); ++k)
     if (std::isfinite(bottom.lowest_z()[k])) curve.emplace_back((k + 0.5) * envelope_bin_mm, bottom.lowest_z()[k]);
@@ -105,19 +99,11 @@ double clear_blade_start(const Profile& profile, double exposure, const std::vec
 // radius finds the wall already cut back to it, whatever the angle.
 double highest_reach(const Bit& bit, double radius) {
   double highest = -std::numeric_limits<double>::infinity();
-  for (const Part& part : bit.parts) {
-    if (part.role != PartRole::cutter) continue;
-    const TriangleMesh& m = part.mesh;
-    for (const auto& t : m.triangles)
-      for (int e = 0; e < 3; ++e) {
-        const Vec3 &a = m.vertices[t[e]], &b = m.vertices[t[(e + 1) % 3]];
-        const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / envelope_bin_mm)));
-        for (int i = 0; i <= n; ++i) {
-          const Vec3 p = a + (b - a) * (double(i) / n);
-          if (std::hypot(p.x(), p.y()) >= radius) highest = std::max(highest, p.z());
-        }
-      }
-  }
+  for (const Part& part : bit.parts)
+    if (removes_rock(part.role))
+      for_each_edge_point(part.mesh, envelope_bin_mm, [&](const Vec3& p) {
+        if (std::hypot(p.x(), p.y()) >= radius) highest = std::max(highest, p.z());
+      });
   return highest;
 }
 

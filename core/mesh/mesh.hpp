@@ -2,7 +2,9 @@
 /// @file mesh.hpp
 /// @brief The plain triangle mesh every part, rock export and engine boundary uses.
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,6 +22,26 @@ struct TriangleMesh {
 
   bool empty() const { return triangles.empty(); }
 };
+
+/// Visits points along the edges of triangle (a, b, c), at most `spacing_mm` apart, its corners
+/// included: where a function convex along lines (a radius) or linear over the triangle is
+/// largest or least within a band, it is on an edge.
+template <class Visit>
+void for_each_edge_point(const Vec3& a, const Vec3& b, const Vec3& c, double spacing_mm, Visit&& visit) {
+  const Vec3* corner[3] = {&a, &b, &c};
+  for (int e = 0; e < 3; ++e) {
+    const Vec3 &p0 = *corner[e], &p1 = *corner[(e + 1) % 3];
+    const int n = std::max(1, static_cast<int>(std::ceil((p1 - p0).norm() / spacing_mm)));
+    for (int i = 0; i <= n; ++i) visit(Vec3(p0 + (p1 - p0) * (double(i) / n)));
+  }
+}
+
+/// The same over every triangle of `mesh`.
+template <class Visit>
+void for_each_edge_point(const TriangleMesh& mesh, double spacing_mm, Visit&& visit) {
+  for (const auto& t : mesh.triangles)
+    for_each_edge_point(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]], spacing_mm, visit);
+}
 
 /// A mesh with the name of the part (or group) it belongs to, as files carry it.
 struct NamedMesh {

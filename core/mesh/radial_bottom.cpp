@@ -24,19 +24,13 @@ void RadialBottom::add_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
   // part's boundary: along the triangle's edges (sampled one bin apart, vertices included) or
   // on a circle, where the least point of the whole circle is the one down the triangle's
   // horizontal gradient (taken at each bin's centre radius, when it falls inside the triangle).
-  const Vec3* corner[3] = {&a, &b, &c};
   double r_min = 1e300, r_max = 0;
-  for (int e = 0; e < 3; ++e) {
-    const Vec3 &p0 = *corner[e], &p1 = *corner[(e + 1) % 3];
-    const int n = std::max(1, static_cast<int>(std::ceil((p1 - p0).norm() / bin_)));
-    for (int i = 0; i <= n; ++i) {
-      const Vec3 p = p0 + (p1 - p0) * (double(i) / n);
-      lower(p.x(), p.y(), p.z());
-      const double r = std::sqrt(p.x() * p.x() + p.y() * p.y());
-      r_min = std::min(r_min, r);
-      r_max = std::max(r_max, r);
-    }
-  }
+  for_each_edge_point(a, b, c, bin_, [&](const Vec3& p) {
+    lower(p.x(), p.y(), p.z());
+    const double r = std::sqrt(p.x() * p.x() + p.y() * p.y());
+    r_min = std::min(r_min, r);
+    r_max = std::max(r_max, r);
+  });
   const Vec3 normal = (b - a).cross(c - a);
   const Vec2 gradient(-normal.x() / normal.z(), -normal.y() / normal.z());  // of z over (x, y)
   if (!(std::abs(normal.z()) > 1e-9 * normal.norm()) || gradient.norm() <= 0) return;  // upright or level: edges suffice

@@ -56,34 +56,14 @@ OuterSide outer_side(const Bit& bit, double bin) {
         z_hi = std::max(z_hi, v.z());
       }
   OuterSide side{z_lo, std::vector<Vec2>(static_cast<std::size_t>(std::ceil((z_hi - z_lo) / bin)) + 1, Vec2(-1, 0))};
-  for (const Part& part : bit.parts) {
-    if (!removes_rock(part.role)) continue;
-    const TriangleMesh& m = part.mesh;
-    for (const auto& t : m.triangles)
-      for (int e = 0; e < 3; ++e) {
-        const Vec3 &a = m.vertices[t[e]], &b = m.vertices[t[(e + 1) % 3]];
-        const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / bin)));
-        for (int i = 0; i <= n; ++i) {
-          const Vec3 p = a + (b - a) * (double(i) / n);
-          const double r = std::hypot(p.x(), p.y());
-          Vec2& band = side.points[std::min(side.points.size() - 1, static_cast<std::size_t>((p.z() - z_lo) / bin))];
-          if (r > band.x()) band = Vec2(r, p.z());
-        }
-      }
-  }
-  return side;
-}
-
-// The cutting parts' own surface of revolution: its bottom per annulus of width `bin` about B's
-// axis, and `reach` its largest radius.
-std::vector<double> own_bottom(const Bit& bit, double bin, double& reach) {
   for (const Part& part : bit.parts)
     if (removes_rock(part.role))
-      for (const Vec3& v : part.mesh.vertices) reach = std::max(reach, std::hypot(v.x(), v.y()));
-  RadialBottom bottom(bin, reach);
-  for (const Part& part : bit.parts)
-    if (removes_rock(part.role)) bottom.add_mesh(part.mesh);
-  return bottom.lowest_z();
+      for_each_edge_point(part.mesh, bin, [&](const Vec3& p) {
+        const double r = std::hypot(p.x(), p.y());
+        Vec2& band = side.points[std::min(side.points.size() - 1, static_cast<std::size_t>((p.z() - z_lo) / bin))];
+        if (r > band.x()) band = Vec2(r, p.z());
+      });
+  return side;
 }
 
 // The bottom about H's axis of the cutting parts placed in H by `placed`, not turning on their
@@ -109,8 +89,8 @@ std::vector<double> carried_bottom(const Bit& bit, const Pose& placed, double bi
 // bin, each split where it passes nearest H's axis (where rho turns). Any point of the body
 // lowers the bottom rightly; these are the ones it needs.
 std::vector<double> revolved_bottom(const Bit& bit, const Pose& placed, double bin, double& reach) {
-  double reach_b = 0;
-  const std::vector<double> lowest = own_bottom(bit, bin, reach_b);
+  const double reach_b = bit.reach_radius_mm();
+  const std::vector<double> lowest = bit.cutting_bottom(bin).lowest_z();
   std::vector<Vec2> circles;  // (r, z) in B
   for (std::size_t k = 0; k < lowest.size(); ++k)
     if (std::isfinite(lowest[k])) circles.emplace_back(std::min(reach_b, (k + 0.5) * bin), lowest[k]);
@@ -182,9 +162,14 @@ SteadyHole::SteadyHole(const Bit& bit, const SteadyState& state, const SteadyHol
     }
   wall_top_ = options.wall_top_mm != 0 ? options.wall_top_mm : top + 10.0;
 
-  if (own_axis) bottom_ = own_bottom(bit, bin_, reach_);
-  else if (revolved_twice) bottom_ = revolved_bottom(bit, placed, bin_, reach_);
-  else bottom_ = carried_bottom(bit, placed, bin_, reach_);
+  if (own_axis) {
+    reach_ = bit.reach_radius_mm();
+    bottom_ = bit.cutting_bottom(bin_).lowest_z();
+  } else if (revolved_twice) {
+    bottom_ = revolved_bottom(bit, placed, bin_, reach_);
+  } else {
+    bottom_ = carried_bottom(bit, placed, bin_, reach_);
+  }
 
   // A bit tilted from the hole and turning on its own axis alone: the wall its gauge cuts rises
   // along the hole's axis, leaning in B, from the highest point where the cutting parts reach
