@@ -38,18 +38,20 @@ void print_bit(const core::Bit& bit, std::ostream& out) {
   for (const auto& [role, count] : roles) out << " " << count << " " << role;
   out << "\n\n";
   char line[256];
-  std::snprintf(line, sizeof line, "%4s %5s %6s %9s %9s %8s %8s %8s %8s %17s  %s\n", "id", "blade", "row", "radius",
-                "height", "profile", "b.rake", "s.rake", "expo.", "reach", "table");
+  std::snprintf(line, sizeof line, "%4s %5s %4s %9s %9s %8s %8s %8s %6s %8s %17s  %s\n", "id", "blade", "row",
+                "radius", "height", "profile", "b.rake", "s.rake", "diam.", "expo.", "reach", "table");
   out << line;
-  std::snprintf(line, sizeof line, "%4s %5s %6s %9s %9s %8s %8s %8s %8s %17s\n", "", "", "", "mm", "mm", "deg",
-                "deg", "deg", "mm", "mm");
+  std::snprintf(line, sizeof line, "%4s %5s %4s %9s %9s %8s %8s %8s %6s %8s %17s\n", "", "", "", "mm", "mm", "deg",
+                "deg", "deg", "mm", "mm", "mm");
   out << line;
   for (std::size_t i = 0; i < bit.cutters.size(); ++i) {
     const core::Cutter& c = bit.cutters[i];
-    std::snprintf(line, sizeof line, "%4d %5d %6s %9.2f %9.2f %8.1f %8.1f %8.1f %8.2f %8.2f-%8.2f  %s\n", c.id, c.blade,
-                  c.backup ? "backup" : "main", c.radius_mm, c.height_mm, tidy(c.profile_angle_rad / core::deg),
-                  tidy(c.design.back_rake_rad / core::deg), tidy(c.design.side_rake_rad / core::deg), c.design.exposure_mm, c.reach_min_mm,
-                  c.reach_max_mm, table_shape(bit, i).c_str());
+    char exposure[16] = "-";  // a CAD cutter without its blade in the bit file
+    if (!std::isnan(c.design.exposure_mm)) std::snprintf(exposure, sizeof exposure, "%.2f", c.design.exposure_mm);
+    std::snprintf(line, sizeof line, "%4d %5d %4d %9.2f %9.2f %8.1f %8.1f %8.1f %6.2f %8s %8.2f-%8.2f  %s\n", c.id,
+                  c.blade, c.row, c.radius_mm, c.height_mm, tidy(c.profile_angle_rad / core::deg),
+                  tidy(c.design.back_rake_rad / core::deg), tidy(c.design.side_rake_rad / core::deg),
+                  c.design.diameter_mm, exposure, c.reach_min_mm, c.reach_max_mm, table_shape(bit, i).c_str());
     out << line;
   }
 }

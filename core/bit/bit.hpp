@@ -57,13 +57,14 @@ struct Part {
 struct Cutter {
   int id = 0;                  ///< 1-based, in the order of Bit::cutters
   int blade = 1;               ///< 1-based blade number
-  bool backup = false;         ///< a backup-row cutter
+  int row = 1;                 ///< 1-based rank on its blade from the centre (in its part names)
   double radius_mm = 0;        ///< radial distance of the face centre from the bit axis
   double height_mm = 0;        ///< z of the face centre in B
   double angular_position_rad = 0;  ///< azimuth of the face centre about +z from +x
   double profile_angle_rad = 0;     ///< angle of the profile normal from the bit axis (0 = flat bottom, pi/2 = gauge)
   /// Its geometry and orientation on the profile: diameter, table, substrate, chamfer, back
-  /// and side rake, exposure (`segments` is the generator's faceting, unused for CAD cutters).
+  /// and side rake, exposure (`segments` is the generator's faceting, unused for CAD cutters;
+  /// the exposure NaN for a CAD cutter whose blade the bit file does not give).
   CutterDesign design;
   /// True when the diamond table is exactly the chamfered cylinder the fields above describe:
   /// generated cutters, and imported (CAD) tables that are such a cylinder up to their faceting

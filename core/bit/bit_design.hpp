@@ -10,6 +10,7 @@
 /// r = diameter/2 rising `gauge_length`. This profile is the cutting profile: the envelope that
 /// the cutters' cutting edges sweep. Blade tops lie `exposure` inside it.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,25 @@ struct GaugeDesign {
   double relief_mm = 0.25;            ///< pads ground this far under the gauge radius: pad radius = diameter/2 - relief
 };
 
+/// One entry of `bit.cutters`: a cutter of the laid-out bit chosen by id, or by blade and row
+/// (its rank on the blade from the centre), with the values it takes instead of the layout's.
+/// Unset values (NaN) keep the layout's. The edited cutter keeps its id, row and part names.
+struct CutterEdit {
+  static constexpr double unset = std::numeric_limits<double>::quiet_NaN();
+  std::string key;                    ///< "bit.cutters.<i>", for messages
+  int id = 0;                         ///< 0 = chosen by blade and row
+  int blade = 0;
+  int row = 0;
+  double radius_mm = unset;           ///< radius of its face centre: moved along the profile to it
+  double height_mm = unset;           ///< or height of its face centre (z in B), up the nose, shoulder and gauge
+  double exposure_mm = unset;         ///< its cutting edge this far above the blade top
+  double profile_angle_rad = unset;   ///< the normal it stands on, instead of the profile's at its point
+  double back_rake_rad = unset;
+  double side_rake_rad = unset;
+  double diameter_mm = unset;
+  double chamfer_size_mm = unset;
+};
+
 struct BitDesign {
   std::string name = "pdc-8.5in-6blade";
   double diameter_mm = 215.9;
@@ -76,6 +96,7 @@ struct BitDesign {
   LayoutDesign layout;
   BladeDesign blades;
   GaugeDesign gauge;
+  std::vector<CutterEdit> cutter_edits;  ///< applied in order after the layout
   bool with_body = true;              ///< false for `single-cutter`: no blades, pads or body
 };
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <set>
@@ -12,6 +13,7 @@
 #include "core/base/file_output.hpp"
 #include "core/mesh/convex_pieces.hpp"
 #include "core/bit/cutter_fit.hpp"
+#include "core/bit/cutter_orientation.hpp"
 #include "core/base/error.hpp"
 #include "core/mesh/mesh_check.hpp"
 #include "core/mesh/mesh_io.hpp"
@@ -108,6 +110,7 @@ public:
       bit.parts[index].cutter = it->second;
     }
     bit.blade_count = doc_.value("blades", max_blade);
+    complete_cutters(bit);
     return bit;
   }
 
@@ -198,13 +201,18 @@ private:
     c.radius_mm = std::hypot(c.face_centre.x(), c.face_centre.y());
     c.height_mm = c.face_centre.z();
     c.angular_position_rad = std::atan2(c.face_centre.y(), c.face_centre.x());
-    // Cutting direction of a bit turning about -z at this azimuth; the back rake is the angle
-    // between it and the axis, the profile normal is what of the axis is not along it.
-    const Vec3 cutting(std::sin(c.angular_position_rad), -std::cos(c.angular_position_rad), 0.0);
-    c.design.back_rake_rad = std::acos(std::clamp(c.axis.dot(cutting), -1.0, 1.0));
-    const Vec3 normal = c.axis - c.axis.dot(cutting) * cutting;
-    const Vec3 radial(std::cos(c.angular_position_rad), std::sin(c.angular_position_rad), 0.0);
-    c.profile_angle_rad = normal.norm() > 1e-9 ? std::atan2(normal.dot(radial), -normal.z()) : 0.0;
+    // The rakes about the profile normal the file gives (as `bitsim bit --bit-file` writes it),
+    // else about the one the axis gives when free of side rake.
+    CutterOrientation o = orientation_without_side_rake(c.face_centre, c.axis);
+    if (entry.contains("profile_angle")) {
+      const json& a = entry["profile_angle"];
+      if (!a.is_number() || !std::isfinite(a.get<double>()) || std::abs(a.get<double>()) > 180)
+        fail(where + ".profile_angle", "expected a number of degrees in [-180, 180]");
+      o = orientation_on(c.face_centre, c.axis, a.get<double>() * deg);
+    }
+    c.profile_angle_rad = o.profile_angle_rad;
+    c.design.back_rake_rad = o.back_rake_rad;
+    c.design.side_rake_rad = o.side_rake_rad;
     double radius = 0, front = -1e300, back = 1e300;
     for (const Vec3& v : part.mesh.vertices) {
       const Vec3 d = v - c.face_centre;
@@ -216,9 +224,7 @@ private:
     c.design.table_thickness_mm = front - back;
     c.design.substrate_length_mm = 0;
     c.design.chamfer_size_mm = 0;
-    // Neither is given by a bit file: reported as 0.
-    c.design.exposure_mm = 0;
-    c.design.side_rake_rad = 0;
+    c.design.exposure_mm = std::numeric_limits<double>::quiet_NaN();  // read off its blade, once all parts are in
     // A table that is a chamfered cylinder about the given axis is taken as exactly that solid,
     // as a generated one is (the voxel engine sweeps only those).
     std::string not_cylindrical;
@@ -231,11 +237,45 @@ private:
       c.design.chamfer_angle_rad = shape->chamfer_angle_rad;
     } else {
       c.shape_note = not_cylindrical;
+      refuse_a_misplaced_face(part.mesh, c, where);
     }
     const auto [rmin, rmax] = radial_extent(part.mesh);
     c.reach_min_mm = rmin;
     c.reach_max_mm = rmax;
     return c;
+  }
+
+  // A table that is a chamfered cylinder about the face of its own mesh, but not about the face
+  // centre and axis given, was moved without them (turned about another point, say): its rakes
+  // and radius would be read off the wrong place.
+  void refuse_a_misplaced_face(const TriangleMesh& mesh, const Cutter& c, const std::string& where) const {
+    const auto face = table_face(mesh, c.axis);
+    if (!face || !fit_cylindrical_table(mesh, face->first, face->second, table_fit_tolerance_mm)) return;
+    std::ostringstream s;
+    s << "the table mesh is a cylinder whose face is centred at (" << face->first.x() / scale_ << ", "
+      << face->first.y() / scale_ << ", " << face->first.z() / scale_ << ") with axis (" << face->second.x() << ", "
+      << face->second.y() << ", " << face->second.z() << "): give those as face_centre and axis";
+    fail(where + ".face_centre", s.str());
+  }
+
+  // Rows (ranks on each blade from the centre) and exposures (above the cutter's blade, where the
+  // bit has that blade) once every part is read.
+  static void complete_cutters(Bit& bit) {
+    std::vector<std::size_t> order(bit.cutters.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return bit.cutters[a].radius_mm < bit.cutters[b].radius_mm; });
+    std::map<int, int> rows;
+    for (std::size_t i : order) bit.cutters[i].row = ++rows[bit.cutters[i].blade];
+    for (const Part& part : bit.parts) {
+      if (part.role != PartRole::cutter) continue;
+      Cutter& c = bit.cutters[part.cutter];
+      for (const Part& blade : bit.parts)
+        if (blade.role == PartRole::blade && blade.blade == c.blade)
+          if (const auto e = exposure_above_blade(part.mesh, c.face_centre,
+                                                  profile_normal_at(c.face_centre, c.profile_angle_rad), blade.mesh))
+            c.design.exposure_mm = std::isnan(c.design.exposure_mm) ? *e : std::min(c.design.exposure_mm, *e);
+    }
   }
 
   // A table that is not a chamfered cylinder is swept as the union of its closed shells, when
@@ -275,6 +315,7 @@ void write_bit_file(const std::string& path, const Bit& bit, const std::string& 
       const Cutter& c = bit.cutters.at(part.cutter);
       entry["face_centre"] = {c.face_centre.x(), c.face_centre.y(), c.face_centre.z()};
       entry["axis"] = {c.axis.x(), c.axis.y(), c.axis.z()};
+      entry["profile_angle"] = c.profile_angle_rad / deg;
     } else if (part.cutter >= 0) {
       entry["cutter"] = bit.parts.at(bit.cutter_part(part.cutter)).name;
     }

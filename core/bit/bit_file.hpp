@@ -15,14 +15,17 @@
 ///     { "name": "c1", "role": "cutter", "blade": 1,
 ///       "mesh": "c1.stl",                // or "group": "c1" inside the top-level mesh
 ///       "face_centre": [50, -2, -3],     // cutters only: centre of the cutting face, mm
-///       "axis": [0, -0.94, -0.34] },     // cutters only: axis out of the face
+///       "axis": [0, -0.94, -0.34],       // cutters only: axis out of the face
+///       "profile_angle": -20 },          // cutters only, optional: the profile normal's angle, deg
 ///     { "name": "c1_substrate", "role": "substrate", "cutter": "c1", "mesh": "c1s.stl" },
 ///     { "name": "gauge_1", "role": "gauge", "blade": 1, "mesh": "gauge1.ply" }
 ///   ]
 /// }
 /// ```
 /// Every mesh must be closed and outward oriented; errors name the bit file, the part and the
-/// defect.
+/// defect. A cutter's back and side rake are read about the profile normal `profile_angle` gives,
+/// or, without it, about the normal its axis gives when free of side rake (side rake 0); its
+/// exposure off the blade part of its blade number (none without one; cutter_orientation.hpp).
 
 #include <string>
 

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <map>
 #include <sstream>
 
 #include "core/bit/bit_contact_parts.hpp"
 #include "core/bit/bit_layout.hpp"
+#include "core/bit/cutter_edits.hpp"
 #include "core/bit/cutter_geometry.hpp"
 #include "core/base/error.hpp"
 #include "core/bit/profile.hpp"
@@ -114,14 +114,11 @@ std::string two_digits(int n) {
 }
 
 void add_cutter_parts(Bit& bit, std::vector<PlacedCutter>& placed) {
-  std::map<int, int> rank_on_blade;
   for (std::size_t i = 0; i < placed.size(); ++i) {
     PlacedCutter& p = placed[i];
-    p.record.id = static_cast<int>(i) + 1;
-    p.record.backup = false;
     bit.cutters.push_back(p.record);
     const int blade = p.record.blade;
-    const std::string tag = "b" + std::to_string(blade) + "_" + two_digits(++rank_on_blade[blade]);
+    const std::string tag = "b" + std::to_string(blade) + "_" + two_digits(p.record.row);
     Part table;
     table.name = "cutter_" + tag;
     table.role = PartRole::cutter;
@@ -214,6 +211,7 @@ Bit generate_bit(const BitDesign& design) {
   if (design.with_body) validate_body(design, profile, blades);
 
   std::vector<PlacedCutter> placed = lay_out_cutters(design, profile, blades);
+  apply_cutter_edits(design, profile, blades, placed);
   Bit bit;
   bit.name = design.name;
   bit.diameter_mm = design.diameter_mm;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "core/base/error.hpp"
@@ -253,6 +254,12 @@ std::vector<PlacedCutter> lay_out_cutters(const BitDesign& design, const Profile
   std::stable_sort(layout.placed.begin(), layout.placed.end(), [](const PlacedCutter& a, const PlacedCutter& b) {
     return a.arc_mm != b.arc_mm ? a.arc_mm < b.arc_mm : a.record.blade < b.record.blade;
   });
+  std::map<int, int> rows;  // per blade, the rows given out so far
+  for (std::size_t i = 0; i < layout.placed.size(); ++i) {
+    Cutter& c = layout.placed[i].record;
+    c.id = static_cast<int>(i) + 1;
+    c.row = ++rows[c.blade];
+  }
   return std::move(layout.placed);
 }
 

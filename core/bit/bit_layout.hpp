@@ -34,8 +34,8 @@ double smallest_blade_gap(const std::vector<BladeInfo>& blades);
 constexpr double cutter_clearance_mm = 0.5;
 
 /// Lays out every cutter of `design` on `blades` (from blade_arrangement), sorted by profile
-/// position (centre outward), ties by blade number. Cutter ids and backup flags are left for
-/// the caller.
+/// position (centre outward), ties by blade number, with ids 1, 2, ... in that order and rows
+/// (1-based ranks on their blades from the centre).
 ///
 /// Automatic layout (no radial_positions): evenly spaced profile positions, at most
 /// spacing_fraction x diameter apart, from the one at innermost_radius to the outermost one,

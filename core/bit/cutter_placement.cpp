@@ -65,9 +65,12 @@ Vec3 profile_normal_3d(const Profile& profile, double arc_mm, double azimuth_rad
 }
 
 PlacedCutter place_cutter(const Profile& profile, const CutterDesign& design, const CutterMeshes& local, int blade,
-                          double azimuth_rad, double arc_mm) {
+                          double azimuth_rad, double arc_mm, const PlacementOffset& offset) {
   const Vec3 p3 = profile_point_3d(profile, arc_mm, azimuth_rad);
-  const Vec3 m3 = profile_normal_3d(profile, arc_mm, azimuth_rad);
+  const double profile_angle = offset.turned ? offset.profile_angle_rad : profile.angle(arc_mm);
+  const Vec3 m3 = offset.turned
+                      ? std::sin(profile_angle) * radial_direction(azimuth_rad) + Vec3(0, 0, -std::cos(profile_angle))
+                      : profile_normal_3d(profile, arc_mm, azimuth_rad);
   const Vec3 c = cutting_direction(azimuth_rad);
   const Vec3 raked = std::cos(design.back_rake_rad) * c + std::sin(design.back_rake_rad) * m3;
   const Vec3 axis = (axis_angle(m3, design.side_rake_rad) * raked).normalized();
@@ -107,7 +110,7 @@ PlacedCutter place_cutter(const Profile& profile, const CutterDesign& design, co
     }
   }
 
-  const Vec3 face_centre = p3 - depth * m3;
+  const Vec3 face_centre = p3 - (depth - offset.outward_mm) * m3;
   PlacedCutter out;
   out.arc_mm = arc_mm;
   out.meshes = placed(local, cutter_frame(face_centre, axis, m3));
@@ -117,8 +120,9 @@ PlacedCutter place_cutter(const Profile& profile, const CutterDesign& design, co
   r.height_mm = face_centre.z();
   const Vec3 e_r = Vec3(std::cos(azimuth_rad), std::sin(azimuth_rad), 0);
   r.angular_position_rad = wrapped(azimuth_rad + std::atan2(-face_centre.dot(c), face_centre.dot(e_r)));
-  r.profile_angle_rad = profile.angle(arc_mm);
+  r.profile_angle_rad = profile_angle;
   r.design = design;
+  r.design.exposure_mm = design.exposure_mm + offset.outward_mm;
   r.cylindrical = true;
   r.face_centre = face_centre;
   r.axis = axis;

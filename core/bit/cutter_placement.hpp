@@ -26,7 +26,7 @@ namespace bitsim::core {
 
 /// A cutter placed in B: its record and meshes.
 struct PlacedCutter {
-  Cutter record;        ///< everything but id and backup, which the layout sets
+  Cutter record;        ///< everything but id and row, which the layout sets
   CutterMeshes meshes;  ///< table and substrate in B
   double arc_mm = 0;    ///< profile arc position of the point P the cutter is placed at
 };
@@ -39,11 +39,21 @@ Vec3 cutting_direction(double azimuth_rad);
 Vec3 profile_point_3d(const Profile& profile, double arc_mm, double azimuth_rad);
 Vec3 profile_normal_3d(const Profile& profile, double arc_mm, double azimuth_rad);
 
+/// Where a cutter edited in the config (bit.cutters) departs from the profile at its point:
+/// the normal it stands on, and how far its edge stands out beyond the profile along it.
+struct PlacementOffset {
+  double profile_angle_rad = 0;  ///< the normal (sin a, -cos a) in the meridian plane, used when `turned`
+  bool turned = false;
+  double outward_mm = 0;         ///< its exposure minus the design's: > 0 stands proud of the profile
+};
+
 /// Places a cutter of shape and orientation `design` on blade `blade` (1-based) whose front
 /// plane is at `azimuth_rad`, at profile arc position `arc_mm`. `local` must be
-/// local_cutter_meshes(design).
+/// local_cutter_meshes(design). With an `offset`, the cutter stands on its normal instead of the
+/// profile's, and is moved out along it by its `outward_mm` after touching the profile.
+/// The record's exposure is the design's plus `outward_mm`.
 PlacedCutter place_cutter(const Profile& profile, const CutterDesign& design, const CutterMeshes& local, int blade,
-                          double azimuth_rad, double arc_mm);
+                          double azimuth_rad, double arc_mm, const PlacementOffset& offset = {});
 
 /// `cutter` turned about the bit axis by `angle_rad` and put on blade `blade`. Placement
 /// commutes with turns about the axis, so this is the cutter placed at the same arc position on

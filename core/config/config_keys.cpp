@@ -78,6 +78,58 @@ Table<BitSource> template_keys(const std::string& prefix, Part part, const Table
   return out;
 }
 
+// One entry of bit.cutters: which cutter, and what it takes instead of the layout's values.
+Table<CutterEdit> cutter_edit_table() {
+  using T = CutterEdit;
+  Table<T> choose = defaulted_elsewhere(
+      Table<T>{
+          number<T>("id", &T::id, Range::positive(), "the cutter's id (as `bitsim bit` prints it)"),
+          number<T>("blade", &T::blade, Range::positive(), "or its blade ..."),
+          number<T>("row", &T::row, Range::positive(), "... and row, its rank on the blade from the centre"),
+      },
+      "none");
+  Table<T> values = defaulted_elsewhere(
+      Table<T>{
+          quantity<T>("radius", &T::radius_mm, Q::length, Range::non_negative(),
+                      "radius of its face centre: the cutter moved along the profile to it"),
+          quantity<T>("height", &T::height_mm, Q::length, {},
+                      "or height (Z) of its face centre, up the nose, shoulder and gauge"),
+          quantity<T>("exposure", &T::exposure_mm, Q::length, Range::non_negative(),
+                      "its cutting edge above the blade top"),
+          quantity<T>("profile_angle", &T::profile_angle_rad, Q::angle, Range::closed(-90, 90),
+                      "the normal it stands on, from -Z toward +r, instead of the profile's"),
+          quantity<T>("back_rake", &T::back_rake_rad, Q::angle, Range::closed(-45, 60), "its back rake"),
+          quantity<T>("side_rake", &T::side_rake_rad, Q::angle, Range::closed(-45, 45), "its side rake"),
+          quantity<T>("diameter", &T::diameter_mm, Q::length, Range::positive(), "its diameter"),
+          quantity<T>("chamfer", &T::chamfer_size_mm, Q::length, Range::non_negative(), "its chamfer size"),
+      },
+      "the layout's");
+  append(choose, values);
+  return choose;
+}
+
+Field<BitSource> cutter_edits() {
+  Field<BitSource> list;
+  list.spec = spec_of("cutters", ValueKind::list, json::array(), {},
+                      "edits of single cutters of the template's layout, applied in order; an edited cutter "
+                      "keeps its id and row");
+  const Table<CutterEdit> entry = cutter_edit_table();
+  for (const Field<CutterEdit>& f : entry) list.entries.push_back(f.spec);
+  list.fill = [entry](BitSource& bit, json& value, const std::string& key, const ConfigSource& source) {
+    if (value.empty()) return;
+    if (bit.template_name.empty()) source.fail(key, "edits a template's cutters and cannot be used with bit.file");
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      CutterEdit edit;
+      edit.key = source.label(key + "." + std::to_string(i));
+      for (const Field<CutterEdit>& f : entry)
+        if (value[i].contains(f.spec.path))
+          f.fill(edit, value[i][f.spec.path], key + "." + std::to_string(i) + "." + f.spec.path, source);
+      bit.design.cutter_edits.push_back(edit);
+    }
+  };
+  return list;
+}
+
 Table<BitSource> bit_table() {
   Table<BitSource> t;
   Field<BitSource> name = text<BitSource>(
@@ -98,6 +150,7 @@ Table<BitSource> bit_table() {
   append(t, template_keys<ProfileDesign>("profile.", [](auto& b) -> auto& { return b.design.profile; },
                                          profile_table()));
   append(t, template_keys<GaugeDesign>("gauge.", [](auto& b) -> auto& { return b.design.gauge; }, gauge_table()));
+  t.push_back(cutter_edits());  // after bit.template, which resets the design
   return t;
 }
 

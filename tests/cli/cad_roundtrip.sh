@@ -4,11 +4,16 @@ source "$(dirname "$0")/lib.bash"
 
 "$BITSIM" bit --export "$WORK/bit.obj" --bit-file "$WORK/bit.json" > "$WORK/generated.txt"
 "$BITSIM" bit --set bit.file="$WORK/bit.json" > "$WORK/imported.txt"
-# Compare id, blade, radius, height, profile angle, back rake and reach (the columns a CAD
-# cutter carries; exposure is a design input the meshes do not record).
-columns() { awk '$2 ~ /^[0-9]+$/ && ($3 == "main" || $3 == "backup") { print $1, $2, $4, $5, $6, $7, $10, $11 }' "$1"; }
+# Every column but the table's shape and the exposure: id, blade, row, radius, height, profile
+# angle, back and side rake, diameter and reach; the exposure, read off the blade's mesh, whose
+# top lies on chords of the profile, to 0.03 mm.
+columns() { awk '$1 ~ /^[0-9]+$/ && $2 ~ /^[0-9]+$/ { $NF = ""; $10 = ""; print }' "$1"; }
+exposures() { awk '$1 ~ /^[0-9]+$/ && $2 ~ /^[0-9]+$/ { print $10 }' "$1"; }
 columns "$WORK/generated.txt" > "$WORK/a"
 columns "$WORK/imported.txt" > "$WORK/b"
+paste <(exposures "$WORK/generated.txt") <(exposures "$WORK/imported.txt") |
+  awk '$2 != "-" && ($2 - $1 > 0.03 || $1 - $2 > 0.03) { print "cutter " NR ": exposure " $1 " generated, " $2 " imported"; bad = 1 } END { exit bad }' \
+  || fail "imported exposures differ from the generated ones"
 [ "$(wc -l < "$WORK/a")" -eq 38 ] || fail "expected 38 cutters, got $(wc -l < "$WORK/a")"
 diff "$WORK/a" "$WORK/b" || fail "imported cutters differ from the generated ones"
 head -n 1 "$WORK/imported.txt" | grep -q "diameter 215.9 mm, 6 blades, 38 cutters, reach radius 107.95 mm" \
@@ -24,16 +29,13 @@ volume() { grep -m1 '"removed_volume_mm3"' "$1/summary.json"; }
 [ "$(volume "$WORK/generated")" = "$(volume "$WORK/imported")" ] \
   || fail "imported bit removed $(volume "$WORK/imported"), generated $(volume "$WORK/generated")"
 # A cutter whose given axis is about 3 degrees off its table's (the first cutter's axis, its
-# x component changed by 0.05) is not a cylinder about it: its table is swept as the convex
-# mesh it is, and the bit removes what it removes with the table taken as a cylinder, but for
-# the faceting of that one table (72 facets around: 0.13 % of its section) and the voxels.
+# x component changed by 0.05), as when a table is turned and its axis left: refused, giving the
+# face centre and axis of the table's mesh.
 first_x=$(grep -m1 -A1 '"axis"' "$WORK/bit.json" | tail -n 1 | tr -d ' ,')
 awk -v x="$first_x" 'done == 0 && index($0, x) { sub(x, x - 0.05); done = 1 } { print }' "$WORK/bit.json" > "$WORK/tilted.json"
 cmp -s "$WORK/bit.json" "$WORK/tilted.json" && fail "could not tilt the first cutter's axis"
-"$BITSIM" simulate "${quick[@]}" --set bit.file="$WORK/tilted.json" --out "$WORK/tilted" > /dev/null
-number() { volume "$1" | tr -dc '0-9.\n'; }
-awk -v a="$(number "$WORK/tilted")" -v b="$(number "$WORK/imported")" 'BEGIN { exit !(a > 0 && (a - b) / b < 0.002 && (b - a) / b < 0.002) }' \
-  || fail "tilted-axis bit removed $(number "$WORK/tilted") mm3, the imported one $(number "$WORK/imported")"
+expect_exit 2 "tilted.json: parts\[[0-9]+\].face_centre: the table mesh is a cylinder whose face is centred at \(.*\) with axis \(.*\): give those as face_centre and axis" -- \
+  "$BITSIM" bit --set bit.file="$WORK/tilted.json"
 # The same cutter's face centre pushed 0.5 mm into its table: a dent, so neither a cylinder nor
 # convex: refused, saying where.
 read -r ax ay az <<< "$(grep -m1 -A3 '"axis"' "$WORK/bit.json" | tail -n 3 | tr -d ' ,' | tr '\n' ' ')"
@@ -51,6 +53,9 @@ expect_exit 2 "broken.json: part 'gauge_2': not closed: 3 boundary edges" -- "$B
 # A part naming a group the mesh does not have.
 sed 's/"group": "gauge_2"/"group": "gauge_9"/' "$WORK/bit.json" > "$WORK/nogroup.json"
 expect_exit 2 "nogroup.json: parts\[[0-9]+\].group: no group named 'gauge_9'" -- "$BITSIM" bit --set bit.file="$WORK/nogroup.json"
-# Template overrides make no sense for a bit file.
+# Template overrides and cutter edits make no sense for a bit file.
+expect_exit 2 "bit.cutters \(from --set\): edits a template's cutters and cannot be used with bit.file" -- \
+  "$BITSIM" bit --set bit.file="$WORK/bit.json" --set 'bit.cutters=[{"id": 1, "back_rake": 10}]'
+
 expect_exit 2 "bit.cutter.diameter.*cannot be used with bit.file" -- "$BITSIM" bit --set bit.file="$WORK/bit.json" --set bit.cutter.diameter=13
 echo "1 passed, 0 failed"

@@ -14,7 +14,7 @@ check() {  # template format diameter
   [ "$t" = single-cutter ] && parts=2
   echo "$t.$ext: $summary (expect $parts parts, diameter $d)"
   echo "$summary" | grep -q "parts=$parts open=0 " || fail "$t.$ext: $summary"
-  [ "$(grep -cE ' (main|backup) ' "$WORK/$t.txt")" -eq "$cutters" ] || fail "$t: cutter table has the wrong number of rows"
+  [ "$(awk '$1 ~ /^[0-9]+$/ && $2 ~ /^[0-9]+$/' "$WORK/$t.txt" | wc -l)" -eq "$cutters" ] || fail "$t: cutter table has the wrong number of rows"
   [ -n "$d" ] || return 0  # no gauge: nothing to check the diameter against
   awk -v s="$summary" -v d="$d" 'BEGIN { split(s, a, "rmax="); r = a[2] + 0; if ((2 * r - d) > 0.01 || (d - 2 * r) > 0.01) exit 1 }' \
     || fail "$t.$ext: outer diameter $summary, expected $d"

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/base/error.hpp"
+#include "core/base/units.hpp"
 #include "core/bit/bit_generator.hpp"
 #include "core/bit/bit_templates.hpp"
 #include "core/mesh/mesh_io.hpp"
@@ -55,6 +56,31 @@ TEST(BitFile, AGeneratedBitReadsBackAsItself) {
     EXPECT_NEAR(a.design.chamfer_size_mm, b.design.chamfer_size_mm, 5e-3);
   }
   EXPECT_NEAR(read.reach_radius_mm(), bit.reach_radius_mm(), 1e-9);
+}
+
+TEST(BitFile, AnImportedCutterHasTheRakesAndExposureItWasBuiltWith) {
+  const test::TempDir dir;
+  BitDesign design = template_design("pdc-8.5in-6blade");
+  CutterEdit e;
+  e.key = "bit.cutters.0";
+  e.id = 14;
+  e.side_rake_rad = 8 * deg;
+  e.back_rake_rad = 28 * deg;
+  e.exposure_mm = 2.75;
+  e.diameter_mm = 13;
+  design.cutter_edits = {e};
+  const Bit bit = generate_bit(design);
+  const Bit read = read_bit_file(exported(bit, dir));
+  for (std::size_t c = 0; c < bit.cutters.size(); ++c) {
+    const Cutter &a = read.cutters[c], &b = bit.cutters[c];
+    EXPECT_NEAR(a.design.back_rake_rad, b.design.back_rake_rad, 1e-9) << c;
+    EXPECT_NEAR(a.design.side_rake_rad, b.design.side_rake_rad, 1e-9) << c;
+    EXPECT_EQ(a.row, b.row) << c;
+    // Read off the blade, to its sampling; the centre cutter overhangs its blade's start.
+    if (!std::isnan(a.design.exposure_mm)) EXPECT_NEAR(a.design.exposure_mm, b.design.exposure_mm, 0.05) << c;
+  }
+  EXPECT_NEAR(read.cutters[13].design.side_rake_rad, 8 * deg, 1e-9);
+  EXPECT_NEAR(read.cutters[13].design.exposure_mm, 2.75, 0.05);
 }
 
 TEST(BitFile, ABrokenFileIsRefusedNamingTheFileAndTheEntry) {
