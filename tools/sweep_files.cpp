@@ -1,6 +1,7 @@
 // The files of a sweep folder (sweep_files.hpp).
 #include "tools/sweep_files.hpp"
 
+#include <algorithm>
 #include <fstream>
 
 #include "core/base/error.hpp"
@@ -18,10 +19,17 @@ using Json = nlohmann::json;
 const char* const row_loads[] = {"wob_N",  "tob_Nm",         "side_force_N",  "imbalance_pct",
                                  "mse_MPa", "aggressiveness", "walk_angle_deg"};
 
+// The contact roles whose largest area and penetration, and part of the mean WOB, a row gives
+// (the rubbing curve of a sweep), as summary.json names them.
+const char* const row_contact_roles[] = {"blade", "gauge", "substrate", "body"};
+
 std::vector<std::string> result_columns() {
   std::vector<std::string> columns{"status", "removed_volume_per_rev_mm3", "removed_volume_mm3", "doc_per_rev_mm"};
   for (const char* load : row_loads)
     for (const char* statistic : {"mean", "min", "max"}) columns.push_back(std::string(load) + "_" + statistic);
+  columns.emplace_back("rubbing_wob_pct");
+  for (const char* role : row_contact_roles)
+    for (const char* what : {"_max_area_mm2", "_max_penetration_mm", "_wob_pct"}) columns.push_back(role + std::string(what));
   for (const char* column : {"flags", "steps", "wall_time_s", "folder", "error"}) columns.emplace_back(column);
   return columns;
 }
@@ -31,6 +39,28 @@ void number_or_empty(core::CsvWriter& csv, const Json& value) {
     csv.number(value.get<double>());
   else
     csv.text("");
+}
+
+// Per contact role: the largest area and penetration of its parts, and its part of the mean WOB.
+void write_contact_fields(core::CsvWriter& csv, const Json& loads, const Json& contacts) {
+  const bool complete = loads.is_object() && contacts.is_array();
+  for (const char* role : row_contact_roles) {
+    if (!complete) {
+      for (int i = 0; i < 3; ++i) csv.text("");
+      continue;
+    }
+    double area = 0, penetration = 0;
+    for (const Json& part : contacts)
+      if (part.value("role", "") == role) {
+        area = std::max(area, part.value("max_area_mm2", 0.0));
+        penetration = std::max(penetration, part.value("max_penetration_mm", 0.0));
+      }
+    csv.number(area);
+    csv.number(penetration);
+    const double wob = loads["wob_N"].value("mean", 0.0);
+    const Json share = loads["shares"][role]["wob_N"];
+    csv.number(wob > 0 ? 100 * share.value("mean", 0.0) / wob : 0.0);
+  }
 }
 
 }  // namespace
@@ -48,6 +78,8 @@ void write_summary_fields(core::CsvWriter& csv, const Json& summary) {
     for (const char* statistic : {"mean", "min", "max"})
       number_or_empty(csv, statistics.is_object() ? statistics.value(statistic, Json()) : Json());
   }
+  number_or_empty(csv, loads.is_object() ? loads.value("rubbing_wob_pct", Json()) : Json());
+  write_contact_fields(csv, loads, field("contacts"));
   const Json flags = field("flags");
   if (flags.is_array())
     csv.count(static_cast<long long>(flags.size()));

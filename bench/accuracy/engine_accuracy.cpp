@@ -67,7 +67,7 @@ std::vector<Case> all_cases() {
       // on the finer rock); 0.05 mm keeps each to a minute or two.
       {"helix", example("helix.json"), tenth, 0.05},
       {"build", example("build.json"), tenth, 0.05},
-      {"motor", example("motor.json"), with(tenth, {"bit.template=pdc-8.5in-6blade"}), 0.05},
+      {"motor", example("case1-motor-deep-cone.json"), with(tenth, {"bit.template=pdc-8.5in-6blade"}), 0.05},
       {"whirl", example("whirl.json"), tenth, 0.05},
   };
 }

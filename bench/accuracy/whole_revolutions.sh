@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The engines side by side on whole measured revolutions after a warm-up: the default case (1 + 1
 # revolutions at 1 deg, the defaults of both engines) and the 8.75 in deep-cone bit on its bent
-# motor (examples/motor.json, 1 + 4 revolutions at 3 deg). Each case runs once on each engine;
+# motor (examples/case1-motor-deep-cone.json at 1 + 4 revolutions and 3 deg). Each case runs once on each engine;
 # bench/accuracy/compare_results.py prints the bit loads and their shares, the cutters' removed
 # volume and depth of cut, and the contact parts, voxel against exact.
 #   bench/accuracy/whole_revolutions.sh BUILD_DIR [OUT_DIR]
@@ -37,4 +37,5 @@ run_case() {  # name, then simulate's arguments
 }
 
 run_case default
-run_case motor "$root/examples/motor.json" --set run.step_deg=3
+run_case motor "$root/examples/case1-motor-deep-cone.json" --set run.step_deg=3 \
+  --set run.warmup_revolutions=1 --set run.revolutions=4

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace bitsim::core {
@@ -116,6 +117,7 @@ std::array<LoadShare, reported_share_count> reported_shares(const StepLoads& loa
 Statistics statistics(std::vector<double> values) {
   Statistics s;
   s.count = values.size();
+  s.cv = std::numeric_limits<double>::quiet_NaN();
   if (values.empty()) return s;
   assert(std::none_of(values.begin(), values.end(), [](double v) { return std::isnan(v); }));
   std::sort(values.begin(), values.end());
@@ -127,6 +129,10 @@ Statistics statistics(std::vector<double> values) {
   s.min = values.front();
   s.max = values.back();
   s.p2p = s.max - s.min;
+  double squares = 0;
+  for (double v : values) squares += (v - s.mean) * (v - s.mean);
+  s.std = std::sqrt(squares / static_cast<double>(n));
+  if (s.mean != 0) s.cv = s.std / std::abs(s.mean);
   return s;
 }
 

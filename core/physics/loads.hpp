@@ -71,10 +71,12 @@ StepLoads bit_loads(const std::vector<PartForce>& forces, const std::vector<Part
 /// Summary of a series (docs/results.md).
 struct Statistics {
   double mean = 0, median = 0, min = 0, max = 0, p2p = 0;
+  double std = 0;  ///< population standard deviation
+  double cv = 0;   ///< coefficient of variation std / |mean|: how much a load swings; NaN for a zero mean
   std::size_t count = 0;
 };
 /// Statistics of `values` (no NaN); median = mean of the two middle values for an even count;
-/// all zero (count 0) for an empty series.
+/// all zero (count 0, cv NaN) for an empty series.
 Statistics statistics(std::vector<double> values);
 
 }  // namespace bitsim::core

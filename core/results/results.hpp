@@ -35,17 +35,18 @@
 ///        aggressiveness, walk_angle_deg (statistics objects), doc_per_rev_mm (mean, a number),
 ///        shares {<share>: {wob_N, tob_Nm, side_force_N}} (reported_share_names()),
 ///        rubbing_wob_pct},
-/// cutters [{id, blade, radius_mm, reach_mm [min, max], removed_volume_mm3, section_mm2,
-///           depth_mm, ft_N, fn_N (statistics objects), substrate_rubbing_mm3}],
-/// contacts [{part, role, max_volume_mm3, max_area_mm2, max_penetration_mm,
-///            steps_in_contact}], one per contact part (every role but cutter), zeros when
-///            never in contact,
+/// cutters [{id, blade, row, radius_mm, profile_angle_deg, reach_mm [min, max], removed_volume_mm3, section_mm2,
+///           depth_mm, ft_N, fn_N (statistics objects), out_of_rock_pct (the share of the
+///           statistics steps in which it removed nothing), substrate_rubbing_mm3}],
+/// contacts [{part, role, max_volume_mm3, max_area_mm2, max_penetration_mm, max_fn_N,
+///            mean_fn_N (normal force, mean over the measured steps), steps_in_contact}], one
+///            per contact part (every role but cutter), zeros when never in contact,
 /// flags [{part (name, null when the flag names no part), reason, t0_s, t1_s,
 ///         box_mm [xmin, ymin, zmin, xmax, ymax, zmax], value}] from every step, warm-up
 ///        included.
-/// A statistics object is {mean, median, min, max, p2p}. substrate_rubbing_mm3 sums, over the
-/// measured steps, the overlap volume of the cutter's substrate parts (mm^3 x steps: a
-/// rubbing measure, not a volume of rock).
+/// A statistics object is {mean, median, min, max, p2p, std, cv} (cv null for a zero mean).
+/// substrate_rubbing_mm3 sums, over the measured steps, the overlap volume of the cutter's
+/// substrate parts (mm^3 x steps: a rubbing measure, not a volume of rock).
 
 #include <iosfwd>
 #include <string>

@@ -29,7 +29,8 @@ void check_inputs([[maybe_unused]] const Case& c, [[maybe_unused]] const RunResu
 
 Json statistics_json(std::vector<double> values) {
   const Statistics s = statistics(std::move(values));
-  return Json{{"mean", s.mean}, {"median", s.median}, {"min", s.min}, {"max", s.max}, {"p2p", s.p2p}};
+  return Json{{"mean", s.mean}, {"median", s.median}, {"min", s.min}, {"max", s.max},
+              {"p2p", s.p2p},     {"std", s.std},       {"cv", std::isnan(s.cv) ? Json(nullptr) : Json(s.cv)}};
 }
 
 std::vector<const StepResult*> measured_steps(const RunResult& run) {
@@ -119,9 +120,11 @@ Json cutter_json(const Case& c, const RunResult& run, int cutter_index,
     rubbing += substrate_overlap_mm3(bit, *step, cutter_index);
   }
   std::vector<double> section, depth, ft, fn;
+  std::size_t out_of_rock = 0;
   for (const std::size_t k : cutter_statistics_steps(c, run, cutter_index)) {
     const StepResult& step = run.steps[k];
     const CutRecord* cut = part >= 0 ? &step.interactions.parts[static_cast<std::size_t>(part)].cut : nullptr;
+    if (!cut || !(cut->removed_volume_mm3 > 0)) ++out_of_rock;
     const PartForce* force = part >= 0 ? &step.forces[static_cast<std::size_t>(part)] : nullptr;
     section.push_back(cut ? cut->section_mm2 : 0.0);
     depth.push_back(cut ? cut->depth_mm : 0.0);
@@ -131,13 +134,16 @@ Json cutter_json(const Case& c, const RunResult& run, int cutter_index,
   Json j;
   j["id"] = cutter.id;
   j["blade"] = cutter.blade;
+  j["row"] = cutter.row;
   j["radius_mm"] = cutter.radius_mm;
+  j["profile_angle_deg"] = cutter.profile_angle_rad / deg;
   j["reach_mm"] = Json::array({cutter.reach_min_mm, cutter.reach_max_mm});
   j["removed_volume_mm3"] = removed;
   j["section_mm2"] = statistics_json(section);
   j["depth_mm"] = statistics_json(depth);
   j["ft_N"] = statistics_json(ft);
   j["fn_N"] = statistics_json(fn);
+  j["out_of_rock_pct"] = section.empty() ? 0.0 : 100.0 * static_cast<double>(out_of_rock) / static_cast<double>(section.size());
   j["substrate_rubbing_mm3"] = rubbing;
   return j;
 }
@@ -147,13 +153,15 @@ Json contacts_json(const Bit& bit, const std::vector<const StepResult*>& measure
   for (std::size_t p = 0; p < bit.parts.size(); ++p) {
     const Part& part = bit.parts[p];
     if (removes_rock(part.role)) continue;
-    double volume = 0, area = 0, penetration = 0;
+    double volume = 0, area = 0, penetration = 0, force = 0, force_sum = 0;
     std::size_t in_contact = 0;
     for (const StepResult* step : measured) {
       const ContactRecord& c = step->interactions.parts[p].contact;
       volume = std::max(volume, c.overlap_volume_mm3);
       area = std::max(area, c.area_mm2);
       penetration = std::max(penetration, c.max_penetration_mm);
+      force = std::max(force, step->forces[p].normal_N);
+      force_sum += step->forces[p].normal_N;
       if (c.area_mm2 > 0) ++in_contact;
     }
     contacts.push_back(Json{{"part", part.name},
@@ -161,6 +169,8 @@ Json contacts_json(const Bit& bit, const std::vector<const StepResult*>& measure
                             {"max_volume_mm3", volume},
                             {"max_area_mm2", area},
                             {"max_penetration_mm", penetration},
+                            {"max_fn_N", force},
+                            {"mean_fn_N", measured.empty() ? 0.0 : force_sum / static_cast<double>(measured.size())},
                             {"steps_in_contact", in_contact}});
   }
   return contacts;

@@ -28,6 +28,20 @@ while IFS=, read -r folder volume; do
   [ "$stored" = "$volume" ] || fail "$folder: sweep.csv volume $volume, summary.json $stored"
 done < <(paste -d, <(column folder "$table") <(column removed_volume_mm3 "$table"))
 
+# The rubbing curve straight out of the sweep: case #2's edited cutter swept over its back rake
+# (a key inside the bit.cutters list), its substrate's largest area in the sweep's substrate
+# column as in the set's summary.json, rubbing at 0 deg and not at 10 deg.
+"$BITSIM" sweep "$SOURCE_DIR/examples/case2-substrate-rubbing.json" --set voxel.size=1 --set run.step_deg=3 \
+  --set run.revolutions=0.25 --grid bit.cutters.0.back_rake=0,10 --quiet --out "$WORK/rake"
+rake="$WORK/rake/sweep.csv"
+areas="$(column substrate_max_area_mm2 "$rake" | tr '\n' ' ')"
+stored="$(grep -A3 '"part": "substrate_b1_02"' "$WORK/rake/sets/001/summary.json" | sed -n 's/^ *"max_area_mm2": \([-0-9.eE+]*\),$/\1/p' | head -n 1)"
+[ "$(echo "$areas" | cut -d' ' -f1)" = "$stored" ] || fail "substrate areas $areas, set 1's summary $stored"
+awk -v a="$areas" 'BEGIN { split(a, v, " "); exit !(v[1] > 5 && v[2] == 0) }' || fail "substrate areas over the back rake: $areas"
+[ "$(column blade_max_area_mm2 "$rake" | sort -u)" = "0" ] || fail "blade areas: $(column blade_max_area_mm2 "$rake" | tr '\n' ' ')"
+awk -v r="$(column rubbing_wob_pct "$rake" | head -n 1)" -v s="$(column substrate_wob_pct "$rake" | head -n 1)" \
+  'BEGIN { exit !(r > 10 && r == s) }' || fail "rubbing and substrate shares of WOB differ"
+
 # A rerun finds every set complete and runs none; a set whose result is gone runs again.
 "$BITSIM" sweep "${base[@]}" "${grid[@]}" --out "$WORK/sweep" --quiet
 rm "$WORK/sweep/sets/003/summary.json"

@@ -86,15 +86,17 @@ TEST(CutterEdits, TheEditedValuesAreWhatThePlacementReadsBack) {
       EXPECT_NEAR(*read, 2.5, 0.05);
     }
   // The others stay where they were.
-  for (std::size_t i = 0; i < bit.cutters.size(); ++i)
+  for (std::size_t i = 0; i < bit.cutters.size(); ++i) {
     if (i != 11) EXPECT_LT((bit.cutters[i].face_centre - plain().cutters[i].face_centre).norm(), 1e-12) << i;
+  }
 }
 
 TEST(CutterEdits, LessExposureSinksTheCutterAlongItsNormal) {
   const Cutter& c = plain().cutters[20];
   CutterEdit e = by_id(c.id);
   e.exposure_mm = c.design.exposure_mm - 1.5;
-  const Cutter& a = generate_bit(edited({e})).cutters[20];
+  const Bit bit = generate_bit(edited({e}));
+  const Cutter& a = bit.cutters[20];
   const Vec3 normal = profile_normal_at(c.face_centre, c.profile_angle_rad);
   EXPECT_LT((a.face_centre - (c.face_centre - 1.5 * normal)).norm(), 1e-9);
   EXPECT_LT((a.axis - c.axis).norm(), 1e-12);
@@ -113,7 +115,8 @@ TEST(CutterEdits, ARadiusOrHeightMovesTheFaceCentreThereKeepingItsIdAndNames) {
   h.blade = gauge.blade;
   h.row = gauge.row;
   h.height_mm = gauge.height_mm + 1;
-  const Cutter& higher = generate_bit(edited({h})).cutters.back();
+  const Bit raised = generate_bit(edited({h}));
+  const Cutter& higher = raised.cutters.back();
   EXPECT_NEAR(higher.height_mm, gauge.height_mm + 1, 1e-6);
   EXPECT_NEAR(higher.radius_mm, gauge.radius_mm, 1e-9);
 }
