@@ -92,9 +92,8 @@ TEST(CaseStudies, ACutterEditEndsOneSubstratesRubbing) {
   EXPECT_GT((*rubbing)["mean_fn_N"].get<double>(), 1000.0);
   // Nothing else rubs, before or after.
   for (const Json& c : before["contacts"]) {
-    if (c["part"] != "substrate_b1_02") {
-      EXPECT_EQ(c["max_area_mm2"].get<double>(), 0.0) << c["part"];
-    }
+    if (c["part"] == "substrate_b1_02") continue;
+    EXPECT_EQ(c["max_area_mm2"].get<double>(), 0.0) << c["part"];
   }
   for (const Json& c : after["contacts"]) EXPECT_EQ(c["max_area_mm2"].get<double>(), 0.0) << c["part"];
   // The edited cutter still cuts: its removed volume within 1 % of the rubbing one's.

@@ -87,7 +87,8 @@ TEST(CutterEdits, TheEditedValuesAreWhatThePlacementReadsBack) {
     }
   // The others stay where they were.
   for (std::size_t i = 0; i < bit.cutters.size(); ++i) {
-    if (i != 11) EXPECT_LT((bit.cutters[i].face_centre - plain().cutters[i].face_centre).norm(), 1e-12) << i;
+    if (i == 11) continue;
+    EXPECT_LT((bit.cutters[i].face_centre - plain().cutters[i].face_centre).norm(), 1e-12) << i;
   }
 }
 
