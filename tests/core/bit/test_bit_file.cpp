@@ -12,6 +12,7 @@
 #include "core/base/units.hpp"
 #include "core/bit/bit_generator.hpp"
 #include "core/bit/bit_templates.hpp"
+#include "core/bit/cutter_orientation.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "tests/core/test_support.hpp"
 
@@ -81,6 +82,33 @@ TEST(BitFile, AnImportedCutterHasTheRakesAndExposureItWasBuiltWith) {
   }
   EXPECT_NEAR(read.cutters[13].design.side_rake_rad, 8 * deg, 1e-9);
   EXPECT_NEAR(read.cutters[13].design.exposure_mm, 2.75, 0.05);
+}
+
+// A cutter given 5 deg more back rake by turning its table and substrate about a point of its
+// blade 15 mm behind its face centre, its face centre and axis turned with them: read back with
+// the back rake it was given and no side rake.
+TEST(BitFile, ACutterTurnedAboutAnyPointReadsBackItsNewBackRake) {
+  const test::TempDir dir;
+  Bit bit = generate_bit(template_design("pdc-8.5in-6blade"));
+  Cutter& c = bit.cutters[13];
+  const Vec3 cutting(std::sin(c.angular_position_rad), -std::cos(c.angular_position_rad), 0.0);
+  const Vec3 normal = profile_normal_at(c.face_centre, c.profile_angle_rad);
+  const Eigen::AngleAxisd turn(5 * deg, cutting.cross(normal).normalized());
+  const Vec3 pivot = c.face_centre - 15 * cutting;
+  for (Part& part : bit.parts)
+    if (part.cutter == 13)
+      for (Vec3& v : part.mesh.vertices) v = pivot + turn * (v - pivot);
+  c.face_centre = pivot + turn * (c.face_centre - pivot);
+  c.axis = turn * c.axis;
+  const Bit read = read_bit_file(exported(bit, dir));
+  const Cutter& a = read.cutters[13];
+  EXPECT_TRUE(a.cylindrical) << a.shape_note;
+  // The face centre also moves 15 (1 - cos 5 deg) mm round the bit axis, and its cutting
+  // direction, which the rakes are measured from, turns with it.
+  const double moved_rad = 15 * (1 - std::cos(5 * deg)) / c.radius_mm;
+  EXPECT_NEAR(a.design.back_rake_rad, 25 * deg, moved_rad);
+  EXPECT_NEAR(a.design.side_rake_rad, 0, 1.01 * moved_rad);
+  EXPECT_NEAR(a.profile_angle_rad, c.profile_angle_rad, 1e-12);
 }
 
 TEST(BitFile, ABrokenFileIsRefusedNamingTheFileAndTheEntry) {
