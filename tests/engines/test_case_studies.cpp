@@ -90,12 +90,16 @@ TEST(CaseStudies, ACutterEditEndsOneSubstratesRubbing) {
   EXPECT_GT((*rubbing)["max_area_mm2"].get<double>(), 5.0);
   EXPECT_GT((*rubbing)["max_penetration_mm"].get<double>(), 0.1);
   EXPECT_GT((*rubbing)["mean_fn_N"].get<double>(), 1000.0);
-  // Nothing else rubs, before or after.
+  // No other substrate rubs, and after the edit none. (The tilted bit's gauge pads bear on the
+  // wall as it builds, edit or not.)
   for (const Json& c : before["contacts"]) {
-    if (c["part"] == "substrate_b1_02") continue;
+    if (c["role"] != "substrate" || c["part"] == "substrate_b1_02") continue;
     EXPECT_EQ(c["max_area_mm2"].get<double>(), 0.0) << c["part"];
   }
-  for (const Json& c : after["contacts"]) EXPECT_EQ(c["max_area_mm2"].get<double>(), 0.0) << c["part"];
+  for (const Json& c : after["contacts"]) {
+    if (c["role"] != "substrate") continue;
+    EXPECT_EQ(c["max_area_mm2"].get<double>(), 0.0) << c["part"];
+  }
   // The edited cutter still cuts: its removed volume within 1 % of the rubbing one's.
   const auto volume = [](const Json& s) { return s["cutters"][3]["removed_volume_mm3"].get<double>(); };
   ASSERT_EQ(before["cutters"][3]["blade"], 1);
