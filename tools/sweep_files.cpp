@@ -2,10 +2,12 @@
 #include "tools/sweep_files.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include "core/base/error.hpp"
 #include "core/base/file_output.hpp"
+#include "core/physics/loads.hpp"
 #include "tools/case_run.hpp"
 #include "tools/sweep.hpp"
 
@@ -20,16 +22,19 @@ const char* const row_loads[] = {"wob_N",  "tob_Nm",         "side_force_N",  "i
                                  "mse_MPa", "aggressiveness", "walk_angle_deg"};
 
 // The contact roles whose largest area and penetration, and part of the mean WOB, a row gives
-// (the rubbing curve of a sweep), as summary.json names them.
-const char* const row_contact_roles[] = {"blade", "gauge", "substrate", "body"};
+// (the rubbing curve of a sweep): the shares after the rubbing, as summary.json names them.
+std::vector<std::string> row_contact_roles() {
+  const auto& names = core::reported_share_names();
+  return {names.begin() + core::rubbing_share_index + 1, names.end()};
+}
 
 std::vector<std::string> result_columns() {
   std::vector<std::string> columns{"status", "removed_volume_per_rev_mm3", "removed_volume_mm3", "doc_per_rev_mm"};
   for (const char* load : row_loads)
     for (const char* statistic : {"mean", "min", "max"}) columns.push_back(std::string(load) + "_" + statistic);
   columns.emplace_back("rubbing_wob_pct");
-  for (const char* role : row_contact_roles)
-    for (const char* what : {"_max_area_mm2", "_max_penetration_mm", "_wob_pct"}) columns.push_back(role + std::string(what));
+  for (const std::string& role : row_contact_roles())
+    for (const char* what : {"_max_area_mm2", "_max_penetration_mm", "_wob_pct"}) columns.push_back(role + what);
   for (const char* column : {"flags", "steps", "wall_time_s", "folder", "error"}) columns.emplace_back(column);
   return columns;
 }
@@ -41,25 +46,29 @@ void number_or_empty(core::CsvWriter& csv, const Json& value) {
     csv.text("");
 }
 
-// Per contact role: the largest area and penetration of its parts, and its part of the mean WOB.
+// Per contact role: the largest area and penetration of its parts, and its part of the mean WOB;
+// blank where the summary lacks them (a set not complete).
 void write_contact_fields(core::CsvWriter& csv, const Json& loads, const Json& contacts) {
-  const bool complete = loads.is_object() && contacts.is_array();
-  for (const char* role : row_contact_roles) {
-    if (!complete) {
+  const auto number_at = [&loads](const std::string& pointer) {
+    const Json::json_pointer at(pointer);
+    return loads.is_object() && loads.contains(at) && loads[at].is_number() ? loads[at].get<double>() : NAN;
+  };
+  const double wob = number_at("/wob_N/mean");
+  for (const std::string& role : row_contact_roles()) {
+    const double share = number_at("/shares/" + role + "/wob_N/mean");
+    if (!contacts.is_array() || std::isnan(wob) || std::isnan(share)) {
       for (int i = 0; i < 3; ++i) csv.text("");
       continue;
     }
     double area = 0, penetration = 0;
     for (const Json& part : contacts)
-      if (part.value("role", "") == role) {
+      if (part.is_object() && part.value("role", "") == role) {
         area = std::max(area, part.value("max_area_mm2", 0.0));
         penetration = std::max(penetration, part.value("max_penetration_mm", 0.0));
       }
     csv.number(area);
     csv.number(penetration);
-    const double wob = loads["wob_N"].value("mean", 0.0);
-    const Json share = loads["shares"][role]["wob_N"];
-    csv.number(wob > 0 ? 100 * share.value("mean", 0.0) / wob : 0.0);
+    csv.number(wob > 0 ? 100 * share / wob : 0.0);
   }
 }
 

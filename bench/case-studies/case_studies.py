@@ -31,6 +31,11 @@ def p2p_over_mean(stats):
     return stats["p2p"] / stats["mean"] if stats["mean"] else float("nan")
 
 
+def cv_of(stats):
+    """The coefficient of variation, NaN where summary.json has none (a cutter cutting nothing)."""
+    return stats["cv"] if stats["cv"] is not None else float("nan")
+
+
 def case1(root):
     print("### Case #1: cone cutters on a bent motor (1 deg bend, 40 + 160 rpm, 25 m/h)\n")
     print("| bit | cutter | r mm | section CV | section p2p/mean | depth CV | depth p2p/mean | Ft CV | Fn CV"
@@ -41,12 +46,12 @@ def case1(root):
         s = summary(os.path.join(root, f"case1-motor-{name}-cone"))
         cutters = cone_cutters(s)
         for c in cutters:
-            print(f"| {name} | {c['id']} (b{c['blade']}) | {c['radius_mm']:.1f} | {c['section_mm2']['cv']:.2f} "
-                  f"| {p2p_over_mean(c['section_mm2']):.2f} | {c['depth_mm']['cv']:.2f} "
-                  f"| {p2p_over_mean(c['depth_mm']):.2f} | {c['ft_N']['cv']:.2f} | {c['fn_N']['cv']:.2f} "
+            print(f"| {name} | {c['id']} (b{c['blade']}) | {c['radius_mm']:.1f} | {cv_of(c['section_mm2']):.2f} "
+                  f"| {p2p_over_mean(c['section_mm2']):.2f} | {cv_of(c['depth_mm']):.2f} "
+                  f"| {p2p_over_mean(c['depth_mm']):.2f} | {cv_of(c['ft_N']):.2f} | {cv_of(c['fn_N']):.2f} "
                   f"| {c['ft_N']['max']:.0f} | {c['out_of_rock_pct']:.0f} |")
         n = len(cutters)
-        means[name] = (sum(c["section_mm2"]["cv"] for c in cutters) / n,
+        means[name] = (sum(cv_of(c["section_mm2"]) for c in cutters) / n,
                        sum(c["out_of_rock_pct"] for c in cutters) / n, s)
     print()
     for name, (cv, out, s) in means.items():

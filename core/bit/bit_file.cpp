@@ -5,6 +5,7 @@
 #include <limits>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -26,6 +27,10 @@ namespace {
 // it a general mesh: far below any voxel, above float32 (binary STL) rounding and the rounding
 // of a hand-written axis.
 constexpr double table_fit_tolerance_mm = 0.005;
+// How far a hand-written face centre and axis may miss a cylindrical table's own face and still
+// be taken as meaning it (a file's rounding); beyond, the table was moved without them.
+constexpr double rounding_of_face_mm = 0.05;
+constexpr double rounding_of_axis_rad = 0.5 * deg;
 
 using nlohmann::json;
 
@@ -198,6 +203,14 @@ private:
     const Vec3 axis = vector_field(entry, "axis", where + ".axis");
     if (axis.norm() < 1e-12) fail(where + ".axis", "zero vector");
     c.axis = axis.normalized();
+    // A table that is a chamfered cylinder about the given axis is taken as exactly that solid,
+    // as a generated one is (the voxel engine sweeps only those).
+    std::string not_cylindrical;
+    std::optional<TableShape> shape =
+        fit_cylindrical_table(part.mesh, c.face_centre, c.axis, table_fit_tolerance_mm, &not_cylindrical);
+    if (!shape) shape = fit_about_own_face(part.mesh, c, where);
+    if (!shape) c.shape_note = not_cylindrical;
+
     c.radius_mm = std::hypot(c.face_centre.x(), c.face_centre.y());
     c.height_mm = c.face_centre.z();
     c.angular_position_rad = std::atan2(c.face_centre.y(), c.face_centre.x());
@@ -213,31 +226,32 @@ private:
     c.profile_angle_rad = o.profile_angle_rad;
     c.design.back_rake_rad = o.back_rake_rad;
     c.design.side_rake_rad = o.side_rake_rad;
-    double radius = 0, front = -1e300, back = 1e300;
-    for (const Vec3& v : part.mesh.vertices) {
-      const Vec3 d = v - c.face_centre;
-      radius = std::max(radius, (d - d.dot(c.axis) * c.axis).norm());
-      front = std::max(front, d.dot(c.axis));
-      back = std::min(back, d.dot(c.axis));
-    }
-    c.design.diameter_mm = 2 * radius;
-    c.design.table_thickness_mm = front - back;
     c.design.substrate_length_mm = 0;
-    c.design.chamfer_size_mm = 0;
     c.design.exposure_mm = std::numeric_limits<double>::quiet_NaN();  // read off its blade, once all parts are in
-    // A table that is a chamfered cylinder about the given axis is taken as exactly that solid,
-    // as a generated one is (the voxel engine sweeps only those).
-    std::string not_cylindrical;
-    if (const auto shape = fit_cylindrical_table(part.mesh, c.face_centre, c.axis, table_fit_tolerance_mm,
-                                                 &not_cylindrical)) {
+    c.row = 0;  // ranked once all parts are in, unless the file gives it
+    if (entry.contains("row")) {
+      const json& row = entry["row"];
+      if (!row.is_number_integer() || row.get<long long>() < 1 || row.get<long long>() > 10000)
+        fail(where + ".row", "expected a whole number >= 1");
+      c.row = static_cast<int>(row.get<long long>());
+    }
+    if (shape) {
       c.cylindrical = true;
       c.design.diameter_mm = shape->diameter_mm;
       c.design.table_thickness_mm = shape->thickness_mm;
       c.design.chamfer_size_mm = shape->chamfer_size_mm;
       c.design.chamfer_angle_rad = shape->chamfer_angle_rad;
     } else {
-      c.shape_note = not_cylindrical;
-      refuse_a_misplaced_face(part.mesh, c, where);
+      double radius = 0, front = -1e300, back = 1e300;
+      for (const Vec3& v : part.mesh.vertices) {
+        const Vec3 d = v - c.face_centre;
+        radius = std::max(radius, (d - d.dot(c.axis) * c.axis).norm());
+        front = std::max(front, d.dot(c.axis));
+        back = std::min(back, d.dot(c.axis));
+      }
+      c.design.diameter_mm = 2 * radius;
+      c.design.table_thickness_mm = front - back;
+      c.design.chamfer_size_mm = 0;
     }
     const auto [rmin, rmax] = radial_extent(part.mesh);
     c.reach_min_mm = rmin;
@@ -245,28 +259,42 @@ private:
     return c;
   }
 
-  // A table that is a chamfered cylinder about the face of its own mesh, but not about the face
-  // centre and axis given, was moved without them (turned about another point, say): its rakes
-  // and radius would be read off the wrong place.
-  void refuse_a_misplaced_face(const TriangleMesh& mesh, const Cutter& c, const std::string& where) const {
+  // A table that is not a cylinder about the face centre and axis given, but is one about the
+  // face of its own mesh: taken about that face when the given ones miss it by no more than a
+  // hand-written file rounds (0.05 mm, 0.5 deg); refused, giving that face, when they miss it by
+  // more (a table turned or moved without them: its rakes and radius would be read off the wrong
+  // place). nullopt when the mesh is no such cylinder.
+  std::optional<TableShape> fit_about_own_face(const TriangleMesh& mesh, Cutter& c, const std::string& where) const {
     const auto face = table_face(mesh, c.axis);
-    if (!face || !fit_cylindrical_table(mesh, face->first, face->second, table_fit_tolerance_mm)) return;
+    if (!face) return std::nullopt;
+    const auto shape = fit_cylindrical_table(mesh, face->first, face->second, table_fit_tolerance_mm);
+    if (!shape) return std::nullopt;
+    const double off_mm = (face->first - c.face_centre).norm();
+    const double off_rad = std::acos(std::clamp(face->second.dot(c.axis), -1.0, 1.0));
+    if (off_mm <= rounding_of_face_mm && off_rad <= rounding_of_axis_rad) {
+      c.face_centre = face->first;
+      c.axis = face->second;
+      return shape;
+    }
     std::ostringstream s;
     s << "the table mesh is a cylinder whose face is centred at (" << face->first.x() / scale_ << ", "
       << face->first.y() / scale_ << ", " << face->first.z() / scale_ << ") with axis (" << face->second.x() << ", "
-      << face->second.y() << ", " << face->second.z() << "): give those as face_centre and axis";
+      << face->second.y() << ", " << face->second.z() << "), " << off_mm / scale_ << " away and "
+      << off_rad / deg << " deg off: give those as face_centre and axis";
     fail(where + ".face_centre", s.str());
   }
 
-  // Rows (ranks on each blade from the centre) and exposures (above the cutter's blade, where the
-  // bit has that blade) once every part is read.
+  // Rows (ranks on each blade from the centre by face-centre radius, for cutters the file gives
+  // none) and exposures (above the cutter's blade, where the bit has that blade) once every part
+  // is read.
   static void complete_cutters(Bit& bit) {
     std::vector<std::size_t> order(bit.cutters.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return bit.cutters[a].radius_mm < bit.cutters[b].radius_mm; });
     std::map<int, int> rows;
-    for (std::size_t i : order) bit.cutters[i].row = ++rows[bit.cutters[i].blade];
+    for (std::size_t i : order)
+      if (bit.cutters[i].row == 0) bit.cutters[i].row = ++rows[bit.cutters[i].blade];
     for (const Part& part : bit.parts) {
       if (part.role != PartRole::cutter) continue;
       Cutter& c = bit.cutters[part.cutter];
@@ -316,6 +344,7 @@ void write_bit_file(const std::string& path, const Bit& bit, const std::string& 
       entry["face_centre"] = {c.face_centre.x(), c.face_centre.y(), c.face_centre.z()};
       entry["axis"] = {c.axis.x(), c.axis.y(), c.axis.z()};
       entry["profile_angle"] = c.profile_angle_rad / deg;
+      entry["row"] = c.row;
     } else if (part.cutter >= 0) {
       entry["cutter"] = bit.parts.at(bit.cutter_part(part.cutter)).name;
     }

@@ -16,7 +16,8 @@
 ///       "mesh": "c1.stl",                // or "group": "c1" inside the top-level mesh
 ///       "face_centre": [50, -2, -3],     // cutters only: centre of the cutting face, mm
 ///       "axis": [0, -0.94, -0.34],       // cutters only: axis out of the face
-///       "profile_angle": -20 },          // cutters only, optional: the profile normal's angle, deg
+///       "profile_angle": -20,            // cutters only, optional: the profile normal's angle, deg
+///       "row": 1 },                      // cutters only, optional: rank on its blade from the centre
 ///     { "name": "c1_substrate", "role": "substrate", "cutter": "c1", "mesh": "c1s.stl" },
 ///     { "name": "gauge_1", "role": "gauge", "blade": 1, "mesh": "gauge1.ply" }
 ///   ]

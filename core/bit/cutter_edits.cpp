@@ -33,33 +33,44 @@ std::size_t chosen(const CutterEdit& edit, const std::vector<PlacedCutter>& plac
     return static_cast<std::size_t>(edit.id - 1);
   }
   if (edit.blade == 0 || edit.row == 0) throw InputError(edit.key + ": give both blade and row");
-  int rows = 0;
+  int blades = 0, rows = 0;
+  for (const PlacedCutter& p : placed) blades = std::max(blades, p.record.blade);
+  if (edit.blade > blades)
+    throw InputError(edit.key + ".blade = " + std::to_string(edit.blade) + ": the bit has blades 1 to " +
+                     std::to_string(blades));
   for (std::size_t i = 0; i < placed.size(); ++i) {
     if (placed[i].record.blade != edit.blade) continue;
     if (placed[i].record.row == edit.row) return i;
     ++rows;
   }
-  throw InputError(edit.key + ": blade " + std::to_string(edit.blade) + " row " + std::to_string(edit.row) +
-                   ": no such cutter (blade " + std::to_string(edit.blade) + " has " + std::to_string(rows) +
-                   " rows)");
+  throw InputError(edit.key + ".row = " + std::to_string(edit.row) + ": blade " + std::to_string(edit.blade) +
+                   " has rows 1 to " + std::to_string(rows));
 }
+
+// How far beyond the gauge radius an edited table may reach: the layout's rounding.
+constexpr double gauge_overreach_mm = 1e-9;
 
 // The shape checks name the template's keys.
 constexpr const char* design_prefix = "bit.cutter.";
 
-// The arc position in [lo, hi] where `of` (increasing along the profile there: the face centre's
-// radius over cone, nose and shoulder, its height from the nose up) equals `target`.
+// The arc position in [lo, hi] where `of` (rising along the profile there: the face centre's
+// radius over cone, nose and shoulder, its height from the nose up) equals `target`. A profile
+// curving tighter than the face centre lies deep makes it fall somewhere: then it is refused
+// unless the search still lands on the target.
 template <class Of>
 double arc_where(const std::string& what, double target, double lo, double hi, Of&& of) {
   const double at_lo = of(lo), at_hi = of(hi);
   if (!(target >= at_lo && target <= at_hi))
-    throw InputError(what + " = " + fmt(target) + " mm: the cutter's face centre reaches " + fmt(at_lo) + " to " +
-                     fmt(at_hi) + " mm along the profile");
+    throw InputError(what + " = " + fmt(target) + " mm: along the profile the cutter's face centre goes from " +
+                     fmt(at_lo) + " to " + fmt(at_hi) + " mm");
   for (int i = 0; i < 100 && hi - lo > 1e-10; ++i) {
     const double mid = 0.5 * (lo + hi);
     (of(mid) < target ? lo : hi) = mid;
   }
-  return 0.5 * (lo + hi);
+  const double arc = 0.5 * (lo + hi);
+  if (!(std::abs(of(arc) - target) < 1e-6))
+    throw InputError(what + " = " + fmt(target) + " mm: no place along the profile puts the cutter's face centre there");
+  return arc;
 }
 
 void take(double& target, double value) {
@@ -121,6 +132,9 @@ void apply_cutter_edits(const BitDesign& design, const Profile& profile, const s
     PlacedCutter again = turned_about_axis(place(arc), blade.azimuth_rad, blade.number);
     again.record.id = before.id;
     again.record.row = before.row;
+    if (again.record.reach_max_mm > profile.gauge_radius() + gauge_overreach_mm)
+      throw InputError(who + ": its table reaches r = " + fmt(again.record.reach_max_mm) +
+                       " mm, beyond the gauge radius " + fmt(profile.gauge_radius()) + " mm: the bit would drill over gauge");
     for (std::size_t j = 0; j < placed.size(); ++j) {
       if (j == index || !cutters_clash(again.record, placed[j].record, cutter_clearance_mm)) continue;
       throw InputError(who + ": clashes with " + describe(placed[j].record) + " at " +

@@ -23,14 +23,19 @@ struct CutterOrientation {
   double side_rake_rad = 0;
 };
 
-/// The unit profile normal of profile angle `angle_rad` in the meridian half-plane of `point`.
+/// The unit profile normal of profile angle `angle_rad` in the meridian half-plane at azimuth
+/// `azimuth_rad`: sin a e_r - cos a z.
+Vec3 profile_normal_on(double azimuth_rad, double angle_rad);
+/// The same in the meridian half-plane of `point`.
 Vec3 profile_normal_at(const Vec3& point, double angle_rad);
 
 /// The rakes of `unit_axis` at `face_centre` on the profile normal of angle `profile_angle_rad`.
 CutterOrientation orientation_on(const Vec3& face_centre, const Vec3& unit_axis, double profile_angle_rad);
 
 /// The orientation when the profile normal is not known: the axis taken as free of side rake,
-/// the normal as what of it is not along the cutting direction.
+/// the normal as what of it is not along the cutting direction (turned out of the bit). Right
+/// for a cutter without side rake; one with side rake reads a normal turned by it, and a back
+/// rake near sqrt(back^2 + side^2).
 CutterOrientation orientation_without_side_rake(const Vec3& face_centre, const Vec3& unit_axis);
 
 /// How far the table's cutting edge stands out beyond the blade's top along the profile normal

@@ -1,6 +1,7 @@
 #include "core/bit/cutter_placement.hpp"
 
 #include "core/base/units.hpp"
+#include "core/bit/cutter_orientation.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -68,9 +69,8 @@ PlacedCutter place_cutter(const Profile& profile, const CutterDesign& design, co
                           double azimuth_rad, double arc_mm, const PlacementOffset& offset) {
   const Vec3 p3 = profile_point_3d(profile, arc_mm, azimuth_rad);
   const double profile_angle = offset.turned ? offset.profile_angle_rad : profile.angle(arc_mm);
-  const Vec3 m3 = offset.turned
-                      ? std::sin(profile_angle) * radial_direction(azimuth_rad) + Vec3(0, 0, -std::cos(profile_angle))
-                      : profile_normal_3d(profile, arc_mm, azimuth_rad);
+  const Vec3 m3 = offset.turned ? profile_normal_on(azimuth_rad, profile_angle)
+                                : profile_normal_3d(profile, arc_mm, azimuth_rad);
   const Vec3 c = cutting_direction(azimuth_rad);
   const Vec3 raked = std::cos(design.back_rake_rad) * c + std::sin(design.back_rake_rad) * m3;
   const Vec3 axis = (axis_angle(m3, design.side_rake_rad) * raked).normalized();

@@ -21,6 +21,7 @@ std::string ConfigSource::file(const std::string& path) const {
 
 nlohmann::json in_config_units(double internal, Quantity q) {
   const double v = internal / config_to_internal(q);
+  if (!std::isfinite(v)) return nullptr;  // a default that is unset (taken from elsewhere)
   if (v == 0.0) return 0.0;
   const double scale = std::pow(10.0, 12 - static_cast<int>(std::ceil(std::log10(std::abs(v)))));
   return std::round(v * scale) / scale;

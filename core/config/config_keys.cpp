@@ -120,7 +120,7 @@ Field<BitSource> cutter_edits() {
     if (bit.template_name.empty()) source.fail(key, "edits a template's cutters and cannot be used with bit.file");
     for (std::size_t i = 0; i < value.size(); ++i) {
       CutterEdit edit;
-      edit.key = source.label(key + "." + std::to_string(i));
+      edit.key = source.name + ": " + key + "." + std::to_string(i);
       for (const Field<CutterEdit>& f : entry)
         if (value[i].contains(f.spec.path))
           f.fill(edit, value[i][f.spec.path], key + "." + std::to_string(i) + "." + f.spec.path, source);

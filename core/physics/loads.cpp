@@ -117,7 +117,6 @@ std::array<LoadShare, reported_share_count> reported_shares(const StepLoads& loa
 Statistics statistics(std::vector<double> values) {
   Statistics s;
   s.count = values.size();
-  s.cv = std::numeric_limits<double>::quiet_NaN();
   if (values.empty()) return s;
   assert(std::none_of(values.begin(), values.end(), [](double v) { return std::isnan(v); }));
   std::sort(values.begin(), values.end());
@@ -131,8 +130,8 @@ Statistics statistics(std::vector<double> values) {
   s.p2p = s.max - s.min;
   double squares = 0;
   for (double v : values) squares += (v - s.mean) * (v - s.mean);
-  s.std = std::sqrt(squares / static_cast<double>(n));
-  if (s.mean != 0) s.cv = s.std / std::abs(s.mean);
+  s.std_dev = std::sqrt(squares / static_cast<double>(n));
+  if (s.mean != 0) s.cv = s.std_dev / std::abs(s.mean);
   return s;
 }
 

@@ -3,6 +3,7 @@
 /// @brief Bit-scale loads from per-part forces (docs/physics.md, "Bit loads") and run statistics.
 
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "core/bit/bit.hpp"
@@ -71,8 +72,9 @@ StepLoads bit_loads(const std::vector<PartForce>& forces, const std::vector<Part
 /// Summary of a series (docs/results.md).
 struct Statistics {
   double mean = 0, median = 0, min = 0, max = 0, p2p = 0;
-  double std = 0;  ///< population standard deviation
-  double cv = 0;   ///< coefficient of variation std / |mean|: how much a load swings; NaN for a zero mean
+  double std_dev = 0;  ///< population standard deviation
+  /// Coefficient of variation std_dev / |mean|: how much a load swings; NaN for a zero mean.
+  double cv = std::numeric_limits<double>::quiet_NaN();
   std::size_t count = 0;
 };
 /// Statistics of `values` (no NaN); median = mean of the two middle values for an even count;

@@ -30,7 +30,7 @@ void check_inputs([[maybe_unused]] const Case& c, [[maybe_unused]] const RunResu
 Json statistics_json(std::vector<double> values) {
   const Statistics s = statistics(std::move(values));
   return Json{{"mean", s.mean}, {"median", s.median}, {"min", s.min}, {"max", s.max},
-              {"p2p", s.p2p},     {"std", s.std},       {"cv", std::isnan(s.cv) ? Json(nullptr) : Json(s.cv)}};
+              {"p2p", s.p2p},     {"std", s.std_dev},       {"cv", std::isnan(s.cv) ? Json(nullptr) : Json(s.cv)}};
 }
 
 std::vector<const StepResult*> measured_steps(const RunResult& run) {

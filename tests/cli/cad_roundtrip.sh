@@ -12,7 +12,9 @@ exposures() { awk '$1 ~ /^[0-9]+$/ && $2 ~ /^[0-9]+$/ { print $10 }' "$1"; }
 columns "$WORK/generated.txt" > "$WORK/a"
 columns "$WORK/imported.txt" > "$WORK/b"
 paste <(exposures "$WORK/generated.txt") <(exposures "$WORK/imported.txt") |
-  awk '$2 != "-" && ($2 - $1 > 0.03 || $1 - $2 > 0.03) { print "cutter " NR ": exposure " $1 " generated, " $2 " imported"; bad = 1 } END { exit bad }' \
+  awk '$2 == "-" { print "cutter " NR ": no exposure read"; bad = 1 }
+       $2 != "-" && ($2 - $1 > 0.03 || $1 - $2 > 0.03) { print "cutter " NR ": exposure " $1 " generated, " $2 " imported"; bad = 1 }
+       END { exit bad }' \
   || fail "imported exposures differ from the generated ones"
 [ "$(wc -l < "$WORK/a")" -eq 38 ] || fail "expected 38 cutters, got $(wc -l < "$WORK/a")"
 diff "$WORK/a" "$WORK/b" || fail "imported cutters differ from the generated ones"
@@ -34,7 +36,7 @@ volume() { grep -m1 '"removed_volume_mm3"' "$1/summary.json"; }
 first_x=$(grep -m1 -A1 '"axis"' "$WORK/bit.json" | tail -n 1 | tr -d ' ,')
 awk -v x="$first_x" 'done == 0 && index($0, x) { sub(x, x - 0.05); done = 1 } { print }' "$WORK/bit.json" > "$WORK/tilted.json"
 cmp -s "$WORK/bit.json" "$WORK/tilted.json" && fail "could not tilt the first cutter's axis"
-expect_exit 2 "tilted.json: parts\[[0-9]+\].face_centre: the table mesh is a cylinder whose face is centred at \(.*\) with axis \(.*\): give those as face_centre and axis" -- \
+expect_exit 2 "tilted.json: parts\[[0-9]+\].face_centre: the table mesh is a cylinder whose face is centred at \(.*\) with axis \(.*\), .* away and .* deg off: give those as face_centre and axis" -- \
   "$BITSIM" bit --set bit.file="$WORK/tilted.json"
 # The same cutter's face centre pushed 0.5 mm into its table: a dent, so neither a cylinder nor
 # convex: refused, saying where.

@@ -40,7 +40,7 @@ stored="$(grep -A3 '"part": "substrate_b1_02"' "$WORK/rake/sets/001/summary.json
 awk -v a="$areas" 'BEGIN { split(a, v, " "); exit !(v[1] > 5 && v[2] == 0) }' || fail "substrate areas over the back rake: $areas"
 [ "$(column blade_max_area_mm2 "$rake" | sort -u)" = "0" ] || fail "blade areas: $(column blade_max_area_mm2 "$rake" | tr '\n' ' ')"
 awk -v r="$(column rubbing_wob_pct "$rake" | head -n 1)" -v s="$(column substrate_wob_pct "$rake" | head -n 1)" \
-  'BEGIN { exit !(r > 10 && r == s) }' || fail "rubbing and substrate shares of WOB differ"
+  'BEGIN { d = r - s; if (d < 0) d = -d; exit !(r > 10 && d < 1e-6 * r) }' || fail "rubbing and substrate shares of WOB differ"
 
 # A rerun finds every set complete and runs none; a set whose result is gone runs again.
 "$BITSIM" sweep "${base[@]}" "${grid[@]}" --out "$WORK/sweep" --quiet

@@ -68,7 +68,10 @@ TEST(CaseStudies, AShallowConeSwingsTheConeCuttersLoadsLessOnABentMotor) {
   const std::vector<Json> deep_cone = cone_cutters(deep), shallow_cone = cone_cutters(shallow);
   ASSERT_EQ(deep_cone.size(), 4u);
   ASSERT_EQ(shallow_cone.size(), 6u);
-  const auto section_cv = [](const Json& c) { return c["section_mm2"]["cv"].get<double>(); };
+  const auto section_cv = [](const Json& c) {
+    EXPECT_TRUE(c["section_mm2"]["cv"].is_number()) << "cutter " << c["id"] << " cuts nothing";
+    return c["section_mm2"]["cv"].is_number() ? c["section_mm2"]["cv"].get<double>() : 0.0;
+  };
   const auto out_of_rock = [](const Json& c) { return c["out_of_rock_pct"].get<double>(); };
   const double deep_cv = mean_of(deep_cone, section_cv), shallow_cv = mean_of(shallow_cone, section_cv);
   EXPECT_GT(deep_cv, 1.0);
@@ -76,7 +79,10 @@ TEST(CaseStudies, AShallowConeSwingsTheConeCuttersLoadsLessOnABentMotor) {
   EXPECT_GT(mean_of(deep_cone, out_of_rock), 20.0);
   EXPECT_LT(mean_of(shallow_cone, out_of_rock), 5.0);
   // The cutting law is linear in the section: the forces swing as the section does.
-  for (const Json& c : deep_cone) EXPECT_NEAR(c["ft_N"]["cv"].get<double>(), section_cv(c), 1e-9);
+  for (const Json& c : deep_cone) {
+    ASSERT_TRUE(c["ft_N"]["cv"].is_number());
+    EXPECT_NEAR(c["ft_N"]["cv"].get<double>(), section_cv(c), 1e-9);
+  }
 }
 
 // Case #2: blade 1's second cutter set at 0 deg back rake has no clearance behind its edge, and

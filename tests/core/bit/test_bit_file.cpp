@@ -77,8 +77,8 @@ TEST(BitFile, AnImportedCutterHasTheRakesAndExposureItWasBuiltWith) {
     EXPECT_NEAR(a.design.back_rake_rad, b.design.back_rake_rad, 1e-9) << c;
     EXPECT_NEAR(a.design.side_rake_rad, b.design.side_rake_rad, 1e-9) << c;
     EXPECT_EQ(a.row, b.row) << c;
-    // Read off the blade, to its sampling; the centre cutter overhangs its blade's start.
-    if (!std::isnan(a.design.exposure_mm)) EXPECT_NEAR(a.design.exposure_mm, b.design.exposure_mm, 0.05) << c;
+    // Read off the blade, to its sampling (NaN, failing, were none read).
+    EXPECT_NEAR(a.design.exposure_mm, b.design.exposure_mm, 0.05) << c;
   }
   EXPECT_NEAR(read.cutters[13].design.side_rake_rad, 8 * deg, 1e-9);
   EXPECT_NEAR(read.cutters[13].design.exposure_mm, 2.75, 0.05);

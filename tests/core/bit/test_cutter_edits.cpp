@@ -122,6 +122,27 @@ TEST(CutterEdits, ARadiusOrHeightMovesTheFaceCentreThereKeepingItsIdAndNames) {
   EXPECT_NEAR(higher.radius_mm, gauge.radius_mm, 1e-9);
 }
 
+// Edits of one cutter apply in turn: a later one starts from what the earlier left, and a cutter
+// turned to a profile angle keeps it where a later edit moves it.
+TEST(CutterEdits, TwoEditsOfOneCutterCompose) {
+  CutterEdit turn = by_id(12);
+  turn.profile_angle_rad = 5 * deg;
+  turn.exposure_mm = 3;
+  CutterEdit move = by_id(12);
+  move.radius_mm = 50;
+  const Bit twice = generate_bit(edited({turn, move}));
+  const Cutter& c = twice.cutters[11];
+  EXPECT_NEAR(c.radius_mm, 50, 1e-6);
+  EXPECT_DOUBLE_EQ(c.profile_angle_rad, 5 * deg);
+  EXPECT_DOUBLE_EQ(c.design.exposure_mm, 3);
+  // In one edit the same.
+  CutterEdit both = turn;
+  both.radius_mm = 50;
+  const Bit in_one = generate_bit(edited({both}));
+  const Cutter& once = in_one.cutters[11];
+  EXPECT_LT((once.face_centre - c.face_centre).norm(), 1e-9);
+}
+
 TEST(CutterEdits, AnEditThatCannotBeBuiltIsRefusedNamingTheCutters) {
   EXPECT_EQ(refusal(edited({by_id(99)})), "bit.cutters.0.id = 99: the bit has cutters 1 to 38");
   CutterEdit both = by_id(1);
@@ -131,7 +152,10 @@ TEST(CutterEdits, AnEditThatCannotBeBuiltIsRefusedNamingTheCutters) {
   CutterEdit none;
   none.blade = 9;
   none.row = 1;
-  EXPECT_EQ(refusal(edited({none})), "bit.cutters.0: blade 9 row 1: no such cutter (blade 9 has 0 rows)");
+  EXPECT_EQ(refusal(edited({none})), "bit.cutters.0.blade = 9: the bit has blades 1 to 6");
+  none.blade = 2;
+  none.row = 9;
+  EXPECT_EQ(refusal(edited({none})), "bit.cutters.0.row = 9: blade 2 has rows 1 to 5");
   // Moved onto its neighbour on the same blade.
   const Cutter& c = plain().cutters[11];
   const Cutter* next = nullptr;
@@ -147,6 +171,12 @@ TEST(CutterEdits, AnEditThatCannotBeBuiltIsRefusedNamingTheCutters) {
   CutterEdit out = by_id(1);
   out.exposure_mm = 16;
   EXPECT_NE(refusal(edited({out})).find("leaves the table out of its blade"), std::string::npos);
+  // More exposure on the outermost cutter takes its table over gauge.
+  CutterEdit over = by_id(plain().cutters.back().id);
+  over.exposure_mm = 5;
+  EXPECT_NE(refusal(edited({over})).find("beyond the gauge radius 107.95 mm: the bit would drill over gauge"),
+            std::string::npos)
+      << refusal(edited({over}));
   CutterEdit chamfer = by_id(1);
   chamfer.chamfer_size_mm = 3;
   EXPECT_EQ(refusal(edited({chamfer})).rfind("bit.cutters.0 (cutter 1, blade 1 row 1): chamfer = 3 mm: must be", 0), 0u);
