@@ -8,6 +8,8 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev
   libtbb-dev libopenvdb-dev libboost-iostreams-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libjs-chart.js          # Chart.js, embedded into `bitsim report`'s page at build time
+  chromium                # the tests open the report page in it, headless
 )
 
 missing=()

@@ -19,6 +19,8 @@ foreach(script ${BITSIM_CLI_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME cli.${name}
            COMMAND bash ${script} $<TARGET_FILE:bitsim> $<TARGET_FILE:mesh_summary> ${PROJECT_SOURCE_DIR})
+  # A test whose tool is missing (chromium for the report page) reports itself skipped.
+  set_tests_properties(cli.${name} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
 
 # The voxel engine against the closed forms of docs/validation.md (coarse voxels: fast).
@@ -39,3 +41,10 @@ add_executable(bitsim_engine_tests ${BITSIM_ENGINE_TESTS})
 target_link_libraries(bitsim_engine_tests PRIVATE bitsim_engines bitsim_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(bitsim_engine_tests PRIVATE BITSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(bitsim_engine_tests DISCOVERY_TIMEOUT 60)
+
+# The report page and its data against the run they come from.
+file(GLOB BITSIM_REPORT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/test_*.cpp)
+add_executable(bitsim_report_tests ${BITSIM_REPORT_TESTS})
+target_link_libraries(bitsim_report_tests PRIVATE bitsim_report bitsim_engines bitsim_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(bitsim_report_tests PRIVATE BITSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(bitsim_report_tests DISCOVERY_TIMEOUT 60)

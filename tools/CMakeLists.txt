@@ -8,4 +8,4 @@ file(GLOB BITSIM_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 list(REMOVE_ITEM BITSIM_TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/huge_pages.cpp)
 add_executable(bitsim ${BITSIM_TOOL_SOURCES})
 find_package(TBB REQUIRED)
-target_link_libraries(bitsim PRIVATE bitsim_core bitsim_engines bitsim_process CLI11::CLI11 TBB::tbb)
+target_link_libraries(bitsim PRIVATE bitsim_core bitsim_engines bitsim_report bitsim_process CLI11::CLI11 TBB::tbb)

@@ -27,6 +27,7 @@ void register_simulate_command(CLI::App& app);  ///< called by register_run_comm
 void register_sweep_command(CLI::App& app);     ///< called by register_run_commands
 void register_compare_command(CLI::App& app);   ///< called by register_run_commands
 void register_refine_command(CLI::App& app);    ///< called by register_run_commands
+void register_report_command(CLI::App& app);    ///< called by register_run_commands
 
 /// Adds the CONFIG positional and --set to `command`.
 void add_case_arguments(CLI::App& command, CaseArguments& arguments, bool config_required);

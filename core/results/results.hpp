@@ -35,7 +35,8 @@
 ///        aggressiveness, walk_angle_deg (statistics objects), doc_per_rev_mm (mean, a number),
 ///        shares {<share>: {wob_N, tob_Nm, side_force_N}} (reported_share_names()),
 ///        rubbing_wob_pct},
-/// cutters [{id, blade, row, radius_mm, profile_angle_deg, reach_mm [min, max], removed_volume_mm3, section_mm2,
+/// cutters [{id, blade, row, radius_mm, height_mm, diameter_mm, profile_angle_deg, reach_mm [min, max],
+///           removed_volume_mm3, section_mm2,
 ///           depth_mm, ft_N, fn_N (statistics objects), out_of_rock_pct (the share of the
 ///           statistics steps in which it removed nothing), substrate_rubbing_mm3}],
 /// contacts [{part, role, max_volume_mm3, max_area_mm2, max_penetration_mm, max_fn_N,

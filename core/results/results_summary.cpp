@@ -136,6 +136,8 @@ Json cutter_json(const Case& c, const RunResult& run, int cutter_index,
   j["blade"] = cutter.blade;
   j["row"] = cutter.row;
   j["radius_mm"] = cutter.radius_mm;
+  j["height_mm"] = cutter.height_mm;
+  j["diameter_mm"] = cutter.design.diameter_mm;
   j["profile_angle_deg"] = cutter.profile_angle_rad / deg;
   j["reach_mm"] = Json::array({cutter.reach_min_mm, cutter.reach_max_mm});
   j["removed_volume_mm3"] = removed;

@@ -19,7 +19,7 @@ expect_exit 2 "unknown mesh format '.xyz'" -- "$BITSIM" bit --export "$WORK/bit.
 expect_exit 2 "no such results folder" -- "$BITSIM" refine "$WORK/none"
 expect_exit 2 "a .vdb level set needs --engine voxel" -- "$BITSIM" simulate --engine brep --export-hole "$WORK/hole.vdb"
 [ ! -e "$WORK/hole.vdb" ] || fail "a refused export left a file behind"
-expect_exit 1 "report: plotting a result is not part of this build yet" -- "$BITSIM" report "$WORK"
+expect_exit 2 "not a complete results folder \(no summary.json\)" -- "$BITSIM" report "$WORK" --out "$WORK/report"
 for command in simulate sweep refine compare bit config report; do
   "$BITSIM" "$command" --help > /dev/null || fail "$command --help"
 done

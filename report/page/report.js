@@ -1,0 +1,233 @@
+// The report page (report/report_page.hpp): draws report.json's data, embedded in the page, with
+// Chart.js. Every number drawn is in the data as it is; what the page computes is only colours,
+// normalisation of the spider graph's axes (stated on the page) and layout.
+'use strict';
+
+const data = JSON.parse(document.getElementById('bitsim-data').textContent);
+const root = document.getElementById('report');
+Chart.defaults.animation = false;
+Chart.defaults.font.size = 11;
+
+const palette = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf',
+                 '#bcbd22', '#7f7f7f'];
+const colour = (k) => palette[k % palette.length];
+const number = (v, digits = 3) => (v === null || v === undefined || Number.isNaN(v)) ? '–'
+  : Number(v).toLocaleString('en', {maximumSignificantDigits: digits + 2, maximumFractionDigits: digits});
+
+function element(tag, attributes = {}, parent = root) {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attributes)) {
+    if (k === 'text') e.textContent = v; else e.setAttribute(k, v);
+  }
+  parent.appendChild(e);
+  return e;
+}
+
+function canvas(parent, size = '') {
+  const box = element('div', {class: 'chart ' + size}, parent);
+  return element('canvas', {}, box);
+}
+
+function table(parent, head, rows) {
+  const t = element('table', {}, parent);
+  const tr = element('tr', {}, t);
+  head.forEach((h, i) => element('th', {text: h, class: i === 0 ? 'text' : ''}, tr));
+  for (const row of rows) {
+    const r = element('tr', {}, t);
+    row.forEach((v, i) => element('td', {text: typeof v === 'number' ? number(v) : v, class: typeof v === 'number' ? '' : 'text'}, r));
+  }
+  return t;
+}
+
+function axis(title, extra = {}) { return Object.assign({type: 'linear', title: {display: true, text: title}}, extra); }
+
+// Shades the warm-up (t below warmup_end_s) on a chart of time.
+const warmupShade = {
+  id: 'warmupShade',
+  beforeDatasetsDraw(chart, args, options) {
+    if (!(options.until > chart.scales.x.min)) return;
+    const {ctx, chartArea: a, scales: {x}} = chart;
+    const right = Math.min(x.getPixelForValue(options.until), a.right);
+    ctx.save();
+    ctx.fillStyle = 'rgba(0, 0, 0, 0.07)';
+    ctx.fillRect(a.left, a.top, right - a.left, a.bottom - a.top);
+    ctx.restore();
+  },
+};
+
+function header(result, parent) {
+  const h = result.header;
+  table(parent, ['bit', 'motion', 'engine', 'rock', 'voxel mm', 'step °', 'warm-up rev', 'measured rev', 'flags', 'bitsim'],
+        [[`${h.bit} (${number(h.diameter_mm, 1)} mm, ${h.blades} blades, ${h.cutters} cutters)`, h.motion, h.engine,
+          `${h.rock.length ? h.rock.join(', ') : 'homogeneous'} (${h.rock_initial})`, h.voxel_size_mm, h.step_deg, h.warmup_revolutions,
+          h.measured_revolutions, h.flags, h.bitsim_version]]);
+}
+
+// Cutter graph: a quantity's mean per cutter against its radius, its min–max as a bar, by blade.
+const cutterQuantities = {
+  section_mm2: 'section mm²', depth_mm: 'depth of cut mm', ft_N: 'F_t N', fn_N: 'F_n N',
+  removed_volume_mm3: 'removed volume mm³', substrate_rubbing_mm3: 'substrate rubbing mm³ × steps',
+};
+
+function cutterGraph(result, parent) {
+  element('h3', {text: 'Cutter graph'}, parent);
+  const pick = element('select', {}, element('label', {text: 'quantity'}, parent));
+  for (const [k, v] of Object.entries(cutterQuantities)) element('option', {value: k, text: v}, pick);
+  const grid = element('div', {class: 'grid'}, parent);
+  const chart = new Chart(canvas(grid, 'tall'), {type: 'scatter', data: {datasets: []},
+    options: {maintainAspectRatio: false, scales: {x: axis('radius mm'), y: axis('')},
+      plugins: {tooltip: {callbacks: {label: (c) => c.raw.label}}}}});
+  const draw = () => {
+    const key = pick.value;
+    const blades = [...new Set(result.cutters.map((c) => c.blade))].sort((a, b) => a - b);
+    const value = (c) => (typeof c[key] === 'object' ? c[key].mean : c[key]);
+    const datasets = blades.map((b) => ({label: `blade ${b}`, backgroundColor: colour(b - 1), borderColor: colour(b - 1),
+      pointRadius: 4, data: result.cutters.filter((c) => c.blade === b).map((c) => ({x: c.radius_mm, y: value(c),
+        label: `cutter ${c.id} (blade ${c.blade}, row ${c.row}): ${number(value(c))}`}))}));
+    if (typeof result.cutters[0][key] === 'object') {
+      const range = [];
+      for (const c of result.cutters)
+        range.push({x: c.radius_mm, y: c[key].min, label: `cutter ${c.id}: min ${number(c[key].min)}`},
+                   {x: c.radius_mm, y: c[key].max, label: `cutter ${c.id}: max ${number(c[key].max)}`}, {x: c.radius_mm, y: null});
+      datasets.push({label: 'min – max', data: range, showLine: true, spanGaps: false, pointRadius: 0,
+                     borderColor: 'rgba(0, 0, 0, 0.25)', borderWidth: 6});
+    }
+    chart.data.datasets = datasets;
+    chart.options.scales.y.title.text = cutterQuantities[key];
+    chart.update();
+  };
+  pick.addEventListener('change', draw);
+  draw();
+  // The profile: each cutter's face centre, its face drawn to the radius axis's scale, by blade.
+  const blades = [...new Set(result.cutters.map((c) => c.blade))].sort((a, b) => a - b);
+  new Chart(canvas(grid, 'tall'), {type: 'scatter', data: {datasets: blades.map((b) => ({label: `blade ${b}`,
+      backgroundColor: colour(b - 1) + '55', borderColor: colour(b - 1),
+      data: result.cutters.filter((c) => c.blade === b).map((c) => ({x: c.radius_mm, y: c.height_mm, d: c.diameter_mm,
+        label: `cutter ${c.id} (blade ${c.blade}, row ${c.row}) at r ${number(c.radius_mm, 1)}, z ${number(c.height_mm, 1)} mm`}))}))},
+    options: {maintainAspectRatio: false,
+      scales: {x: axis('radius mm', {min: 0}), y: axis('height mm')},
+      elements: {point: {radius: (ctx) => {
+        const x = ctx.chart.scales.x;
+        return x && ctx.raw ? Math.max(2, Math.abs(x.getPixelForValue(ctx.raw.d / 2) - x.getPixelForValue(0))) : 3;
+      }}},
+      plugins: {title: {display: true, text: 'cutters on the profile: face centres, faces to the radius scale'},
+        tooltip: {callbacks: {label: (c) => c.raw.label}}}}});
+}
+
+// Load swing: every cutter's section over the measured steps as a map, and its swing in numbers.
+function loadSwing(result, parent) {
+  element('h3', {text: 'Load swing'}, parent);
+  element('p', {class: 'note', text: 'Each cutter\'s section over the measured time (the largest in each column\'s ' +
+    'steps), darker where it cuts more; beside it each cutter\'s swing, section p2p / mean, and the share of steps ' +
+    'in which it removed no rock.'}, parent);
+  const s = result.swing;
+  let top = 0;
+  for (const row of s.section_mm2) for (const v of row) if (v > top) top = v;
+  const cells = [];
+  s.section_mm2.forEach((row, k) => row.forEach((v, j) => {
+    if (v !== null) cells.push({x: s.t_s[j], y: k, v, label: `cutter ${s.cutters[k]} at ${number(s.t_s[j])} s: ${number(v)} mm²`});
+  }));
+  const grid = element('div', {class: 'grid'}, parent);
+  new Chart(canvas(grid, 'tall'), {type: 'scatter', data: {datasets: [{label: 'section mm²', data: cells, pointStyle: 'rect',
+      pointRadius: 3, pointBorderWidth: 0,
+      backgroundColor: (c) => `rgba(20, 60, 160, ${top > 0 && c.raw ? 0.05 + 0.95 * c.raw.v / top : 0})`}]},
+    options: {maintainAspectRatio: false, parsing: false, plugins: {legend: {display: false},
+      tooltip: {callbacks: {label: (c) => c.raw.label}}},
+      scales: {x: axis('t s'), y: axis('cutter', {reverse: true, min: -0.5, max: s.cutters.length - 0.5,
+        afterBuildTicks: (scale) => { scale.ticks = s.cutters.map((_, k) => ({value: k})); },
+        ticks: {autoSkip: true, callback: (v) => s.cutters[v] ?? ''}})}}});
+  const ids = result.cutters.map((c) => `${c.id}`);
+  new Chart(canvas(grid, 'tall'), {type: 'bar', data: {labels: ids, datasets: [
+      {label: 'section p2p / mean', data: result.cutters.map((c) => c.section_p2p_over_mean), backgroundColor: colour(0), yAxisID: 'y'},
+      {label: 'out of the rock %', data: result.cutters.map((c) => c.out_of_rock_pct), backgroundColor: colour(3), yAxisID: 'y2'}]},
+    options: {maintainAspectRatio: false, scales: {x: {title: {display: true, text: 'cutter'}},
+      y: axis('p2p / mean'), y2: axis('% of steps', {position: 'right', min: 0, max: 100, grid: {drawOnChartArea: false}})}}});
+}
+
+function loadsOverTime(result, parent) {
+  element('h3', {text: 'Bit loads over time'}, parent);
+  element('p', {class: 'note', text: 'The warm-up is shaded; WOB split into what the cutters cut and what the ' +
+    'contact parts rub.'}, parent);
+  const l = result.loads;
+  const grid = element('div', {class: 'grid'}, parent);
+  const line = (label, values, k) => ({label, data: values.map((y, i) => ({x: l.t_s[i], y})), borderColor: colour(k),
+                                       pointRadius: 0, borderWidth: 1.2});
+  const charts = [
+    ['WOB N', [line('WOB', l.wob_N, 0), line('cutting', l.cutting_wob_N, 2), line('rubbing', l.rubbing_wob_N, 1)]],
+    ['TOB N·m', [line('TOB', l.tob_Nm, 0)]], ['side force N', [line('side force', l.side_force_N, 0)]],
+    ['MSE MPa', [line('MSE', l.mse_MPa, 0)]], ['aggressiveness', [line('aggressiveness', l.aggressiveness, 0)]],
+  ];
+  for (const [title, datasets] of charts)
+    new Chart(canvas(grid, 'small'), {type: 'line', data: {datasets}, plugins: [warmupShade],
+      options: {maintainAspectRatio: false, parsing: false, scales: {x: axis('t s'), y: axis(title)},
+        plugins: {warmupShade: {until: l.warmup_end_s}}}});
+}
+
+function dynamicCurves(result, parent) {
+  element('h3', {text: 'Dynamic curves'}, parent);
+  const d = result.dynamic;
+  element('p', {class: 'note', text: 'The motion is prescribed, so these are tendencies of the bit on that motion, ' +
+    'not a dynamic simulation: the side force in the bit frame over time, its walk angle (mean ' +
+    `${number(d.walk_angle_deg.mean, 1)}°, spread ${number(d.walk_angle_deg.std, 1)}°), TOB p2p / mean ` +
+    `${number(d.tob_p2p_over_mean)}.`}, parent);
+  const l = result.loads;
+  const grid = element('div', {class: 'grid'}, parent);
+  const points = l.side_force_x_N.map((x, i) => ({x, y: l.side_force_y_N[i]})).filter((p) => p.x !== null && p.y !== null);
+  let reach = 1;
+  for (const p of points) reach = Math.max(reach, Math.abs(p.x), Math.abs(p.y));
+  new Chart(canvas(grid, 'tall'), {type: 'scatter', data: {datasets: [{label: 'side force, bit frame', data: points,
+      showLine: true, pointRadius: 0, borderWidth: 1, borderColor: colour(0)}]},
+    options: {maintainAspectRatio: false, parsing: false,
+      scales: {x: axis('F_x N', {min: -reach, max: reach}), y: axis('F_y N', {min: -reach, max: reach})}}});
+  new Chart(canvas(grid, 'tall'), {type: 'line', data: {datasets: [{label: 'walk angle °',
+      data: l.walk_angle_deg.map((y, i) => ({x: l.t_s[i], y})), pointRadius: 0, borderWidth: 1, borderColor: colour(4)}]},
+    plugins: [warmupShade], options: {maintainAspectRatio: false, parsing: false,
+      scales: {x: axis('t s'), y: axis('walk angle °')}, plugins: {warmupShade: {until: l.warmup_end_s}}}});
+}
+
+function rubbing(result, parent) {
+  element('h3', {text: 'Rubbing'}, parent);
+  const touching = result.rubbing.filter((r) => r.max_area_mm2 > 0);
+  if (touching.length === 0) {
+    element('p', {class: 'note', text: 'No contact part touched the rock in the measured steps.'}, parent);
+    return;
+  }
+  table(parent, ['part', 'role', 'max area mm²', 'max penetration mm', 'max F_n N', 'mean F_n N', 'in contact %'],
+        touching.map((r) => [r.part, r.role, r.max_area_mm2, r.max_penetration_mm, r.max_fn_N, r.mean_fn_N, r.contact_pct]));
+}
+
+function flags(result, parent) {
+  const counts = {};
+  for (const f of result.flags) counts[f.reason] = (counts[f.reason] || 0) + 1;
+  element('h3', {text: `Flags (${result.flags.length})`}, parent);
+  if (result.flags.length) table(parent, ['reason', 'count'], Object.entries(counts));
+}
+
+// Spider graph of several results: each axis divided by its largest value over the results.
+function spider(results) {
+  element('h2', {text: 'Designs side by side'});
+  const names = [...new Set(results.flatMap((r) => Object.keys(r.metrics)))];
+  element('p', {class: 'note', text: 'Each axis is divided by its largest value over the results shown (1 = the ' +
+    'largest). The numbers and their formulas are in report.json.'});
+  const largest = names.map((n) => Math.max(...results.map((r) => Math.abs(r.metrics[n]?.value ?? 0)), 1e-300));
+  new Chart(canvas(root, 'tall'), {type: 'radar', data: {labels: names, datasets: results.map((r, k) => ({
+      label: r.header.folder, borderColor: colour(k), backgroundColor: colour(k) + '22',
+      data: names.map((n, i) => Math.abs(r.metrics[n]?.value ?? 0) / largest[i])}))},
+    options: {maintainAspectRatio: false, scales: {r: {min: 0, max: 1}}}});
+  table(root, ['metric', ...results.map((r) => r.header.folder)],
+        names.map((n) => [n, ...results.map((r) => r.metrics[n]?.value ?? null)]));
+}
+
+document.getElementById('subtitle').textContent = data.results.map((r) => r.header.folder).join(' · ');
+if (data.results.length > 1) spider(data.results);
+for (const result of data.results) {
+  const section = element('section');
+  element('h2', {text: result.header.folder}, section);
+  header(result, section);
+  cutterGraph(result, section);
+  loadSwing(result, section);
+  loadsOverTime(result, section);
+  dynamicCurves(result, section);
+  rubbing(result, section);
+  flags(result, section);
+}

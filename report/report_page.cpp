@@ -1,0 +1,66 @@
+#include "report/report_page.hpp"
+
+#include <filesystem>
+
+#include "core/base/error.hpp"
+#include "core/base/file_output.hpp"
+#include "report/report_data.hpp"
+
+namespace bitsim::report {
+namespace {
+
+// `text` with `marker` replaced by `with` (the template holds each marker once).
+std::string replaced(std::string text, const std::string& marker, std::string_view with) {
+  const auto at = text.find(marker);
+  if (at == std::string::npos) throw core::RunError("report page template: no " + marker);
+  return text.replace(at, marker.size(), with);
+}
+
+// JSON that can stand inside a <script> element: no "</" to close it early.
+std::string script_safe(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  for (std::size_t i = 0; i < json.size(); ++i) {
+    if (json[i] == '<' && i + 1 < json.size() && json[i + 1] == '/') {
+      out += "<\\/";
+      ++i;
+    } else {
+      out += json[i];
+    }
+  }
+  return out;
+}
+
+// The library's text with the scheme of the addresses in its banner dropped ("www.chartjs.org"):
+// the page names no address it could be asked to fetch.
+std::string without_url_schemes(std::string_view text) {
+  std::string out(text);
+  for (const std::string scheme : {"https://", "http://"})
+    for (std::size_t at; (at = out.find(scheme)) != std::string::npos;) out.erase(at, scheme.size());
+  return out;
+}
+
+}  // namespace
+
+std::string report_page(const nlohmann::ordered_json& data) {
+  std::string page(asset_page_html());
+  page = replaced(page, "<!--bitsim:style-->", asset_page_css());
+  page = replaced(page, "<!--bitsim:chartjs-->", without_url_schemes(asset_chartjs()));
+  page = replaced(page, "<!--bitsim:data-->", script_safe(data.dump()));
+  page = replaced(page, "<!--bitsim:script-->", asset_page_js());
+  return page;
+}
+
+void write_report(const std::vector<std::string>& folders, const std::string& out_dir) {
+  const nlohmann::ordered_json data = report_data(folders);
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw core::RunError(out_dir + ": cannot create the report folder: " + ec.message());
+  const std::filesystem::path dir(out_dir);
+  core::write_file_atomically((dir / "report.json").string(),
+                              [&data](std::ostream& out) { out << data.dump(1) << "\n"; });
+  const std::string page = report_page(data);
+  core::write_file_atomically((dir / "index.html").string(), [&page](std::ostream& out) { out << page; });
+}
+
+}  // namespace bitsim::report

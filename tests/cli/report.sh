@@ -1,0 +1,36 @@
+# `bitsim report`: the page of two results folders opens in headless Chromium without a console
+# error and draws something; its files are what the command says; bad input is refused.
+source "$(dirname "$0")/lib.bash"
+
+quick=(--quiet --set voxel.size=1 --set run.step_deg=6 --set run.warmup_revolutions=0.5 --set run.revolutions=0.5)
+"$BITSIM" simulate "$SOURCE_DIR/examples/case2-substrate-rubbing.json" "${quick[@]}" --out "$WORK/before"
+"$BITSIM" simulate "$SOURCE_DIR/examples/case2-substrate-rubbing-redesign.json" "${quick[@]}" --out "$WORK/after"
+"$BITSIM" report "$WORK/before" "$WORK/after" --out "$WORK/report" > "$WORK/out.txt"
+grep -q "wrote $WORK/report/index.html and $WORK/report/report.json" "$WORK/out.txt" || fail "$(cat "$WORK/out.txt")"
+[ -s "$WORK/report/report.json" ] || fail "no report.json"
+grep -qE 'https?://' "$WORK/report/index.html" && fail "the page names a web address"
+
+expect_exit 2 "nowhere: no such results folder" -- "$BITSIM" report "$WORK/nowhere" --out "$WORK/r2"
+mkdir -p "$WORK/empty"
+expect_exit 2 "empty: not a complete results folder \(no summary.json\)" -- "$BITSIM" report "$WORK/empty" --out "$WORK/r3"
+
+browser="$(command -v chromium || command -v chromium-browser || true)"
+if [ -z "$browser" ]; then
+  echo "SKIPPED: chromium is not installed (scripts/setup.sh installs it): the page was not opened"
+  exit 77
+fi
+page="file://$WORK/report/index.html"
+timeout 120 "$browser" --headless --no-sandbox --disable-gpu --enable-logging=stderr --v=0 --virtual-time-budget=5000 \
+  --dump-dom "$page" > "$WORK/dom.html" 2> "$WORK/console.txt" || fail "chromium failed: $(tail -n 3 "$WORK/console.txt")"
+if grep -E 'CONSOLE' "$WORK/console.txt" | grep -Eiq 'error|uncaught|refused'; then
+  fail "the page logged: $(grep CONSOLE "$WORK/console.txt" | head -n 3)"
+fi
+# The script ran: every section's headings are in the page it built.
+for heading in "Designs side by side" "Cutter graph" "Load swing" "Bit loads over time" "Dynamic curves" "Rubbing"; do
+  grep -q "$heading" "$WORK/dom.html" || fail "the page has no '$heading'"
+done
+timeout 120 "$browser" --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1200,2400 \
+  --virtual-time-budget=5000 --screenshot="$WORK/page.png" "$page" > /dev/null 2>&1 || fail "no screenshot"
+# A blank page of that size compresses to a few kB; drawn charts to far more.
+[ "$(stat -c %s "$WORK/page.png")" -gt 100000 ] || fail "the screenshot looks blank ($(stat -c %s "$WORK/page.png") bytes)"
+echo "1 passed, 0 failed"

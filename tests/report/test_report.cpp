@@ -1,0 +1,164 @@
+// Tests for report/ (`bitsim report`): report.json's numbers against the run they come from,
+// recomputed here from the engine's step records, not from summary.json; the page self-contained
+// (a policy forbidding every request, no address, the data inside it intact).
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/base/error.hpp"
+#include "core/config/config.hpp"
+#include "core/physics/loads.hpp"
+#include "core/results/results.hpp"
+#include "core/run/case.hpp"
+#include "core/run/simulation.hpp"
+#include "engines/engine_factory.hpp"
+#include "report/report_data.hpp"
+#include "report/report_page.hpp"
+#include "tests/core/test_support.hpp"
+
+namespace bitsim {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Case #2's rubbing cutter on the build motion, coarse: a run with cutting, rubbing and a tilt.
+struct Reported {
+  test::TempDir dir;
+  core::Case c{core::load_config(std::string(BITSIM_SOURCE_DIR) + "/examples/case2-substrate-rubbing.json",
+                                 {"voxel.size=1", "run.step_deg=6", "run.warmup_revolutions=0.5", "run.revolutions=0.5"})};
+  core::RunResult run;
+  Json report;
+
+  Reported() {
+    const auto engine = engines::make_engine(engines::EngineKind::voxel, c.config());
+    run = core::run_simulation(c, *engine);
+    core::write_results(dir.path().string(), c, run, core::RunTiming{});
+    report = report::report_data({dir.path().string()});
+  }
+  std::vector<const core::StepResult*> measured() const {
+    std::vector<const core::StepResult*> out;
+    for (const auto& s : run.steps)
+      if (s.measured) out.push_back(&s);
+    return out;
+  }
+};
+
+const Reported& reported() {
+  static const Reported r;
+  return r;
+}
+
+double mean(const std::vector<double>& v) {
+  double sum = 0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+
+TEST(Report, CutterMeansAreTheRunsOwn) {
+  const Reported& r = reported();
+  const Json& cutters = r.report["results"][0]["cutters"];
+  ASSERT_EQ(cutters.size(), r.c.bit().cutters.size());
+  for (std::size_t k = 0; k < cutters.size(); ++k) {
+    const int part = r.c.bit().cutter_part(static_cast<int>(k));
+    std::vector<double> section;
+    for (const core::StepResult* s : r.measured()) section.push_back(s->interactions.parts[part].cut.section_mm2);
+    EXPECT_NEAR(cutters[k]["section_mm2"]["mean"].get<double>(), mean(section), 1e-9 * (1 + mean(section))) << k;
+    EXPECT_EQ(cutters[k]["id"], r.c.bit().cutters[k].id);
+    EXPECT_NEAR(cutters[k]["height_mm"].get<double>(), r.c.bit().cutters[k].height_mm, 1e-12);
+  }
+}
+
+TEST(Report, BitLoadsOverTimeAreEveryStepsOwn) {
+  const Reported& r = reported();
+  const Json& loads = r.report["results"][0]["loads"];
+  ASSERT_EQ(loads["t_s"].size(), r.run.steps.size());  // fewer than max_series_points: not reduced
+  for (std::size_t i = 0; i < r.run.steps.size(); ++i) {
+    EXPECT_NEAR(loads["t_s"][i].get<double>(), r.run.steps[i].t1_s, 1e-12);
+    EXPECT_NEAR(loads["wob_N"][i].get<double>(), r.run.steps[i].loads.wob_N, 1e-9 * (1 + r.run.steps[i].loads.wob_N));
+  }
+  // The warm-up ends at the last step not measured.
+  double warmup_end = 0;
+  for (const auto& s : r.run.steps)
+    if (!s.measured) warmup_end = s.t1_s;
+  EXPECT_NEAR(loads["warmup_end_s"].get<double>(), warmup_end, 1e-12);
+}
+
+TEST(Report, MetricsFollowTheirFormulas) {
+  const Reported& r = reported();
+  const Json& metrics = r.report["results"][0]["metrics"];
+  std::vector<double> wob, rubbing, mse, side;
+  for (const core::StepResult* s : r.measured()) {
+    wob.push_back(s->loads.wob_N);
+    rubbing.push_back(core::reported_shares(s->loads)[core::rubbing_share_index].wob_N);
+    mse.push_back(s->loads.mse_MPa);
+    side.push_back(s->loads.side_force_N);
+  }
+  EXPECT_GT(metrics["rubbing_wob_pct"]["value"].get<double>(), 10);
+  EXPECT_NEAR(metrics["rubbing_wob_pct"]["value"].get<double>(), 100 * mean(rubbing) / mean(wob), 1e-9);
+  const double epsilon_MPa = r.c.config().resolved["models"]["cutting"]["epsilon"].get<double>();
+  EXPECT_NEAR(metrics["mse_over_epsilon"]["value"].get<double>(), mean(mse) / epsilon_MPa, 1e-9);
+  const double tilt_deg = r.c.config().resolved["motion"]["tilt"].get<double>();
+  EXPECT_NEAR(metrics["steerability_N_per_deg"]["value"].get<double>(), mean(side) / tilt_deg, 1e-6);
+  // Uniformity: the spread of the mean sections of the cutters cutting in half the steps or more.
+  std::vector<double> means;
+  for (std::size_t k = 0; k < r.c.bit().cutters.size(); ++k) {
+    const int part = r.c.bit().cutter_part(static_cast<int>(k));
+    std::vector<double> section;
+    int idle = 0;
+    for (const core::StepResult* s : r.measured()) {
+      section.push_back(s->interactions.parts[part].cut.section_mm2);
+      if (!(s->interactions.parts[part].cut.removed_volume_mm3 > 0)) ++idle;
+    }
+    if (mean(section) > 0 && 2 * idle <= static_cast<int>(section.size())) means.push_back(mean(section));
+  }
+  double squares = 0;
+  for (double m : means) squares += (m - mean(means)) * (m - mean(means));
+  EXPECT_NEAR(metrics["cutter_load_uniformity"]["value"].get<double>(),
+              std::sqrt(squares / static_cast<double>(means.size())) / mean(means), 1e-9);
+  for (const auto& [name, m] : metrics.items()) EXPECT_FALSE(m["formula"].get<std::string>().empty()) << name;
+}
+
+TEST(Report, RubbingPartsAndTheirShareOfStepsInContact) {
+  const Reported& r = reported();
+  for (const Json& part : r.report["results"][0]["rubbing"]) {
+    int index = -1;
+    for (std::size_t p = 0; p < r.c.bit().parts.size(); ++p)
+      if (r.c.bit().parts[p].name == part["part"]) index = static_cast<int>(p);
+    ASSERT_GE(index, 0);
+    int in_contact = 0;
+    for (const core::StepResult* s : r.measured()) in_contact += s->interactions.parts[index].contact.area_mm2 > 0;
+    EXPECT_NEAR(part["contact_pct"].get<double>(), 100.0 * in_contact / static_cast<double>(r.measured().size()), 1e-9)
+        << part["part"];
+    if (part["part"] == "substrate_b1_02") EXPECT_GT(in_contact, 0);
+  }
+}
+
+TEST(Report, ThePageIsSelfContained) {
+  const std::string page = report::report_page(reported().report);
+  EXPECT_NE(page.find("Content-Security-Policy\" content=\"default-src 'none';"), std::string::npos);
+  EXPECT_EQ(page.find("http://"), std::string::npos);
+  EXPECT_EQ(page.find("https://"), std::string::npos);
+  EXPECT_EQ(page.find("<!--bitsim:"), std::string::npos);
+  // The data sits whole inside its script element.
+  const std::string open = "<script id=\"bitsim-data\" type=\"application/json\">";
+  const auto from = page.find(open) + open.size();
+  const auto to = page.find("</script>", from);
+  const Json inside = Json::parse(page.substr(from, to - from));
+  EXPECT_EQ(inside, reported().report);
+}
+
+TEST(Report, AFolderThatIsNoResultIsRefusedNamingIt) {
+  const test::TempDir empty;
+  try {
+    report::report_data({empty.path().string()});
+    FAIL() << "accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(empty.path().string() + ": not a complete results folder (no summary.json)"),
+              std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace bitsim

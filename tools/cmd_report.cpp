@@ -1,0 +1,31 @@
+// `bitsim report`: the interpretation page of one or more results folders (report/).
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "core/base/error.hpp"
+#include "report/report_page.hpp"
+#include "tools/commands.hpp"
+
+namespace bitsim::tools {
+
+void register_report_command(CLI::App& app) {
+  auto folders = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>("report");
+  auto* command = app.add_subcommand(
+      "report", "one self-contained page (index.html) and its data (report.json) for results folders, side by side");
+  command->add_option("results", *folders, "results folders")->required();
+  command->add_option("--out", *out, "the report's folder (default: report)")->type_name("DIR");
+  command->callback([folders, out]() {
+    for (const std::string& folder : *folders) {
+      if (std::filesystem::exists(std::filesystem::path(folder) / "sweep.json"))
+        not_in_this_build("report", folder + ": a report of a sweep folder (its rubbing curves)");
+      if (!std::filesystem::is_directory(folder)) throw core::InputError(folder + ": no such results folder");
+    }
+    report::write_report(*folders, *out);
+    std::cout << "wrote " << *out << "/index.html and " << *out << "/report.json\n";
+  });
+}
+
+}  // namespace bitsim::tools
