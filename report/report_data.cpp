@@ -252,12 +252,77 @@ Json result_entry(const fs::path& folder) {
               {"flags", summary["flags"]}};
 }
 
+// The columns of sweep.csv a sweep's table shows, after its swept keys.
+const char* const sweep_columns[] = {"doc_per_rev_mm", "wob_N_mean", "tob_Nm_mean", "side_force_N_mean",
+                                     "mse_MPa_mean", "aggressiveness_mean", "imbalance_pct_mean", "rubbing_wob_pct",
+                                     "blade_max_area_mm2", "blade_max_penetration_mm", "gauge_max_area_mm2",
+                                     "gauge_max_penetration_mm", "substrate_max_area_mm2",
+                                     "substrate_max_penetration_mm", "body_max_area_mm2", "flags"};
+const char* const contact_area_columns[] = {"blade_max_area_mm2", "gauge_max_area_mm2", "substrate_max_area_mm2",
+                                            "body_max_area_mm2"};
+
+// A sweep folder: its table, and the rubbing curves, contact area and rubbing share of WOB
+// against the depth of cut per revolution: with motion.rop swept, one curve per value of the
+// other swept keys (one per RPM, say); otherwise one curve through every set.
+Json sweep_entry(const fs::path& folder) {
+  const std::string file = (folder / "sweep.csv").string();
+  if (!fs::exists(file)) throw core::InputError(folder.string() + ": a sweep folder without sweep.csv (run the sweep again)");
+  const core::CsvTable table = core::read_csv_file(file);
+  const int status = table.column("status");
+  if (status < 1 || table.column("set") != 0) throw core::InputError(file + ": does not read as a sweep table");
+  const std::vector<std::string> keys(table.header.begin() + 1, table.header.begin() + status);
+  const bool rop_swept = std::find(keys.begin(), keys.end(), "motion.rop") != keys.end();
+  std::vector<std::vector<double>> values;
+  for (const char* column : sweep_columns) values.push_back(numbers(table, column, file));
+  std::vector<std::vector<double>> areas;
+  for (const char* column : contact_area_columns) areas.push_back(numbers(table, column, file));
+  const std::vector<double> doc = numbers(table, "doc_per_rev_mm", file), share = numbers(table, "rubbing_wob_pct", file);
+
+  Json rows = Json::array();
+  std::vector<std::pair<std::string, Json>> curves;  // label, points; in the order the sweep first has them
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const auto& row = table.rows[i];
+    Json swept = Json::object();
+    std::string group;
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      swept[keys[k]] = row[k + 1];
+      if (rop_swept && keys[k] != "motion.rop") group += (group.empty() ? "" : ", ") + keys[k] + " = " + row[k + 1];
+    }
+    if (group.empty()) group = "all sets";
+    Json numbers_of_row = Json::object();
+    for (std::size_t c = 0; c < std::size(sweep_columns); ++c) numbers_of_row[sweep_columns[c]] = number_or_null(values[c][i]);
+    rows.push_back(Json{{"set", row[0]}, {"keys", swept}, {"status", row[static_cast<std::size_t>(status)]},
+                        {"values", numbers_of_row}});
+    if (row[static_cast<std::size_t>(status)] != "ok") continue;
+    double area = 0;
+    for (const auto& column : areas) area = std::max(area, column[i]);
+    auto curve = std::find_if(curves.begin(), curves.end(), [&](const auto& c) { return c.first == group; });
+    if (curve == curves.end()) curve = curves.insert(curves.end(), {group, Json::array()});
+    curve->second.push_back(Json{{"set", row[0]}, {"doc_per_rev_mm", doc[i]}, {"largest_contact_area_mm2", area},
+                                 {"rubbing_wob_pct", share[i]}});
+  }
+  Json curve_list = Json::array();
+  for (auto& [label, points] : curves) {
+    std::sort(points.begin(), points.end(), [](const Json& a, const Json& b) {
+      return a["doc_per_rev_mm"].get<double>() < b["doc_per_rev_mm"].get<double>();
+    });
+    curve_list.push_back(Json{{"label", label}, {"points", points}});
+  }
+  return Json{{"folder", folder.string()}, {"keys", keys}, {"rows", rows}, {"curves", curve_list},
+              {"largest_contact_area", "the largest of blade, gauge, substrate and body max_area_mm2"}};
+}
+
 }  // namespace
 
 nlohmann::ordered_json report_data(const std::vector<std::string>& folders) {
-  Json results = Json::array();
-  for (const std::string& folder : folders) results.push_back(result_entry(folder));
-  return Json{{"report", "bitsim"}, {"results", results}};
+  Json results = Json::array(), sweeps = Json::array();
+  for (const std::string& folder : folders) {
+    if (fs::exists(fs::path(folder) / "sweep.json"))
+      sweeps.push_back(sweep_entry(folder));
+    else
+      results.push_back(result_entry(folder));
+  }
+  return Json{{"report", "bitsim"}, {"results", results}, {"sweeps", sweeps}};
 }
 
 }  // namespace bitsim::report

@@ -16,7 +16,8 @@ namespace bitsim::report {
 constexpr std::size_t max_series_points = 2000;
 constexpr std::size_t max_swing_columns = 720;
 
-/// The report of `folders` (results folders, shown side by side in that order).
+/// The report of `folders`: results folders (shown side by side in that order) and sweep folders
+/// (those holding sweep.json: their table and rubbing curves).
 /// @throw core::InputError naming the folder or file that is not a complete result.
 nlohmann::ordered_json report_data(const std::vector<std::string>& folders);
 

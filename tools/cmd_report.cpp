@@ -14,15 +14,12 @@ void register_report_command(CLI::App& app) {
   auto folders = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>("report");
   auto* command = app.add_subcommand(
-      "report", "one self-contained page (index.html) and its data (report.json) for results folders, side by side");
-  command->add_option("results", *folders, "results folders")->required();
+      "report", "one self-contained page (index.html) and its data (report.json) for results or sweep folders");
+  command->add_option("folders", *folders, "results folders (side by side) or sweep folders (rubbing curves)")->required();
   command->add_option("--out", *out, "the report's folder (default: report)")->type_name("DIR");
   command->callback([folders, out]() {
-    for (const std::string& folder : *folders) {
-      if (std::filesystem::exists(std::filesystem::path(folder) / "sweep.json"))
-        not_in_this_build("report", folder + ": a report of a sweep folder (its rubbing curves)");
+    for (const std::string& folder : *folders)
       if (!std::filesystem::is_directory(folder)) throw core::InputError(folder + ": no such results folder");
-    }
     report::write_report(*folders, *out);
     std::cout << "wrote " << *out << "/index.html and " << *out << "/report.json\n";
   });

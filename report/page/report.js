@@ -218,7 +218,41 @@ function spider(results) {
         names.map((n) => [n, ...results.map((r) => r.metrics[n]?.value ?? null)]));
 }
 
-document.getElementById('subtitle').textContent = data.results.map((r) => r.header.folder).join(' · ');
+// A sweep: the rubbing curves against the depth of cut per revolution, and its sets ranked.
+function sweep(s) {
+  element('h2', {text: `Sweep ${s.folder}`});
+  element('p', {class: 'note', text: `Swept: ${s.keys.join(', ')}. The largest contact area is ${s.largest_contact_area}; ` +
+    'one curve per value of the swept keys other than the ROP.'});
+  const grid = element('div', {class: 'grid'});
+  for (const [key, title] of [['largest_contact_area_mm2', 'largest contact area mm²'], ['rubbing_wob_pct', 'rubbing % of WOB']])
+    new Chart(canvas(grid), {type: 'line', data: {datasets: s.curves.map((c, k) => ({label: c.label, borderColor: colour(k),
+        backgroundColor: colour(k), data: c.points.map((p) => ({x: p.doc_per_rev_mm, y: p[key], set: p.set}))}))},
+      options: {maintainAspectRatio: false, parsing: false, scales: {x: axis('depth of cut mm / rev'), y: axis(title)},
+        plugins: {tooltip: {callbacks: {label: (c) => `set ${c.raw.set}: ${number(c.raw.y)}`}}}}});
+  const columns = Object.keys(s.rows[0]?.values ?? {});
+  const controls = element('p');
+  const pick = element('select', {}, element('label', {text: 'rank the sets by'}, controls));
+  for (const c of columns) element('option', {value: c, text: c}, pick);
+  const order = element('select', {}, element('label', {text: ' '}, controls));
+  element('option', {value: 'asc', text: 'smallest first'}, order);
+  element('option', {value: 'desc', text: 'largest first'}, order);
+  const holder = element('div');
+  const draw = () => {
+    holder.replaceChildren();
+    const sign = order.value === 'asc' ? 1 : -1;
+    const rows = [...s.rows].sort((a, b) => sign * ((a.values[pick.value] ?? Infinity) - (b.values[pick.value] ?? Infinity)));
+    table(holder, ['set', ...s.keys, 'status', ...columns],
+          rows.map((r) => [r.set, ...s.keys.map((k) => r.keys[k]), r.status, ...columns.map((c) => r.values[c])]));
+  };
+  pick.value = 'rubbing_wob_pct';
+  pick.addEventListener('change', draw);
+  order.addEventListener('change', draw);
+  draw();
+}
+
+document.getElementById('subtitle').textContent =
+  [...data.results.map((r) => r.header.folder), ...data.sweeps.map((s) => s.folder)].join(' · ');
+for (const s of data.sweeps) sweep(s);
 if (data.results.length > 1) spider(data.results);
 for (const result of data.results) {
   const section = element('section');

@@ -1,11 +1,13 @@
-# `bitsim report`: the page of two results folders opens in headless Chromium without a console
+# `bitsim report`: the page of two results folders and a sweep opens in headless Chromium without a console
 # error and draws something; its files are what the command says; bad input is refused.
 source "$(dirname "$0")/lib.bash"
 
 quick=(--quiet --set voxel.size=1 --set run.step_deg=6 --set run.warmup_revolutions=0.5 --set run.revolutions=0.5)
 "$BITSIM" simulate "$SOURCE_DIR/examples/case2-substrate-rubbing.json" "${quick[@]}" --out "$WORK/before"
 "$BITSIM" simulate "$SOURCE_DIR/examples/case2-substrate-rubbing-redesign.json" "${quick[@]}" --out "$WORK/after"
-"$BITSIM" report "$WORK/before" "$WORK/after" --out "$WORK/report" > "$WORK/out.txt"
+"$BITSIM" sweep "$SOURCE_DIR/examples/case2-substrate-rubbing.json" "${quick[@]}" --grid bit.cutters.0.back_rake=0,5,10 \
+  --out "$WORK/rake"
+"$BITSIM" report "$WORK/before" "$WORK/after" "$WORK/rake" --out "$WORK/report" > "$WORK/out.txt"
 grep -q "wrote $WORK/report/index.html and $WORK/report/report.json" "$WORK/out.txt" || fail "$(cat "$WORK/out.txt")"
 [ -s "$WORK/report/report.json" ] || fail "no report.json"
 grep -qE 'https?://' "$WORK/report/index.html" && fail "the page names a web address"
@@ -26,7 +28,7 @@ if grep -E 'CONSOLE' "$WORK/console.txt" | grep -Eiq 'error|uncaught|refused'; t
   fail "the page logged: $(grep CONSOLE "$WORK/console.txt" | head -n 3)"
 fi
 # The script ran: every section's headings are in the page it built.
-for heading in "Designs side by side" "Cutter graph" "Load swing" "Bit loads over time" "Dynamic curves" "Rubbing"; do
+for heading in "Sweep $WORK/rake" "rank the sets by" "Designs side by side" "Cutter graph" "Load swing" "Bit loads over time" "Dynamic curves" "Rubbing"; do
   grep -q "$heading" "$WORK/dom.html" || fail "the page has no '$heading'"
 done
 timeout 120 "$browser" --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1200,2400 \

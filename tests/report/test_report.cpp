@@ -2,6 +2,7 @@
 // recomputed here from the engine's step records, not from summary.json; the page self-contained
 // (a policy forbidding every request, no address, the data inside it intact).
 #include <cmath>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -147,6 +148,37 @@ TEST(Report, ThePageIsSelfContained) {
   const auto to = page.find("</script>", from);
   const Json inside = Json::parse(page.substr(from, to - from));
   EXPECT_EQ(inside, reported().report);
+}
+
+// A sweep of ROP and RPM: one rubbing curve per RPM, its points in order of depth of cut, the
+// largest contact area the largest of the roles' areas.
+TEST(Report, ASweepGivesOneRubbingCurvePerRPM) {
+  const test::TempDir dir;
+  { std::ofstream(dir.path() / "sweep.json") << "{}"; }
+  std::ofstream csv(dir.path() / "sweep.csv");
+  csv << "set,motion.rpm,motion.rop,status,doc_per_rev_mm,wob_N_mean,tob_Nm_mean,side_force_N_mean,mse_MPa_mean,"
+         "aggressiveness_mean,imbalance_pct_mean,rubbing_wob_pct,blade_max_area_mm2,blade_max_penetration_mm,"
+         "gauge_max_area_mm2,gauge_max_penetration_mm,substrate_max_area_mm2,substrate_max_penetration_mm,"
+         "body_max_area_mm2,flags\n"
+         "1,60,20,ok,5.56,1,1,1,1,1,1,30,7,0.5,2,0.1,0,0,0,3\n"
+         "2,60,10,ok,2.78,1,1,1,1,1,1,0,0,0,1,0.1,0,0,0,3\n"
+         "3,120,20,ok,2.78,1,1,1,1,1,1,5,1,0.2,0,0,9,0.3,0,3\n"
+         "4,120,10,failed,,,,,,,,,,,,,,,,\n";
+  csv.close();
+  const Json s = report::report_data({dir.path().string()})["sweeps"][0];
+  EXPECT_EQ(s["keys"], Json::array({"motion.rpm", "motion.rop"}));
+  ASSERT_EQ(s["rows"].size(), 4u);
+  ASSERT_EQ(s["curves"].size(), 2u);
+  const Json& rpm60 = s["curves"][0];
+  EXPECT_EQ(rpm60["label"], "motion.rpm = 60");
+  ASSERT_EQ(rpm60["points"].size(), 2u);
+  EXPECT_EQ(rpm60["points"][0]["set"], "2");  // the smaller depth of cut first
+  EXPECT_DOUBLE_EQ(rpm60["points"][0]["largest_contact_area_mm2"].get<double>(), 1);
+  EXPECT_DOUBLE_EQ(rpm60["points"][1]["largest_contact_area_mm2"].get<double>(), 7);
+  EXPECT_DOUBLE_EQ(rpm60["points"][1]["rubbing_wob_pct"].get<double>(), 30);
+  const Json& rpm120 = s["curves"][1];
+  ASSERT_EQ(rpm120["points"].size(), 1u);  // the failed set has no point
+  EXPECT_DOUBLE_EQ(rpm120["points"][0]["largest_contact_area_mm2"].get<double>(), 9);
 }
 
 TEST(Report, AFolderThatIsNoResultIsRefusedNamingIt) {
