@@ -16,5 +16,5 @@ add_custom_command(
           ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
   COMMENT "Embedding the report page's assets"
   VERBATIM)
-add_library(bitsim_report STATIC report_data.cpp report_page.cpp ${generated})
+add_library(bitsim_report STATIC report_data.cpp report_page.cpp report_figures.cpp ${generated})
 target_link_libraries(bitsim_report PUBLIC bitsim_core)

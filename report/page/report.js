@@ -6,6 +6,15 @@
 const data = JSON.parse(document.getElementById('bitsim-data').textContent);
 const root = document.getElementById('report');
 Chart.defaults.animation = false;
+// A white ground under every chart, so that its figure (a PNG of the canvas) is not transparent.
+Chart.register({id: 'whiteGround', beforeDraw(chart) {
+  const ctx = chart.ctx;
+  ctx.save();
+  ctx.globalCompositeOperation = 'destination-over';
+  ctx.fillStyle = '#fff';
+  ctx.fillRect(0, 0, chart.width, chart.height);
+  ctx.restore();
+}});
 Chart.defaults.font.size = 11;
 
 const palette = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf',
@@ -23,9 +32,14 @@ function element(tag, attributes = {}, parent = root) {
   return e;
 }
 
-function canvas(parent, size = '') {
+// The figure a chart is saved as (figures/<name>.png): the result or sweep it belongs to, then
+// what it shows.
+let figurePrefix = '';
+const slug = (text) => String(text).toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '');
+
+function canvas(parent, size, name) {
   const box = element('div', {class: 'chart ' + size}, parent);
-  return element('canvas', {}, box);
+  return element('canvas', {'data-figure': slug(`${figurePrefix} ${name}`)}, box);
 }
 
 function table(parent, head, rows) {
@@ -74,7 +88,7 @@ function cutterGraph(result, parent) {
   const pick = element('select', {}, element('label', {text: 'quantity'}, parent));
   for (const [k, v] of Object.entries(cutterQuantities)) element('option', {value: k, text: v}, pick);
   const grid = element('div', {class: 'grid'}, parent);
-  const chart = new Chart(canvas(grid, 'tall'), {type: 'scatter', data: {datasets: []},
+  const chart = new Chart(canvas(grid, 'tall', 'cutter graph'), {type: 'scatter', data: {datasets: []},
     options: {maintainAspectRatio: false, scales: {x: axis('radius mm'), y: axis('')},
       plugins: {tooltip: {callbacks: {label: (c) => c.raw.label}}}}});
   const draw = () => {
@@ -100,7 +114,7 @@ function cutterGraph(result, parent) {
   draw();
   // The profile: each cutter's face centre, its face drawn to the radius axis's scale, by blade.
   const blades = [...new Set(result.cutters.map((c) => c.blade))].sort((a, b) => a - b);
-  new Chart(canvas(grid, 'tall'), {type: 'scatter', data: {datasets: blades.map((b) => ({label: `blade ${b}`,
+  new Chart(canvas(grid, 'tall', 'cutters on the profile'), {type: 'scatter', data: {datasets: blades.map((b) => ({label: `blade ${b}`,
       backgroundColor: colour(b - 1) + '55', borderColor: colour(b - 1),
       data: result.cutters.filter((c) => c.blade === b).map((c) => ({x: c.radius_mm, y: c.height_mm, d: c.diameter_mm,
         label: `cutter ${c.id} (blade ${c.blade}, row ${c.row}) at r ${number(c.radius_mm, 1)}, z ${number(c.height_mm, 1)} mm`}))}))},
@@ -128,7 +142,7 @@ function loadSwing(result, parent) {
     if (v !== null) cells.push({x: s.t_s[j], y: k, v, label: `cutter ${s.cutters[k]} at ${number(s.t_s[j])} s: ${number(v)} mm²`});
   }));
   const grid = element('div', {class: 'grid'}, parent);
-  new Chart(canvas(grid, 'tall'), {type: 'scatter', data: {datasets: [{label: 'section mm²', data: cells, pointStyle: 'rect',
+  new Chart(canvas(grid, 'tall', 'load swing map'), {type: 'scatter', data: {datasets: [{label: 'section mm²', data: cells, pointStyle: 'rect',
       pointRadius: 3, pointBorderWidth: 0,
       backgroundColor: (c) => `rgba(20, 60, 160, ${top > 0 && c.raw ? 0.05 + 0.95 * c.raw.v / top : 0})`}]},
     options: {maintainAspectRatio: false, parsing: false, plugins: {legend: {display: false},
@@ -137,7 +151,7 @@ function loadSwing(result, parent) {
         afterBuildTicks: (scale) => { scale.ticks = s.cutters.map((_, k) => ({value: k})); },
         ticks: {autoSkip: true, callback: (v) => s.cutters[v] ?? ''}})}}});
   const ids = result.cutters.map((c) => `${c.id}`);
-  new Chart(canvas(grid, 'tall'), {type: 'bar', data: {labels: ids, datasets: [
+  new Chart(canvas(grid, 'tall', 'load swing by cutter'), {type: 'bar', data: {labels: ids, datasets: [
       {label: 'section p2p / mean', data: result.cutters.map((c) => c.section_p2p_over_mean), backgroundColor: colour(0), yAxisID: 'y'},
       {label: 'out of the rock %', data: result.cutters.map((c) => c.out_of_rock_pct), backgroundColor: colour(3), yAxisID: 'y2'}]},
     options: {maintainAspectRatio: false, scales: {x: {title: {display: true, text: 'cutter'}},
@@ -158,7 +172,7 @@ function loadsOverTime(result, parent) {
     ['MSE MPa', [line('MSE', l.mse_MPa, 0)]], ['aggressiveness', [line('aggressiveness', l.aggressiveness, 0)]],
   ];
   for (const [title, datasets] of charts)
-    new Chart(canvas(grid, 'small'), {type: 'line', data: {datasets}, plugins: [warmupShade],
+    new Chart(canvas(grid, 'small', title), {type: 'line', data: {datasets}, plugins: [warmupShade],
       options: {maintainAspectRatio: false, parsing: false, scales: {x: axis('t s'), y: axis(title)},
         plugins: {warmupShade: {until: l.warmup_end_s}}}});
 }
@@ -175,11 +189,11 @@ function dynamicCurves(result, parent) {
   const points = l.side_force_x_N.map((x, i) => ({x, y: l.side_force_y_N[i]})).filter((p) => p.x !== null && p.y !== null);
   let reach = 1;
   for (const p of points) reach = Math.max(reach, Math.abs(p.x), Math.abs(p.y));
-  new Chart(canvas(grid, 'tall'), {type: 'scatter', data: {datasets: [{label: 'side force, bit frame', data: points,
+  new Chart(canvas(grid, 'tall', 'side force trace'), {type: 'scatter', data: {datasets: [{label: 'side force, bit frame', data: points,
       showLine: true, pointRadius: 0, borderWidth: 1, borderColor: colour(0)}]},
     options: {maintainAspectRatio: false, parsing: false,
       scales: {x: axis('F_x N', {min: -reach, max: reach}), y: axis('F_y N', {min: -reach, max: reach})}}});
-  new Chart(canvas(grid, 'tall'), {type: 'line', data: {datasets: [{label: 'walk angle °',
+  new Chart(canvas(grid, 'tall', 'walk angle'), {type: 'line', data: {datasets: [{label: 'walk angle °',
       data: l.walk_angle_deg.map((y, i) => ({x: l.t_s[i], y})), pointRadius: 0, borderWidth: 1, borderColor: colour(4)}]},
     plugins: [warmupShade], options: {maintainAspectRatio: false, parsing: false,
       scales: {x: axis('t s'), y: axis('walk angle °')}, plugins: {warmupShade: {until: l.warmup_end_s}}}});
@@ -210,7 +224,7 @@ function spider(results) {
   element('p', {class: 'note', text: 'Each axis is divided by its largest value over the results shown (1 = the ' +
     'largest). The numbers and their formulas are in report.json.'});
   const largest = names.map((n) => Math.max(...results.map((r) => Math.abs(r.metrics[n]?.value ?? 0)), 1e-300));
-  new Chart(canvas(root, 'tall'), {type: 'radar', data: {labels: names, datasets: results.map((r, k) => ({
+  new Chart(canvas(root, 'tall', 'spider graph'), {type: 'radar', data: {labels: names, datasets: results.map((r, k) => ({
       label: r.header.folder, borderColor: colour(k), backgroundColor: colour(k) + '22',
       data: names.map((n, i) => Math.abs(r.metrics[n]?.value ?? 0) / largest[i])}))},
     options: {maintainAspectRatio: false, scales: {r: {min: 0, max: 1}}}});
@@ -225,7 +239,7 @@ function sweep(s) {
     'one curve per value of the swept keys other than the ROP.'});
   const grid = element('div', {class: 'grid'});
   for (const [key, title] of [['largest_contact_area_mm2', 'largest contact area mm²'], ['rubbing_wob_pct', 'rubbing % of WOB']])
-    new Chart(canvas(grid), {type: 'line', data: {datasets: s.curves.map((c, k) => ({label: c.label, borderColor: colour(k),
+    new Chart(canvas(grid, '', title), {type: 'line', data: {datasets: s.curves.map((c, k) => ({label: c.label, borderColor: colour(k),
         backgroundColor: colour(k), data: c.points.map((p) => ({x: p.doc_per_rev_mm, y: p[key], set: p.set}))}))},
       options: {maintainAspectRatio: false, parsing: false, scales: {x: axis('depth of cut mm / rev'), y: axis(title)},
         plugins: {tooltip: {callbacks: {label: (c) => `set ${c.raw.set}: ${number(c.raw.y)}`}}}}});
@@ -252,9 +266,11 @@ function sweep(s) {
 
 document.getElementById('subtitle').textContent =
   [...data.results.map((r) => r.header.folder), ...data.sweeps.map((s) => s.folder)].join(' · ');
-for (const s of data.sweeps) sweep(s);
+data.sweeps.forEach((s, k) => { figurePrefix = `sweep ${k + 1}`; sweep(s); });
+figurePrefix = 'results';
 if (data.results.length > 1) spider(data.results);
-for (const result of data.results) {
+data.results.forEach((result, k) => {
+  figurePrefix = `result ${k + 1}`;
   const section = element('section');
   element('h2', {text: result.header.folder}, section);
   header(result, section);
@@ -264,4 +280,10 @@ for (const result of data.results) {
   dynamicCurves(result, section);
   rubbing(result, section);
   flags(result, section);
-}
+});
+
+// Opened as index.html#figures (by `bitsim report`, in headless Chromium): every chart as a PNG
+// data URL in the page, for the command to write into figures/.
+if (location.hash === '#figures')
+  for (const c of document.querySelectorAll('canvas[data-figure]'))
+    element('pre', {class: 'bitsim-figure', 'data-name': c.dataset.figure, text: c.toDataURL('image/png')}, document.body);

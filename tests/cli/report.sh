@@ -18,9 +18,16 @@ expect_exit 2 "empty: not a complete results folder \(no summary.json\)" -- "$BI
 
 browser="$(command -v chromium || command -v chromium-browser || true)"
 if [ -z "$browser" ]; then
+  grep -q "figures: no Chromium found, none written" "$WORK/out.txt" || fail "$(cat "$WORK/out.txt")"
   echo "SKIPPED: chromium is not installed (scripts/setup.sh installs it): the page was not opened"
   exit 77
 fi
+# Every chart as a PNG: 11 per result, the spider graph, 2 per sweep.
+[ "$(ls "$WORK/report/figures" | wc -l)" -eq 25 ] || fail "figures: $(ls "$WORK/report/figures" | tr '\n' ' ')"
+grep -q "figures: 25 written in $WORK/report/figures" "$WORK/out.txt" || fail "$(cat "$WORK/out.txt")"
+for png in "$WORK/report/figures/"*.png; do
+  [ "$(head -c 8 "$png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "$png is not a PNG"
+done
 page="file://$WORK/report/index.html"
 timeout 120 "$browser" --headless --no-sandbox --disable-gpu --enable-logging=stderr --v=0 --virtual-time-budget=5000 \
   --dump-dom "$page" > "$WORK/dom.html" 2> "$WORK/console.txt" || fail "chromium failed: $(tail -n 3 "$WORK/console.txt")"
