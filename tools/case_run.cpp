@@ -28,8 +28,8 @@ CaseRun::CaseRun(core::Config config, engines::EngineKind engine, Clock::time_po
   phases_.emplace_back("setup", seconds_since(started_));
 }
 
-void CaseRun::run(core::ProgressHook* progress) {
-  result_ = core::run_simulation(case_, *engine_, progress);
+void CaseRun::run(core::ProgressHook* progress, core::RockObserver* observer) {
+  result_ = core::run_simulation(case_, *engine_, progress, observer);
   for (auto& phase : core::run_phases(result_)) phases_.push_back(std::move(phase));
 }
 

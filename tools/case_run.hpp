@@ -41,9 +41,10 @@ public:
   CaseRun(core::Config config, engines::EngineKind engine,
           core::WallClock::time_point started = core::WallClock::now());
 
-  /// Runs the whole schedule; each phase's wall time is added to the timing.
+  /// Runs the whole schedule; each phase's wall time is added to the timing. `observer`, when
+  /// given, sees the engine's rock as the run goes (run_simulation).
   /// @throw RunError if the engine fails or `progress` cancels the run.
-  void run(core::ProgressHook* progress);
+  void run(core::ProgressHook* progress, core::RockObserver* observer = nullptr);
 
   /// Adds a phase that happened outside run() (an export), for the summary.
   void add_phase(const std::string& name, double seconds) { phases_.emplace_back(name, seconds); }

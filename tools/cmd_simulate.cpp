@@ -16,6 +16,7 @@
 #include "core/base/wall_clock.hpp"
 #include "tools/case_run.hpp"
 #include "tools/commands.hpp"
+#include "tools/series_export.hpp"
 #include "tools/progress.hpp"
 
 namespace bitsim::tools {
@@ -32,6 +33,7 @@ struct SimulateArguments {
   std::string out;            ///< results folder; "" = results/<config stem> (results/default)
   std::string hole;           ///< --export-hole: mesh or .vdb file; "" = none
   std::string contacts;       ///< --export-contacts: mesh file; "" = none
+  std::size_t series_every = 0;  ///< --export-series: every N-th step into <out>/series/; 0 = none
   bool quiet = false;         ///< no progress bar, no summary on stdout
 };
 
@@ -139,12 +141,15 @@ void simulate(const SimulateArguments& arguments) {
   check_results_folder(folder);
   CaseRun run(std::move(config), *engines::engine_kind(arguments.engine), command_start);
   check_hole_path(arguments.hole, run.engine());
-  run.run(progress.get());
+  std::unique_ptr<SeriesExport> series;
+  if (arguments.series_every > 0) series = std::make_unique<SeriesExport>(run.run_case(), arguments.series_every, folder);
+  run.run(progress.get(), series.get());
   progress.reset();  // the previous SIGINT handler is back
 
   // Exports before the results, so that a failed export leaves no summary.json claiming a
   // complete result.
   std::vector<std::string> notes;
+  if (series) notes.push_back(series->finish());
   if (!arguments.hole.empty() || !arguments.contacts.empty()) {
     const Clock::time_point export_start = Clock::now();
     if (!arguments.hole.empty()) {
@@ -186,6 +191,12 @@ void register_simulate_command(CLI::App& app) {
                           export_extensions_text(ExportFormats::mesh))
       ->type_name("FILE")
       ->check(export_file_check(ExportFormats::mesh));
+  command->add_option("--export-series", arguments->series_every,
+                      "also write every N-th step's hole, placed bit and touching contact parts as .vtp in "
+                      "<out>/series/, indexed by series/series.pvd (ParaView plays it; the exact engine exports at "
+                      "the end of its windows)")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
   command->add_flag("-q,--quiet", arguments->quiet, "no progress bar and no summary on stdout (errors still on stderr)");
   command->callback([arguments]() { simulate(*arguments); });
 }

@@ -37,6 +37,9 @@ void write_stl_binary(std::ostream& out, const std::vector<NamedMesh>& parts);
 void write_obj(std::ostream& out, const std::vector<NamedMesh>& parts);
 void write_ply(std::ostream& out, const std::vector<NamedMesh>& parts, bool ascii);
 void write_vtk(std::ostream& out, const std::vector<NamedMesh>& parts);
+/// VTK XML PolyData (.vtp, ASCII): one Piece holding every part, the cell array `part` giving each
+/// triangle's part and the field array `part_names` their names (as write_vtk). Written only.
+void write_vtp(std::ostream& out, const std::vector<NamedMesh>& parts);
 
 // ---- text ---------------------------------------------------------------------------------
 

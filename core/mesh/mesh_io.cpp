@@ -2,6 +2,8 @@
 // writing through a ".partial" file. The formats themselves are in mesh_format_*.cpp.
 #include "core/mesh/mesh_io.hpp"
 
+#include "core/base/file_output.hpp"
+
 #include <cerrno>
 #include <filesystem>
 #include <fstream>
@@ -123,6 +125,10 @@ void write_mesh_file(const std::string& path, const std::vector<NamedMesh>& part
     fs::remove(partial, error);
     throw RunError(path + ": cannot rename '" + partial + "' to it: " + reason);
   }
+}
+
+void write_vtp_file(const std::string& path, const std::vector<NamedMesh>& parts) {
+  write_file_atomically(path, [&parts](std::ostream& out) { mesh_formats::write_vtp(out, parts); });
 }
 
 }  // namespace bitsim::core

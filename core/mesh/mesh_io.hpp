@@ -77,4 +77,9 @@ struct MeshWriteOptions {
 void write_mesh_file(const std::string& path, const std::vector<NamedMesh>& parts,
                      const MeshWriteOptions& options = {});
 
+/// Writes `parts` as VTK XML PolyData (.vtp, what a ParaView .pvd series indexes), as
+/// write_mesh_file writes (atomically, names as there). bitsim writes .vtp but does not read it.
+/// @throw RunError naming the file when it cannot be created, written or renamed.
+void write_vtp_file(const std::string& path, const std::vector<NamedMesh>& parts);
+
 }  // namespace bitsim::core

@@ -78,7 +78,7 @@ void complete_step(StepResult& step, const Case& c) {
   step.loads = bit_loads(step.forces, roles, pose_mid, load_context(c));
 }
 
-RunResult run_simulation(const Case& c, Engine& engine, ProgressHook* progress) {
+RunResult run_simulation(const Case& c, Engine& engine, ProgressHook* progress, RockObserver* observer) {
   const Clock::time_point run_start = Clock::now();
   const Bit& bit = c.bit();
   const Motion& motion = c.motion();
@@ -144,6 +144,7 @@ RunResult run_simulation(const Case& c, Engine& engine, ProgressHook* progress) 
       result.steps.push_back(std::move(step));
     }
     times.forces_s += seconds_since(phase);
+    if (observer) observer->at_step_end(result.steps.back(), engine);
     if (progress) progress->on_step(end, total);
     window = std::move(next);
   }

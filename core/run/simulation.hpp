@@ -54,10 +54,20 @@ struct RunResult {
   EngineWork work;          ///< the engine's account at the end of the run
 };
 
+/// Told each time the engine's rock stands at the end of a step: after every step for an engine
+/// that advances step by step, after each window's last step for one that advances by windows
+/// (the exact engine). To export the run as it goes (`simulate --export-series`).
+class RockObserver {
+public:
+  virtual ~RockObserver() = default;
+  virtual void at_step_end(const StepResult& step, const Engine& engine) = 0;
+};
+
 /// Runs the whole schedule of `c` on `engine` (start() included).
 /// @throw RunError if the engine fails, returns records for the wrong number of parts, or the
 ///        run is cancelled through `progress`.
-RunResult run_simulation(const Case& c, Engine& engine, ProgressHook* progress = nullptr);
+RunResult run_simulation(const Case& c, Engine& engine, ProgressHook* progress = nullptr,
+                         RockObserver* observer = nullptr);
 
 /// Where the run's wall time went, named as results report it: start, kinematics, sweep and
 /// the engine's parts of it, measures, forces, and other (what none of those covers).
