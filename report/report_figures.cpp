@@ -1,9 +1,16 @@
 #include "report/report_figures.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "core/base/error.hpp"
 #include "core/base/file_output.hpp"
@@ -40,6 +47,28 @@ std::string quoted(const std::string& text) {
   return out + "'";
 }
 
+// A path as the path of a file: URL: the bytes a URL gives a meaning to percent-encoded.
+std::string file_url(const fs::path& path) {
+  std::string out = "file://";
+  for (unsigned char c : path.string()) {
+    if (std::isalnum(c) || std::strchr("/-_.~", c)) {
+      out += static_cast<char>(c);
+    } else {
+      char code[4];
+      std::snprintf(code, sizeof code, "%%%02X", c);
+      out += code;
+    }
+  }
+  return out;
+}
+
+// A figure's name as the page gives it, kept to what a file name may safely hold.
+bool plain_name(const std::string& name) {
+  return !name.empty() && name.size() < 200 &&
+         std::all_of(name.begin(), name.end(), [](char c) { return std::islower(static_cast<unsigned char>(c)) ||
+                                                                   std::isdigit(static_cast<unsigned char>(c)) || c == '-'; });
+}
+
 std::string base64_decoded(const std::string& text) {
   auto value = [](char c) -> int {
     if (c >= 'A' && c <= 'Z') return c - 'A';
@@ -66,15 +95,23 @@ std::string base64_decoded(const std::string& text) {
 
 }  // namespace
 
+void remove_figures(const std::string& out_dir) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(fs::path(out_dir) / "figures", ec))
+    if (entry.path().extension() == ".png") fs::remove(entry.path(), ec);
+}
+
 std::string write_figures(const std::string& out_dir) {
   const std::string program = browser();
   if (program.empty()) return "figures: no Chromium found, none written (the page does not need them)";
-  const std::string page = "file://" + fs::absolute(fs::path(out_dir) / "index.html").string() + "#figures";
+  const std::string page = file_url(fs::absolute(fs::path(out_dir) / "index.html")) + "#figures";
+  // Chromium refuses to run as root inside its sandbox.
+  const std::string sandbox = geteuid() == 0 ? " --no-sandbox" : "";
   // The page's DOM into a file, not a pipe: Chromium's helper processes outlive it holding
   // their output open, and a pipe would not end until they do.
   const fs::path dom_file = fs::path(out_dir) / ".figures.html";
   const std::string command = "timeout " + std::to_string(browser_timeout_s) + " " + quoted(program) +
-                              " --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1400,1000"
+                              " --headless" + sandbox + " --disable-gpu --hide-scrollbars --window-size=1400,1000"
                               " --virtual-time-budget=2000 --dump-dom " +
                               quoted(page) + " > " + quoted(dom_file.string()) + " 2>/dev/null < /dev/null";
   const int status = std::system(command.c_str());
@@ -85,9 +122,14 @@ std::string write_figures(const std::string& out_dir) {
   }
   std::error_code removed;
   fs::remove(dom_file, removed);
-  if (status != 0) return "figures: " + program + " failed (status " + std::to_string(status) + "), none written";
+  if (status != 0) {
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return "figures: " + program + (code == 124 ? std::string(" timed out") : " failed (exit " + std::to_string(code) + ")") +
+           ", none written";
+  }
 
   const fs::path folder = fs::path(out_dir) / "figures";
+  remove_figures(out_dir);
   std::error_code ec;
   fs::create_directories(folder, ec);
   if (ec) throw core::RunError(folder.string() + ": cannot create: " + ec.message());
@@ -98,7 +140,7 @@ std::string write_figures(const std::string& out_dir) {
     const std::string name = dom.substr(at, name_end - at);
     const std::size_t data = dom.find(png_prefix, name_end);
     const std::size_t end = dom.find("</pre>", name_end);
-    if (name.empty() || data == std::string::npos || end == std::string::npos || data > end) continue;
+    if (!plain_name(name) || data == std::string::npos || end == std::string::npos || data > end) continue;
     const std::string png = base64_decoded(dom.substr(data + std::string(png_prefix).size(), end - data));
     core::write_file_atomically((folder / (name + ".png")).string(), [&png](std::ostream& out) { out << png; });
     ++written;

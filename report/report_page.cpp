@@ -16,18 +16,14 @@ std::string replaced(std::string text, const std::string& marker, std::string_vi
   return text.replace(at, marker.size(), with);
 }
 
-// JSON that can stand inside a <script> element: no "</" to close it early.
-std::string script_safe(const std::string& json) {
+// The data as JSON that can stand inside a <script> element whatever names it holds: every "<"
+// written \u003c (the same JSON), so that no "</script" or "<!--" in a folder or part name can
+// end the element or change how the page is read; invalid UTF-8 in a name replaced, not fatal.
+std::string script_safe(const nlohmann::ordered_json& data) {
+  const std::string json = data.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
   std::string out;
   out.reserve(json.size());
-  for (std::size_t i = 0; i < json.size(); ++i) {
-    if (json[i] == '<' && i + 1 < json.size() && json[i + 1] == '/') {
-      out += "<\\/";
-      ++i;
-    } else {
-      out += json[i];
-    }
-  }
+  for (char c : json) out += c == '<' ? std::string("\\u003c") : std::string(1, c);
   return out;
 }
 
@@ -43,11 +39,12 @@ std::string without_url_schemes(std::string_view text) {
 }  // namespace
 
 std::string report_page(const nlohmann::ordered_json& data) {
+  // The data last: nothing in it is taken for a marker.
   std::string page(asset_page_html());
   page = replaced(page, "<!--bitsim:style-->", asset_page_css());
   page = replaced(page, "<!--bitsim:chartjs-->", without_url_schemes(asset_chartjs()));
-  page = replaced(page, "<!--bitsim:data-->", script_safe(data.dump()));
   page = replaced(page, "<!--bitsim:script-->", asset_page_js());
+  page = replaced(page, "<!--bitsim:data-->", script_safe(data));
   return page;
 }
 
@@ -57,8 +54,9 @@ void write_report(const std::vector<std::string>& folders, const std::string& ou
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw core::RunError(out_dir + ": cannot create the report folder: " + ec.message());
   const std::filesystem::path dir(out_dir);
-  core::write_file_atomically((dir / "report.json").string(),
-                              [&data](std::ostream& out) { out << data.dump(1) << "\n"; });
+  core::write_file_atomically((dir / "report.json").string(), [&data](std::ostream& out) {
+    out << data.dump(1, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
+  });
   const std::string page = report_page(data);
   core::write_file_atomically((dir / "index.html").string(), [&page](std::ostream& out) { out << page; });
 }

@@ -26,7 +26,10 @@ void register_report_command(CLI::App& app) {
       if (!std::filesystem::is_directory(folder)) throw core::InputError(folder + ": no such results folder");
     report::write_report(*folders, *out);
     std::cout << "wrote " << *out << "/index.html and " << *out << "/report.json\n";
-    if (figures) std::cout << report::write_figures(*out) << "\n";
+    if (figures)
+      std::cout << report::write_figures(*out) << "\n";
+    else
+      report::remove_figures(*out);
   });
 }
 

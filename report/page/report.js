@@ -20,8 +20,9 @@ Chart.defaults.font.size = 11;
 const palette = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf',
                  '#bcbd22', '#7f7f7f'];
 const colour = (k) => palette[k % palette.length];
-const number = (v, digits = 3) => (v === null || v === undefined || Number.isNaN(v)) ? '–'
-  : Number(v).toLocaleString('en', {maximumSignificantDigits: digits + 2, maximumFractionDigits: digits});
+const number = (v, digits = 3) => (v === null || v === undefined || Number.isNaN(Number(v))) ? '–'
+  : Number(v).toLocaleString('en', {maximumFractionDigits: digits});
+const isStatistics = (v) => v !== null && typeof v === 'object';
 
 function element(tag, attributes = {}, parent = root) {
   const e = document.createElement(tag);
@@ -91,16 +92,16 @@ function cutterGraph(result, parent) {
   const chart = new Chart(canvas(grid, 'tall', 'cutter graph'), {type: 'scatter', data: {datasets: []},
     options: {maintainAspectRatio: false, scales: {x: axis('radius mm'), y: axis('')},
       plugins: {tooltip: {callbacks: {label: (c) => c.raw.label}}}}});
+  const blades = [...new Set(result.cutters.map((c) => c.blade))].sort((a, b) => a - b);
   const draw = () => {
     const key = pick.value;
-    const blades = [...new Set(result.cutters.map((c) => c.blade))].sort((a, b) => a - b);
-    const value = (c) => (typeof c[key] === 'object' ? c[key].mean : c[key]);
+    const value = (c) => (isStatistics(c[key]) ? c[key].mean : c[key]);
     const datasets = blades.map((b) => ({label: `blade ${b}`, backgroundColor: colour(b - 1), borderColor: colour(b - 1),
       pointRadius: 4, data: result.cutters.filter((c) => c.blade === b).map((c) => ({x: c.radius_mm, y: value(c),
         label: `cutter ${c.id} (blade ${c.blade}, row ${c.row}): ${number(value(c))}`}))}));
-    if (typeof result.cutters[0][key] === 'object') {
+    if (result.cutters.some((c) => isStatistics(c[key]))) {
       const range = [];
-      for (const c of result.cutters)
+      for (const c of result.cutters.filter((c) => isStatistics(c[key])))
         range.push({x: c.radius_mm, y: c[key].min, label: `cutter ${c.id}: min ${number(c[key].min)}`},
                    {x: c.radius_mm, y: c[key].max, label: `cutter ${c.id}: max ${number(c[key].max)}`}, {x: c.radius_mm, y: null});
       datasets.push({label: 'min – max', data: range, showLine: true, spanGaps: false, pointRadius: 0,
@@ -113,7 +114,6 @@ function cutterGraph(result, parent) {
   pick.addEventListener('change', draw);
   draw();
   // The profile: each cutter's face centre, its face drawn to the radius axis's scale, by blade.
-  const blades = [...new Set(result.cutters.map((c) => c.blade))].sort((a, b) => a - b);
   new Chart(canvas(grid, 'tall', 'cutters on the profile'), {type: 'scatter', data: {datasets: blades.map((b) => ({label: `blade ${b}`,
       backgroundColor: colour(b - 1) + '55', borderColor: colour(b - 1),
       data: result.cutters.filter((c) => c.blade === b).map((c) => ({x: c.radius_mm, y: c.height_mm, d: c.diameter_mm,
@@ -142,14 +142,31 @@ function loadSwing(result, parent) {
     if (v !== null) cells.push({x: s.t_s[j], y: k, v, label: `cutter ${s.cutters[k]} at ${number(s.t_s[j])} s: ${number(v)} mm²`});
   }));
   const grid = element('div', {class: 'grid'}, parent);
-  new Chart(canvas(grid, 'tall', 'load swing map'), {type: 'scatter', data: {datasets: [{label: 'section mm²', data: cells, pointStyle: 'rect',
-      pointRadius: 3, pointBorderWidth: 0,
-      backgroundColor: (c) => `rgba(20, 60, 160, ${top > 0 && c.raw ? 0.05 + 0.95 * c.raw.v / top : 0})`}]},
-    options: {maintainAspectRatio: false, parsing: false, plugins: {legend: {display: false},
+  // The cells drawn as rectangles a column wide and a row high, under invisible points that
+  // carry the tooltips.
+  const half = s.t_s.length > 1 ? (s.t_s[s.t_s.length - 1] - s.t_s[0]) / (s.t_s.length - 1) / 2 : 0.5;
+  const cellMap = {
+    id: 'cellMap',
+    beforeDatasetsDraw(chart) {
+      const {ctx, scales: {x, y}} = chart;
+      ctx.save();
+      for (const cell of cells) {
+        ctx.fillStyle = `rgba(20, 60, 160, ${top > 0 ? 0.05 + 0.95 * cell.v / top : 0})`;
+        const left = x.getPixelForValue(cell.x - half), right = x.getPixelForValue(cell.x + half);
+        const upper = y.getPixelForValue(cell.y - 0.5), lower = y.getPixelForValue(cell.y + 0.5);
+        ctx.fillRect(left, Math.min(upper, lower), Math.max(1, right - left), Math.abs(lower - upper));
+      }
+      ctx.restore();
+    },
+  };
+  new Chart(canvas(grid, 'tall', 'load swing map'), {type: 'scatter', plugins: [cellMap],
+    data: {datasets: [{label: 'section mm²', data: cells, pointRadius: 0, hitRadius: 3}]},
+    options: {maintainAspectRatio: false, plugins: {legend: {display: false},
       tooltip: {callbacks: {label: (c) => c.raw.label}}},
-      scales: {x: axis('t s'), y: axis('cutter', {reverse: true, min: -0.5, max: s.cutters.length - 0.5,
-        afterBuildTicks: (scale) => { scale.ticks = s.cutters.map((_, k) => ({value: k})); },
-        ticks: {autoSkip: true, callback: (v) => s.cutters[v] ?? ''}})}}});
+      scales: {x: axis('t s', {min: s.t_s[0] - half, max: s.t_s[s.t_s.length - 1] + half}),
+        y: axis('cutter', {reverse: true, min: -0.5, max: s.cutters.length - 0.5,
+          afterBuildTicks: (scale) => { scale.ticks = s.cutters.map((_, k) => ({value: k})); },
+          ticks: {autoSkip: true, callback: (v) => s.cutters[v] ?? ''}})}}});
   const ids = result.cutters.map((c) => `${c.id}`);
   new Chart(canvas(grid, 'tall', 'load swing by cutter'), {type: 'bar', data: {labels: ids, datasets: [
       {label: 'section p2p / mean', data: result.cutters.map((c) => c.section_p2p_over_mean), backgroundColor: colour(0), yAxisID: 'y'},
@@ -181,20 +198,22 @@ function dynamicCurves(result, parent) {
   element('h3', {text: 'Dynamic curves'}, parent);
   const d = result.dynamic;
   element('p', {class: 'note', text: 'The motion is prescribed, so these are tendencies of the bit on that motion, ' +
-    'not a dynamic simulation: the side force in the bit frame over time, its walk angle (mean ' +
-    `${number(d.walk_angle_deg.mean, 1)}°, spread ${number(d.walk_angle_deg.std, 1)}°), TOB p2p / mean ` +
-    `${number(d.tob_p2p_over_mean)}.`}, parent);
-  const l = result.loads;
+    'not a dynamic simulation: the side force in the bit frame over the measured steps, its walk angle (circular ' +
+    `mean ${number(d.walk_angle.mean_deg, 1)}°, circular spread ${number(d.walk_angle.spread_deg, 1)}°), TOB ` +
+    `p2p / mean ${number(d.tob_p2p_over_mean)}.`}, parent);
+  const l = result.loads, tr = l.trace;
   const grid = element('div', {class: 'grid'}, parent);
-  const points = l.side_force_x_N.map((x, i) => ({x, y: l.side_force_y_N[i]})).filter((p) => p.x !== null && p.y !== null);
+  const points = tr.side_force_x_N.map((x, i) => ({x, y: tr.side_force_y_N[i], measured: tr.measured[i]}))
+    .filter((p) => p.measured && p.x !== null && p.y !== null);
   let reach = 1;
   for (const p of points) reach = Math.max(reach, Math.abs(p.x), Math.abs(p.y));
   new Chart(canvas(grid, 'tall', 'side force trace'), {type: 'scatter', data: {datasets: [{label: 'side force, bit frame', data: points,
       showLine: true, pointRadius: 0, borderWidth: 1, borderColor: colour(0)}]},
-    options: {maintainAspectRatio: false, parsing: false,
+    options: {maintainAspectRatio: false,
       scales: {x: axis('F_x N', {min: -reach, max: reach}), y: axis('F_y N', {min: -reach, max: reach})}}});
-  new Chart(canvas(grid, 'tall', 'walk angle'), {type: 'line', data: {datasets: [{label: 'walk angle °',
-      data: l.walk_angle_deg.map((y, i) => ({x: l.t_s[i], y})), pointRadius: 0, borderWidth: 1, borderColor: colour(4)}]},
+  new Chart(canvas(grid, 'tall', 'walk angle'), {type: 'scatter', data: {datasets: [{label: 'walk angle °',
+      data: tr.walk_angle_deg.map((y, i) => ({x: tr.t_s[i], y})), pointRadius: 1, borderColor: colour(4),
+      backgroundColor: colour(4)}]},
     plugins: [warmupShade], options: {maintainAspectRatio: false, parsing: false,
       scales: {x: axis('t s'), y: axis('walk angle °')}, plugins: {warmupShade: {until: l.warmup_end_s}}}});
 }
@@ -223,25 +242,36 @@ function spider(results) {
   const names = [...new Set(results.flatMap((r) => Object.keys(r.metrics)))];
   element('p', {class: 'note', text: 'Each axis is divided by its largest value over the results shown (1 = the ' +
     'largest). The numbers and their formulas are in report.json.'});
-  const largest = names.map((n) => Math.max(...results.map((r) => Math.abs(r.metrics[n]?.value ?? 0)), 1e-300));
+  const value = (r, n) => r.metrics[n]?.value ?? null;
+  const largest = names.map((n) => Math.max(...results.map((r) => Math.abs(value(r, n) ?? 0)), 1e-300));
   new Chart(canvas(root, 'tall', 'spider graph'), {type: 'radar', data: {labels: names, datasets: results.map((r, k) => ({
-      label: r.header.folder, borderColor: colour(k), backgroundColor: colour(k) + '22',
-      data: names.map((n, i) => Math.abs(r.metrics[n]?.value ?? 0) / largest[i])}))},
+      label: r.header.folder, borderColor: colour(k), backgroundColor: colour(k) + '22', spanGaps: false,
+      data: names.map((n, i) => (value(r, n) === null ? null : Math.abs(value(r, n)) / largest[i]))}))},
     options: {maintainAspectRatio: false, scales: {r: {min: 0, max: 1}}}});
-  table(root, ['metric', ...results.map((r) => r.header.folder)],
-        names.map((n) => [n, ...results.map((r) => r.metrics[n]?.value ?? null)]));
+  metricsTable(results, root);
 }
+
+// The metrics of `results` with their formulas (a metric a result has not is '–').
+function metricsTable(results, parent) {
+  const names = [...new Set(results.flatMap((r) => Object.keys(r.metrics)))];
+  const formula = (n) => results.map((r) => r.metrics[n]?.formula).find((f) => f) ?? '';
+  table(parent, ['metric', ...results.map((r) => r.header.folder), 'formula'],
+        names.map((n) => [n, ...results.map((r) => r.metrics[n]?.value ?? null), formula(n)]));
+}
+
+const xTitleOf = (s) => (s.x === 'doc_per_rev_mm' ? 'the depth of cut (the ROP, or the RPM)' : s.x);
 
 // A sweep: the rubbing curves against the depth of cut per revolution, and its sets ranked.
 function sweep(s) {
   element('h2', {text: `Sweep ${s.folder}`});
   element('p', {class: 'note', text: `Swept: ${s.keys.join(', ')}. The largest contact area is ${s.largest_contact_area}; ` +
-    'one curve per value of the swept keys other than the ROP.'});
+    `one curve per value of the swept keys other than the one along ${xTitleOf(s)}.`});
   const grid = element('div', {class: 'grid'});
+  const xTitle = s.x === 'doc_per_rev_mm' ? 'depth of cut mm / rev' : s.x;
   for (const [key, title] of [['largest_contact_area_mm2', 'largest contact area mm²'], ['rubbing_wob_pct', 'rubbing % of WOB']])
     new Chart(canvas(grid, '', title), {type: 'line', data: {datasets: s.curves.map((c, k) => ({label: c.label, borderColor: colour(k),
-        backgroundColor: colour(k), data: c.points.map((p) => ({x: p.doc_per_rev_mm, y: p[key], set: p.set}))}))},
-      options: {maintainAspectRatio: false, parsing: false, scales: {x: axis('depth of cut mm / rev'), y: axis(title)},
+        backgroundColor: colour(k), data: c.points.map((p) => ({x: p.x, y: p[key], set: p.set}))}))},
+      options: {maintainAspectRatio: false, parsing: false, scales: {x: axis(xTitle), y: axis(title)},
         plugins: {tooltip: {callbacks: {label: (c) => `set ${c.raw.set}: ${number(c.raw.y)}`}}}}});
   const columns = Object.keys(s.rows[0]?.values ?? {});
   const controls = element('p');
@@ -254,7 +284,12 @@ function sweep(s) {
   const draw = () => {
     holder.replaceChildren();
     const sign = order.value === 'asc' ? 1 : -1;
-    const rows = [...s.rows].sort((a, b) => sign * ((a.values[pick.value] ?? Infinity) - (b.values[pick.value] ?? Infinity)));
+    // Sets without the value (failed, not run) last either way.
+    const rows = [...s.rows].sort((a, b) => {
+      const u = a.values[pick.value], v = b.values[pick.value];
+      if (u === null || v === null) return (u === null) - (v === null);
+      return sign * (u - v);
+    });
     table(holder, ['set', ...s.keys, 'status', ...columns],
           rows.map((r) => [r.set, ...s.keys.map((k) => r.keys[k]), r.status, ...columns.map((c) => r.values[c])]));
   };
@@ -269,6 +304,10 @@ document.getElementById('subtitle').textContent =
 data.sweeps.forEach((s, k) => { figurePrefix = `sweep ${k + 1}`; sweep(s); });
 figurePrefix = 'results';
 if (data.results.length > 1) spider(data.results);
+if (data.results.length === 1) {
+  element('h2', {text: 'Metrics'});
+  metricsTable(data.results, root);
+}
 data.results.forEach((result, k) => {
   figurePrefix = `result ${k + 1}`;
   const section = element('section');
@@ -281,6 +320,8 @@ data.results.forEach((result, k) => {
   rubbing(result, section);
   flags(result, section);
 });
+
+document.body.dataset.drawn = 'yes';  // every chart made: what the tests look for
 
 // Opened as index.html#figures (by `bitsim report`, in headless Chromium): every chart as a PNG
 // data URL in the page, for the command to write into figures/.

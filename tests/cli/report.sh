@@ -16,7 +16,7 @@ expect_exit 2 "nowhere: no such results folder" -- "$BITSIM" report "$WORK/nowhe
 mkdir -p "$WORK/empty"
 expect_exit 2 "empty: not a complete results folder \(no summary.json\)" -- "$BITSIM" report "$WORK/empty" --out "$WORK/r3"
 
-browser="$(command -v chromium || command -v chromium-browser || true)"
+browser="$(command -v chromium || command -v chromium-browser || command -v google-chrome || true)"
 if [ -z "$browser" ]; then
   grep -q "figures: no Chromium found, none written" "$WORK/out.txt" || fail "$(cat "$WORK/out.txt")"
   echo "SKIPPED: chromium is not installed (scripts/setup.sh installs it): the page was not opened"
@@ -34,6 +34,8 @@ timeout 120 "$browser" --headless --no-sandbox --disable-gpu --enable-logging=st
 if grep -E 'CONSOLE' "$WORK/console.txt" | grep -Eiq 'error|uncaught|refused'; then
   fail "the page logged: $(grep CONSOLE "$WORK/console.txt" | head -n 3)"
 fi
+# The page's script ran to its end: it marks the body when every chart is made.
+grep -q 'data-drawn="yes"' "$WORK/dom.html" || fail "the page's script did not run to its end"
 # The script ran: every section's headings are in the page it built.
 for heading in "Sweep $WORK/rake" "rank the sets by" "Designs side by side" "Cutter graph" "Load swing" "Bit loads over time" "Dynamic curves" "Rubbing"; do
   grep -q "$heading" "$WORK/dom.html" || fail "the page has no '$heading'"

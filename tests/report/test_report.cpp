@@ -100,8 +100,12 @@ TEST(Report, MetricsFollowTheirFormulas) {
   EXPECT_NEAR(metrics["rubbing_wob_pct"]["value"].get<double>(), 100 * mean(rubbing) / mean(wob), 1e-9);
   const double epsilon_MPa = r.c.config().resolved["models"]["cutting"]["epsilon"].get<double>();
   EXPECT_NEAR(metrics["mse_over_epsilon"]["value"].get<double>(), mean(mse) / epsilon_MPa, 1e-9);
+  // Steerability: the side force along the build direction, per degree of tilt.
   const double tilt_deg = r.c.config().resolved["motion"]["tilt"].get<double>();
-  EXPECT_NEAR(metrics["steerability_N_per_deg"]["value"].get<double>(), mean(side) / tilt_deg, 1e-6);
+  std::vector<double> along;
+  for (const core::StepResult* s : r.measured())
+    along.push_back(s->loads.side_force_N * std::cos(s->loads.walk_angle_rad));
+  EXPECT_NEAR(metrics["steerability_N_per_deg"]["value"].get<double>(), mean(along) / tilt_deg, 1e-6 * mean(side));
   // Uniformity: the spread of the mean sections of the cutters cutting in half the steps or more.
   std::vector<double> means;
   for (std::size_t k = 0; k < r.c.bit().cutters.size(); ++k) {
@@ -116,14 +120,17 @@ TEST(Report, MetricsFollowTheirFormulas) {
   }
   double squares = 0;
   for (double m : means) squares += (m - mean(means)) * (m - mean(means));
-  EXPECT_NEAR(metrics["cutter_load_uniformity"]["value"].get<double>(),
+  EXPECT_NEAR(metrics["cutter_section_cv"]["value"].get<double>(),
               std::sqrt(squares / static_cast<double>(means.size())) / mean(means), 1e-9);
   for (const auto& [name, m] : metrics.items()) EXPECT_FALSE(m["formula"].get<std::string>().empty()) << name;
 }
 
 TEST(Report, RubbingPartsAndTheirShareOfStepsInContact) {
   const Reported& r = reported();
+  bool substrate = false;
+  ASSERT_FALSE(r.report["results"][0]["rubbing"].empty());
   for (const Json& part : r.report["results"][0]["rubbing"]) {
+    substrate = substrate || part["part"] == "substrate_b1_02";
     int index = -1;
     for (std::size_t p = 0; p < r.c.bit().parts.size(); ++p)
       if (r.c.bit().parts[p].name == part["part"]) index = static_cast<int>(p);
@@ -132,8 +139,54 @@ TEST(Report, RubbingPartsAndTheirShareOfStepsInContact) {
     for (const core::StepResult* s : r.measured()) in_contact += s->interactions.parts[index].contact.area_mm2 > 0;
     EXPECT_NEAR(part["contact_pct"].get<double>(), 100.0 * in_contact / static_cast<double>(r.measured().size()), 1e-9)
         << part["part"];
-    if (part["part"] == "substrate_b1_02") EXPECT_GT(in_contact, 0);
+    if (part["part"] == "substrate_b1_02") {
+      EXPECT_GT(in_contact, 0);
+    }
   }
+  EXPECT_TRUE(substrate);
+}
+
+// Each cutter's row of the swing map holds its section at each measured step (not reduced here).
+TEST(Report, TheSwingMapHoldsEveryCuttersSection) {
+  const Reported& r = reported();
+  const Json& swing = r.report["results"][0]["swing"];
+  const auto measured = r.measured();
+  ASSERT_EQ(swing["t_s"].size(), measured.size());
+  for (std::size_t k = 0; k < r.c.bit().cutters.size(); ++k) {
+    EXPECT_EQ(swing["cutters"][k], r.c.bit().cutters[k].id);
+    const int part = r.c.bit().cutter_part(static_cast<int>(k));
+    for (std::size_t j = 0; j < measured.size(); ++j)
+      EXPECT_NEAR(swing["section_mm2"][k][j].get<double>(), measured[j]->interactions.parts[part].cut.section_mm2, 1e-9)
+          << k << ", " << j;
+  }
+}
+
+// The walk angle's circular mean and spread, against the steps' own angles.
+TEST(Report, TheWalkAngleIsCircular) {
+  const Reported& r = reported();
+  double s = 0, c = 0;
+  int n = 0;
+  for (const core::StepResult* step : r.measured())
+    if (step->loads.side_force_N > 0) {
+      s += std::sin(step->loads.walk_angle_rad);
+      c += std::cos(step->loads.walk_angle_rad);
+      ++n;
+    }
+  const Json& walk = r.report["results"][0]["dynamic"]["walk_angle"];
+  EXPECT_NEAR(walk["mean_deg"].get<double>(), std::atan2(s, c) * 180 / M_PI, 1e-6);
+  EXPECT_NEAR(walk["spread_deg"].get<double>(), std::sqrt(-2 * std::log(std::hypot(s, c) / n)) * 180 / M_PI, 1e-6);
+}
+
+// A name that would end the data's element or open a comment in it leaves the page whole.
+TEST(Report, NoNameCanBreakThePage) {
+  Json data = reported().report;
+  data["results"][0]["header"]["folder"] = "a</script><!--<script>x<!--bitsim:script-->";
+  const std::string page = report::report_page(data);
+  const std::string open = "<script id=\"bitsim-data\" type=\"application/json\">";
+  const auto from = page.find(open) + open.size();
+  const auto to = page.find("</script>", from);
+  EXPECT_EQ(Json::parse(page.substr(from, to - from)), data);
+  EXPECT_EQ(page.find("a</script>"), std::string::npos);
 }
 
 TEST(Report, ThePageIsSelfContained) {
@@ -158,18 +211,19 @@ TEST(Report, ASweepGivesOneRubbingCurvePerRPM) {
   std::ofstream csv(dir.path() / "sweep.csv");
   csv << "set,motion.rpm,motion.rop,status,doc_per_rev_mm,wob_N_mean,tob_Nm_mean,side_force_N_mean,mse_MPa_mean,"
          "aggressiveness_mean,imbalance_pct_mean,rubbing_wob_pct,blade_max_area_mm2,blade_max_penetration_mm,"
-         "gauge_max_area_mm2,gauge_max_penetration_mm,substrate_max_area_mm2,substrate_max_penetration_mm,"
-         "body_max_area_mm2,flags\n"
-         "1,60,20,ok,5.56,1,1,1,1,1,1,30,7,0.5,2,0.1,0,0,0,3\n"
-         "2,60,10,ok,2.78,1,1,1,1,1,1,0,0,0,1,0.1,0,0,0,3\n"
-         "3,120,20,ok,2.78,1,1,1,1,1,1,5,1,0.2,0,0,9,0.3,0,3\n"
-         "4,120,10,failed,,,,,,,,,,,,,,,,\n";
+         "blade_wob_pct,gauge_max_area_mm2,gauge_max_penetration_mm,gauge_wob_pct,substrate_max_area_mm2,"
+         "substrate_max_penetration_mm,substrate_wob_pct,body_max_area_mm2,body_max_penetration_mm,body_wob_pct,flags\n"
+         "1,60,20,ok,5.56,1,1,1,1,1,1,30,7,0.5,20,2,0.1,10,0,0,0,0,0,0,3\n"
+         "2,60,10,ok,2.78,1,1,1,1,1,1,0,0,0,0,1,0.1,0,0,0,0,0,0,0,3\n"
+         "3,120,20,ok,2.78,1,1,1,1,1,1,5,1,0.2,1,0,0,0,9,0.3,4,0,0,0,3\n"
+         "4,120,10,failed,,,,,,,,,,,,,,,,,,,,,\n";
   csv.close();
   const Json s = report::report_data({dir.path().string()})["sweeps"][0];
   EXPECT_EQ(s["keys"], Json::array({"motion.rpm", "motion.rop"}));
   ASSERT_EQ(s["rows"].size(), 4u);
   ASSERT_EQ(s["curves"].size(), 2u);
   const Json& rpm60 = s["curves"][0];
+  EXPECT_EQ(s["x"], "doc_per_rev_mm");
   EXPECT_EQ(rpm60["label"], "motion.rpm = 60");
   ASSERT_EQ(rpm60["points"].size(), 2u);
   EXPECT_EQ(rpm60["points"][0]["set"], "2");  // the smaller depth of cut first
@@ -179,6 +233,26 @@ TEST(Report, ASweepGivesOneRubbingCurvePerRPM) {
   const Json& rpm120 = s["curves"][1];
   ASSERT_EQ(rpm120["points"].size(), 1u);  // the failed set has no point
   EXPECT_DOUBLE_EQ(rpm120["points"][0]["largest_contact_area_mm2"].get<double>(), 9);
+}
+
+// A sweep of neither ROP nor RPM: its curves run along its first key.
+TEST(Report, ASweepOfAnotherKeyRunsAlongIt) {
+  const test::TempDir dir;
+  { std::ofstream(dir.path() / "sweep.json") << "{}"; }
+  std::ofstream csv(dir.path() / "sweep.csv");
+  csv << "set,bit.cutters.0.back_rake,status,doc_per_rev_mm,wob_N_mean,tob_Nm_mean,side_force_N_mean,mse_MPa_mean,"
+         "aggressiveness_mean,imbalance_pct_mean,rubbing_wob_pct,blade_max_area_mm2,blade_max_penetration_mm,"
+         "blade_wob_pct,gauge_max_area_mm2,gauge_max_penetration_mm,gauge_wob_pct,substrate_max_area_mm2,"
+         "substrate_max_penetration_mm,substrate_wob_pct,body_max_area_mm2,body_max_penetration_mm,body_wob_pct,flags\n"
+         "1,10,ok,2.78,1,1,1,1,1,1,0,0,0,0,0,0,0,0,0,0,0,0,0,3\n"
+         "2,0,ok,2.78,1,1,1,1,1,1,37,0,0,0,0,0,0,16,0.2,37,0,0,0,3\n";
+  csv.close();
+  const Json s = report::report_data({dir.path().string()})["sweeps"][0];
+  EXPECT_EQ(s["x"], "bit.cutters.0.back_rake");
+  ASSERT_EQ(s["curves"].size(), 1u);
+  EXPECT_EQ(s["curves"][0]["label"], "all sets");
+  EXPECT_DOUBLE_EQ(s["curves"][0]["points"][0]["x"].get<double>(), 0);
+  EXPECT_DOUBLE_EQ(s["curves"][0]["points"][0]["largest_contact_area_mm2"].get<double>(), 16);
 }
 
 TEST(Report, AFolderThatIsNoResultIsRefusedNamingIt) {
