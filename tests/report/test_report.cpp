@@ -203,21 +203,27 @@ TEST(Report, ThePageIsSelfContained) {
   EXPECT_EQ(inside, reported().report);
 }
 
+// A sweep folder whose sweep.csv has the swept `keys`, then sweep.csv's columns, and `rows`.
+void write_sweep(const test::TempDir& dir, const std::string& keys, const std::string& rows) {
+  { std::ofstream(dir.path() / "sweep.json") << "{}"; }
+  std::ofstream(dir.path() / "sweep.csv")
+      << "set," << keys << ","
+      << "status,doc_per_rev_mm,wob_N_mean,tob_Nm_mean,side_force_N_mean,mse_MPa_mean,aggressiveness_mean,"
+         "imbalance_pct_mean,rubbing_wob_pct,blade_max_area_mm2,blade_max_penetration_mm,blade_wob_pct,"
+         "gauge_max_area_mm2,gauge_max_penetration_mm,gauge_wob_pct,substrate_max_area_mm2,"
+         "substrate_max_penetration_mm,substrate_wob_pct,body_max_area_mm2,body_max_penetration_mm,body_wob_pct,flags\n"
+      << rows;
+}
+
 // A sweep of ROP and RPM: one rubbing curve per RPM, its points in order of depth of cut, the
 // largest contact area the largest of the roles' areas.
 TEST(Report, ASweepGivesOneRubbingCurvePerRPM) {
   const test::TempDir dir;
-  { std::ofstream(dir.path() / "sweep.json") << "{}"; }
-  std::ofstream csv(dir.path() / "sweep.csv");
-  csv << "set,motion.rpm,motion.rop,status,doc_per_rev_mm,wob_N_mean,tob_Nm_mean,side_force_N_mean,mse_MPa_mean,"
-         "aggressiveness_mean,imbalance_pct_mean,rubbing_wob_pct,blade_max_area_mm2,blade_max_penetration_mm,"
-         "blade_wob_pct,gauge_max_area_mm2,gauge_max_penetration_mm,gauge_wob_pct,substrate_max_area_mm2,"
-         "substrate_max_penetration_mm,substrate_wob_pct,body_max_area_mm2,body_max_penetration_mm,body_wob_pct,flags\n"
-         "1,60,20,ok,5.56,1,1,1,1,1,1,30,7,0.5,20,2,0.1,10,0,0,0,0,0,0,3\n"
-         "2,60,10,ok,2.78,1,1,1,1,1,1,0,0,0,0,1,0.1,0,0,0,0,0,0,0,3\n"
-         "3,120,20,ok,2.78,1,1,1,1,1,1,5,1,0.2,1,0,0,0,9,0.3,4,0,0,0,3\n"
-         "4,120,10,failed,,,,,,,,,,,,,,,,,,,,,\n";
-  csv.close();
+  write_sweep(dir, "motion.rpm,motion.rop",
+              "1,60,20,ok,5.56,1,1,1,1,1,1,30,7,0.5,20,2,0.1,10,0,0,0,0,0,0,3\n"
+              "2,60,10,ok,2.78,1,1,1,1,1,1,0,0,0,0,1,0.1,0,0,0,0,0,0,0,3\n"
+              "3,120,20,ok,2.78,1,1,1,1,1,1,5,1,0.2,1,0,0,0,9,0.3,4,0,0,0,3\n"
+              "4,120,10,failed,,,,,,,,,,,,,,,,,,,,,\n");
   const Json s = report::report_data({dir.path().string()})["sweeps"][0];
   EXPECT_EQ(s["keys"], Json::array({"motion.rpm", "motion.rop"}));
   ASSERT_EQ(s["rows"].size(), 4u);
@@ -238,15 +244,9 @@ TEST(Report, ASweepGivesOneRubbingCurvePerRPM) {
 // A sweep of neither ROP nor RPM: its curves run along its first key.
 TEST(Report, ASweepOfAnotherKeyRunsAlongIt) {
   const test::TempDir dir;
-  { std::ofstream(dir.path() / "sweep.json") << "{}"; }
-  std::ofstream csv(dir.path() / "sweep.csv");
-  csv << "set,bit.cutters.0.back_rake,status,doc_per_rev_mm,wob_N_mean,tob_Nm_mean,side_force_N_mean,mse_MPa_mean,"
-         "aggressiveness_mean,imbalance_pct_mean,rubbing_wob_pct,blade_max_area_mm2,blade_max_penetration_mm,"
-         "blade_wob_pct,gauge_max_area_mm2,gauge_max_penetration_mm,gauge_wob_pct,substrate_max_area_mm2,"
-         "substrate_max_penetration_mm,substrate_wob_pct,body_max_area_mm2,body_max_penetration_mm,body_wob_pct,flags\n"
-         "1,10,ok,2.78,1,1,1,1,1,1,0,0,0,0,0,0,0,0,0,0,0,0,0,3\n"
-         "2,0,ok,2.78,1,1,1,1,1,1,37,0,0,0,0,0,0,16,0.2,37,0,0,0,3\n";
-  csv.close();
+  write_sweep(dir, "bit.cutters.0.back_rake",
+              "1,10,ok,2.78,1,1,1,1,1,1,0,0,0,0,0,0,0,0,0,0,0,0,0,3\n"
+              "2,0,ok,2.78,1,1,1,1,1,1,37,0,0,0,0,0,0,16,0.2,37,0,0,0,3\n");
   const Json s = report::report_data({dir.path().string()})["sweeps"][0];
   EXPECT_EQ(s["x"], "bit.cutters.0.back_rake");
   ASSERT_EQ(s["curves"].size(), 1u);
