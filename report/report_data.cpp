@@ -322,7 +322,7 @@ Json result_entry(const fs::path& folder) {
   const Json summary = read_summary(folder);
   const std::string steps_file = (folder / "steps.csv").string(), cutters_file = (folder / "cutters.csv").string();
   const core::CsvTable steps_table = core::read_csv_file(steps_file);
-  const core::CsvTable cutters = core::read_csv_file(cutters_file);
+  const core::CsvTable cutters = core::read_csv_columns(cutters_file, {"step", "cutter", "section_mm2"});
   Steps steps{numbers(steps_table, "step", steps_file), numbers(steps_table, "t_s", steps_file),
               numbers(steps_table, "measured", steps_file), numbers(steps_table, "side_force_N", steps_file),
               numbers(steps_table, "walk_angle_deg", steps_file)};

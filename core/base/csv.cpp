@@ -118,11 +118,8 @@ bool read_record(std::istream& in, const std::string& source, int& line_number, 
 
 bool blank(const std::vector<std::string>& fields) { return fields.size() == 1 && fields[0].empty(); }
 
-}  // namespace
-
-CsvTable read_csv(std::istream& in, const std::string& source) {
-  CsvTable table;
-  int line_number = 0;
+// The header row: the first that is not blank, its names neither empty nor repeated.
+std::vector<std::string> read_header(std::istream& in, const std::string& source, int& line_number) {
   std::vector<std::string> fields;
   while (read_record(in, source, line_number, fields) && blank(fields)) {
   }
@@ -133,14 +130,52 @@ CsvTable read_csv(std::istream& in, const std::string& source) {
     if (!seen.insert(name).second)
       throw InputError(source + ": line " + std::to_string(line_number) + ": column '" + name + "' appears twice");
   }
-  table.header = fields;
+  return fields;
+}
+
+// Every row after the header, each as long as the header, given to `take`.
+template <class Take>
+void read_rows(std::istream& in, const std::string& source, int& line_number, std::size_t width, Take&& take) {
+  std::vector<std::string> fields;
   while (read_record(in, source, line_number, fields)) {
     if (blank(fields)) continue;
-    if (fields.size() != table.header.size())
+    if (fields.size() != width)
       throw InputError(source + ": line " + std::to_string(line_number) + ": " + std::to_string(fields.size()) +
-                       " fields, the header has " + std::to_string(table.header.size()));
-    table.rows.push_back(fields);
+                       " fields, the header has " + std::to_string(width));
+    take(fields);
   }
+}
+
+}  // namespace
+
+CsvTable read_csv(std::istream& in, const std::string& source) {
+  CsvTable table;
+  int line_number = 0;
+  table.header = read_header(in, source, line_number);
+  read_rows(in, source, line_number, table.header.size(),
+            [&table](std::vector<std::string>& fields) { table.rows.push_back(fields); });
+  return table;
+}
+
+CsvTable read_csv_columns(const std::string& path, const std::vector<std::string>& names) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  int line_number = 0;
+  const std::vector<std::string> header = read_header(in, path, line_number);
+  std::vector<std::size_t> kept;
+  for (const std::string& name : names) {
+    const auto at = std::find(header.begin(), header.end(), name);
+    if (at == header.end()) throw InputError(path + ": no column " + name);
+    kept.push_back(static_cast<std::size_t>(at - header.begin()));
+  }
+  CsvTable table;
+  table.header = names;
+  read_rows(in, path, line_number, header.size(), [&](const std::vector<std::string>& fields) {
+    std::vector<std::string> row;
+    row.reserve(kept.size());
+    for (std::size_t k : kept) row.push_back(fields[k]);
+    table.rows.push_back(std::move(row));
+  });
   return table;
 }
 

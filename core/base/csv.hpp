@@ -53,4 +53,9 @@ CsvTable read_csv(std::istream& in, const std::string& source);
 /// read_csv on a file. @throw InputError naming `path` when it cannot be opened.
 CsvTable read_csv_file(const std::string& path);
 
+/// The columns `names` of the CSV file `path` alone, in that order, the rest of each row dropped as
+/// it is read: for files too large to hold whole (a long run's cutters.csv).
+/// @throw InputError as read_csv_file, and naming a column the header does not have.
+CsvTable read_csv_columns(const std::string& path, const std::vector<std::string>& names);
+
 }  // namespace bitsim::core

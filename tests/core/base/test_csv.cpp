@@ -1,10 +1,12 @@
 // CSV writing and reading (core/base/csv.hpp): what is written reads back field for field.
+#include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "core/base/csv.hpp"
 #include "core/base/error.hpp"
+#include "tests/core/test_support.hpp"
 
 namespace bitsim::core {
 namespace {
@@ -26,6 +28,31 @@ TEST(Csv, TextThatNeedsQuotesReadsBackAsWritten) {
   EXPECT_EQ(table.rows[1], (std::vector<std::string>{"say \"x\"", "0", "two\nlines"}));
   EXPECT_EQ(table.column("note"), 2);
   EXPECT_EQ(table.column("missing"), -1);
+}
+
+// Chosen columns, in the order asked, read as the whole file reads them; a column not there named.
+TEST(Csv, ChosenColumnsReadAsTheWholeFile) {
+  const test::TempDir dir;
+  const std::string path = (dir.path() / "t.csv").string();
+  {
+    std::ofstream out(path);
+    CsvWriter csv(out, {"a", "b", "c"});
+    for (int i = 0; i < 3; ++i) {
+      csv.number(i).text(i == 1 ? "x, \"y\"" : "z").number(10 * i);
+      csv.end_row();
+    }
+  }
+  const CsvTable whole = read_csv_file(path), chosen = read_csv_columns(path, {"c", "b"});
+  EXPECT_EQ(chosen.header, (std::vector<std::string>{"c", "b"}));
+  ASSERT_EQ(chosen.rows.size(), whole.rows.size());
+  for (std::size_t r = 0; r < whole.rows.size(); ++r)
+    EXPECT_EQ(chosen.rows[r], (std::vector<std::string>{whole.rows[r][2], whole.rows[r][1]}));
+  try {
+    read_csv_columns(path, {"d"});
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": no column d");
+  }
 }
 
 TEST(Csv, NumbersReadBackToTheSameDouble) {
