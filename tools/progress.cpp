@@ -38,6 +38,8 @@ std::string clock_text(double seconds) {
 TerminalProgress::TerminalProgress(ProgressOptions options)
     : options_(std::move(options)),
       drawing_(options_.show && ::isatty(STDERR_FILENO) == 1),
+      logging_(options_.show && !drawing_),
+      next_log_pct_(std::max(1, options_.log_every_pct)),
       created_(Clock::now()),
       first_poll_(created_),
       last_draw_(created_ - std::chrono::hours(1)) {
@@ -70,6 +72,7 @@ void TerminalProgress::on_step(std::size_t done, std::size_t total) {
 }
 
 void TerminalProgress::on_progress(double done, std::size_t total) {
+  if (logging_) log(done, total, Clock::now());
   if (!drawing_) return;
   const Clock::time_point now = Clock::now();
   const bool last = done >= static_cast<double>(total);
@@ -79,17 +82,31 @@ void TerminalProgress::on_progress(double done, std::size_t total) {
   if (last) finish();
 }
 
+std::string TerminalProgress::eta_text(double done, std::size_t total, Clock::time_point now) const {
+  if (!(done > 0)) return "--:--";
+  const double per_unit = seconds_between(first_poll_, now) / done;
+  return clock_text(per_unit * std::max(0.0, static_cast<double>(total) - done));
+}
+
+void TerminalProgress::log(double done, std::size_t total, Clock::time_point now) {
+  const double fraction = total > 0 ? std::min(1.0, done / static_cast<double>(total)) : 1.0;
+  const int pct = static_cast<int>(fraction * 100);
+  if (pct < next_log_pct_) return;
+  const int every = std::max(1, options_.log_every_pct);
+  next_log_pct_ = pct >= 100 ? 101 : std::min(100, (pct / every + 1) * every);  // 101: the end is logged
+  std::fprintf(stderr, "%s%s%d%% (%zu/%zu %s), %s elapsed, ETA %s\n", options_.label.c_str(),
+               options_.label.empty() ? "" : ": ", pct, static_cast<std::size_t>(done), total, options_.unit.c_str(),
+               clock_text(seconds_between(created_, now)).c_str(), eta_text(done, total, now).c_str());
+  std::fflush(stderr);
+}
+
 void TerminalProgress::draw(double done, std::size_t total, Clock::time_point now) {
   const double fraction = total > 0 ? std::min(1.0, done / static_cast<double>(total)) : 1.0;
   const int filled = static_cast<int>(fraction * bar_cells);
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.resize(bar_cells, '-');
   const double elapsed = seconds_between(created_, now);
-  std::string eta = "--:--";
-  if (done > 0) {
-    const double per_unit = seconds_between(first_poll_, now) / done;
-    eta = clock_text(per_unit * std::max(0.0, static_cast<double>(total) - done));
-  }
+  const std::string eta = eta_text(done, total, now);
   char text[256];
   std::snprintf(text, sizeof text, "%s%s[%s] %3d%%  %zu/%zu %s  %s elapsed  ETA %s", options_.label.c_str(),
                 options_.label.empty() ? "" : " ", bar.c_str(), static_cast<int>(fraction * 100),

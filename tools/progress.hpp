@@ -20,6 +20,7 @@ std::string clock_text(double seconds);
 struct ProgressOptions {
   bool show = true;                ///< false (--quiet): never draw; SIGINT still cancels
   double redraw_interval_s = 0.1;  ///< the bar is redrawn at most this often (and at the end)
+  int log_every_pct = 5;           ///< without a terminal: a line each time this much more is done
   std::string label;               ///< printed before the bar, e.g. "simulate"
   std::string unit = "steps";      ///< what is counted, after "151/360"
 
@@ -34,8 +35,10 @@ struct ProgressOptions {
 };
 
 /// Draws "<label> [####----]  42%  151/360 steps  0:12 elapsed  ETA 0:17" on stderr, redrawn
-/// in place, only when options.show and stderr is a terminal; output to a file or a pipe stays
-/// clean. The last step's bar ends its line. The ETA extrapolates the time per step since the
+/// in place, when options.show and stderr is a terminal. When stderr is a file or a pipe (a
+/// batch job's log) it prints instead a plain line each time another `log_every_pct` of the
+/// work is done, "<label>: 40% (144/360 steps), 0:12 elapsed, ETA 0:17", and one at the end;
+/// nothing at all with show false. The last step's bar ends its line. The ETA extrapolates the time per step since the
 /// first step began, so the engine's set-up before it does not distort it.
 ///
 /// Cancellation: from construction to destruction, SIGINT sets a process-wide flag instead of
@@ -67,9 +70,13 @@ private:
   using Clock = std::chrono::steady_clock;
 
   void draw(double done, std::size_t total, Clock::time_point now);
+  void log(double done, std::size_t total, Clock::time_point now);
+  std::string eta_text(double done, std::size_t total, Clock::time_point now) const;
 
   ProgressOptions options_;
   bool drawing_;                          // options_.show and stderr is a terminal
+  bool logging_;                          // options_.show and stderr is not a terminal
+  int next_log_pct_;                      // the share of the work (%) the next logged line waits for
   Clock::time_point created_;
   mutable Clock::time_point first_poll_;  // the first cancelled() poll: just before step 0
   mutable bool polled_ = false;

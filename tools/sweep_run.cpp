@@ -9,6 +9,8 @@
 #include <optional>
 #include <thread>
 
+#include <tbb/info.h>
+
 #include <nlohmann/json.hpp>
 #include <tbb/task_arena.h>
 
@@ -167,6 +169,10 @@ void run_set(SetTask& task, const fs::path& sweep_folder, SweepProgress& progres
   progress.set_done(slot);
 }
 
+// The cores this process may run on: its affinity mask, as a Slurm job's or taskset's (what TBB
+// reads), not the machine's.
+std::size_t available_cores() { return static_cast<std::size_t>(std::max(1, tbb::info::default_concurrency())); }
+
 // Runs the tasks not complete before, `jobs` at a time; stops taking new ones on Ctrl-C.
 void run_sets(std::vector<SetTask>& tasks, const fs::path& folder, std::size_t jobs, TerminalProgress& bar) {
   std::vector<SetTask*> pending;
@@ -176,7 +182,7 @@ void run_sets(std::vector<SetTask>& tasks, const fs::path& folder, std::size_t j
   jobs = std::clamp<std::size_t>(jobs, 1, pending.size());
   SweepProgress progress(bar, tasks.size(), tasks.size() - pending.size(), jobs);
   std::atomic<std::size_t> next{0};
-  const int threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency() / jobs));
+  const int threads = std::max(1, static_cast<int>(available_cores() / jobs));
   const auto work = [&](std::size_t slot) {
     tbb::task_arena arena(threads);
     for (std::size_t i = next++; i < pending.size(); i = next++) {
@@ -266,7 +272,7 @@ void run_sweep(const SweepArguments& arguments) {
   const std::size_t complete_before = static_cast<std::size_t>(
       std::count_if(tasks.begin(), tasks.end(), [](const SetTask& t) { return t.status == SetStatus::complete_before; }));
   const std::size_t jobs =
-      arguments.jobs > 0 ? static_cast<std::size_t>(arguments.jobs) : std::max(1u, std::thread::hardware_concurrency());
+      arguments.jobs > 0 ? static_cast<std::size_t>(arguments.jobs) : available_cores();
   run_sets(tasks, folder, jobs, bar);
   bar.finish();
   write_table(folder / sweep_table_name, plan.keys, tasks);
@@ -282,7 +288,9 @@ void run_sweep(const SweepArguments& arguments) {
   if (!arguments.quiet) {
     std::cout << folder.string() << ": " << tasks.size() << " sets" << (sharded ? " (share " + shard.text() + ")" : "")
               << ", " << ran << " run, " << complete_before << " complete before, " << failed.size() << " failed, "
-              << not_run << " not run; " << clock_text(core::seconds_since(started)) << " wall\n"
+              << not_run << " not run; " << clock_text(core::seconds_since(started)) << " wall, " << std::min(jobs, tasks.size())
+              << (std::min(jobs, tasks.size()) == 1 ? " set" : " sets") << " at a time on " << available_cores()
+              << (available_cores() == 1 ? " core" : " cores") << "\n"
               << "  " << (folder / sweep_table_name).string() << ": one row per set\n";
   }
   if (not_run > 0)

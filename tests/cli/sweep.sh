@@ -42,6 +42,17 @@ awk -v a="$areas" 'BEGIN { split(a, v, " "); exit !(v[1] > 5 && v[2] == 0) }' ||
 awk -v r="$(column rubbing_wob_pct "$rake" | head -n 1)" -v s="$(column substrate_wob_pct "$rake" | head -n 1)" \
   'BEGIN { d = r - s; if (d < 0) d = -d; exit !(r > 10 && d < 1e-6 * r) }' || fail "rubbing and substrate shares of WOB differ"
 
+# The cores are those the process may run on (its affinity mask, as a Slurm job's), not the
+# machine's: under taskset on one core, one set at a time.
+if command -v taskset > /dev/null; then
+  taskset -c 0 "$BITSIM" sweep "${base[@]}" --grid motion.rpm=60,90 --out "$WORK/one-core" > "$WORK/one-core.txt"
+  grep -q "1 set at a time on 1 core" "$WORK/one-core.txt" || fail "under taskset -c 0: $(cat "$WORK/one-core.txt")"
+fi
+# Without a terminal, progress comes as plain lines every 5 %, the last at 100 %.
+"$BITSIM" sweep "${base[@]}" --grid motion.rpm=60,90 --out "$WORK/logged" > /dev/null 2> "$WORK/logged.err"
+tail -n 1 "$WORK/logged.err" | grep -q "^sweep: 100% (2/2 sets), .* elapsed, ETA " || fail "progress lines: $(cat "$WORK/logged.err")"
+[ "$(grep -c '^sweep: ' "$WORK/logged.err")" -le 20 ] || fail "more than a line every 5 %: $(wc -l < "$WORK/logged.err")"
+
 # A rerun finds every set complete and runs none; a set whose result is gone runs again.
 "$BITSIM" sweep "${base[@]}" "${grid[@]}" --out "$WORK/sweep" --quiet
 rm "$WORK/sweep/sets/003/summary.json"
