@@ -347,9 +347,8 @@ Json result_entry(const fs::path& folder) {
 std::vector<std::string> sweep_columns() {
   std::vector<std::string> out{"doc_per_rev_mm", "wob_N_mean", "tob_Nm_mean", "side_force_N_mean", "mse_MPa_mean",
                                "aggressiveness_mean", "imbalance_pct_mean", "rubbing_wob_pct"};
-  const auto& names = core::reported_share_names();
-  for (auto role = names.begin() + core::rubbing_share_index + 1; role != names.end(); ++role)
-    for (const char* what : {"_max_area_mm2", "_max_penetration_mm", "_wob_pct"}) out.push_back(*role + std::string(what));
+  for (const std::string& role : core::contact_share_names())
+    for (const char* what : {"_max_area_mm2", "_max_penetration_mm", "_wob_pct"}) out.push_back(role + what);
   out.emplace_back("flags");
   return out;
 }
@@ -396,10 +395,9 @@ Json sweep_entry(const fs::path& folder) {
       std::from_chars(cell.data(), cell.data() + cell.size(), x);
     }
     double area = nan;
-    for (const char* role_area : {"blade_max_area_mm2", "gauge_max_area_mm2", "substrate_max_area_mm2",
-                                  "body_max_area_mm2"}) {
-      const double a = values[static_cast<std::size_t>(std::find(columns.begin(), columns.end(), role_area) -
-                                                       columns.begin())][i];
+    for (const std::string& role : core::contact_share_names()) {
+      const double a = values[static_cast<std::size_t>(
+          std::find(columns.begin(), columns.end(), role + "_max_area_mm2") - columns.begin())][i];
       if (!std::isnan(a)) area = std::isnan(area) ? a : std::max(area, a);
     }
     if (row[static_cast<std::size_t>(status)] != "ok" || std::isnan(x) || std::isnan(area)) continue;

@@ -21,19 +21,15 @@ using Json = nlohmann::json;
 const char* const row_loads[] = {"wob_N",  "tob_Nm",         "side_force_N",  "imbalance_pct",
                                  "mse_MPa", "aggressiveness", "walk_angle_deg"};
 
-// The contact roles whose largest area and penetration, and part of the mean WOB, a row gives
-// (the rubbing curve of a sweep): the shares after the rubbing, as summary.json names them.
-std::vector<std::string> row_contact_roles() {
-  const auto& names = core::reported_share_names();
-  return {names.begin() + core::rubbing_share_index + 1, names.end()};
-}
+// A row gives, per contact role (core::contact_share_names), its largest area and penetration and
+// its part of the mean WOB: the rubbing curve of a sweep.
 
 std::vector<std::string> result_columns() {
   std::vector<std::string> columns{"status", "removed_volume_per_rev_mm3", "removed_volume_mm3", "doc_per_rev_mm"};
   for (const char* load : row_loads)
     for (const char* statistic : {"mean", "min", "max"}) columns.push_back(std::string(load) + "_" + statistic);
   columns.emplace_back("rubbing_wob_pct");
-  for (const std::string& role : row_contact_roles())
+  for (const std::string& role : core::contact_share_names())
     for (const char* what : {"_max_area_mm2", "_max_penetration_mm", "_wob_pct"}) columns.push_back(role + what);
   for (const char* column : {"flags", "steps", "wall_time_s", "folder", "error"}) columns.emplace_back(column);
   return columns;
@@ -54,7 +50,7 @@ void write_contact_fields(core::CsvWriter& csv, const Json& loads, const Json& c
     return loads.is_object() && loads.contains(at) && loads[at].is_number() ? loads[at].get<double>() : NAN;
   };
   const double wob = number_at("/wob_N/mean");
-  for (const std::string& role : row_contact_roles()) {
+  for (const std::string& role : core::contact_share_names()) {
     const double share = number_at("/shares/" + role + "/wob_N/mean");
     if (!contacts.is_array() || std::isnan(wob) || std::isnan(share)) {
       for (int i = 0; i < 3; ++i) csv.text("");

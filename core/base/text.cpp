@@ -1,6 +1,7 @@
 #include "core/base/text.hpp"
 
 #include <filesystem>
+#include <sstream>
 
 namespace bitsim::core {
 
@@ -12,6 +13,13 @@ std::string lower_case(std::string text) {
 
 std::string lower_case_extension(const std::string& path) {
   return lower_case(std::filesystem::path(path).extension().string());
+}
+
+std::string format_number(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
 }
 
 }  // namespace bitsim::core

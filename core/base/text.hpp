@@ -12,4 +12,7 @@ std::string lower_case(std::string text);
 /// The extension of `path` with its dot, in lower case ("" for none): "Bit.STL" -> ".stl".
 std::string lower_case_extension(const std::string& path);
 
+/// A number as error messages show it: up to 6 significant digits, no trailing zeros.
+std::string format_number(double value);
+
 }  // namespace bitsim::core

@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <sstream>
 
 #include "core/base/error.hpp"
+#include "core/base/text.hpp"
 
 namespace bitsim::core {
 namespace {
@@ -15,12 +15,6 @@ constexpr int max_blades = 64;
 constexpr double push_step_mm = 0.25;       // how far a blocked position moves outward per try
 constexpr double outer_scan_step_mm = 1.0;  // finer than any bump of the table's reach along the profile
 constexpr double reach_tolerance_mm = 1e-11;  // rounding of the placement, far below any engine's resolution
-
-std::string fmt(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
 
 // The angle in [0, 2 pi) (a tiny negative angle would otherwise round up to 2 pi itself).
 double wrap_angle(double a) {
@@ -76,15 +70,15 @@ void lay_out_explicit(Layout& layout) {
     for (std::size_t i = 0; i < positions[k].size(); ++i) {
       const double r = positions[k][i];
       const std::string field =
-          "bit.layout.radial_positions[" + std::to_string(k) + "][" + std::to_string(i) + "] = " + fmt(r) + " mm";
-      if (!(r >= 0 && r <= gauge_r)) throw InputError(field + ": must be in [0, " + fmt(gauge_r) + "] mm");
+          "bit.layout.radial_positions[" + std::to_string(k) + "][" + std::to_string(i) + "] = " + format_number(r) + " mm";
+      if (!(r >= 0 && r <= gauge_r)) throw InputError(field + ": must be in [0, " + format_number(gauge_r) + "] mm");
       const double arc = layout.profile.arc_at_radius(r);
       const int other = layout.clash(layout.candidate(blade, arc));
       if (other >= 0) {
         const PlacedCutter& o = layout.placed[other];
         throw InputError(field + ": the cutter on blade " + std::to_string(blade.number) +
-                         " overlaps the cutter at " + fmt(layout.profile.point(o.arc_mm).x()) + " mm on blade " +
-                         std::to_string(o.record.blade) + " (cutters need " + fmt(cutter_clearance_mm) +
+                         " overlaps the cutter at " + format_number(layout.profile.point(o.arc_mm).x()) + " mm on blade " +
+                         std::to_string(o.record.blade) + " (cutters need " + format_number(cutter_clearance_mm) +
                          " mm clearance)");
       }
       layout.accept(blade, arc);
@@ -99,8 +93,8 @@ void lay_out_automatic(Layout& layout) {
   const double first = profile.arc_at_radius(d.innermost_radius_mm);
   const double last = outermost_cutter_arc(profile, layout.design.cutter, first);
   if (last < first)
-    throw InputError("bit.layout.innermost_radius = " + fmt(d.innermost_radius_mm) +
-                     " mm: lies beyond the outermost cutter position (r = " + fmt(profile.point(last).x()) + " mm)");
+    throw InputError("bit.layout.innermost_radius = " + format_number(d.innermost_radius_mm) +
+                     " mm: lies beyond the outermost cutter position (r = " + format_number(profile.point(last).x()) + " mm)");
   const double pitch = d.spacing_fraction * layout.design.cutter.diameter_mm;
 
   std::size_t next_blade = 0;  // index into `blades` (rotation order) of the blade next in turn
@@ -149,7 +143,7 @@ void add_gauge_cutters(Layout& layout) {
       if (!placed)
         throw InputError("bit.layout.gauge_cutters_per_blade = " + std::to_string(count) + ": only " +
                          std::to_string(k) + " fit on the gauge line of blade " + std::to_string(blade.number) +
-                         " (bit.profile.gauge_length = " + fmt(layout.design.profile.gauge_length_mm) + " mm)");
+                         " (bit.profile.gauge_length = " + format_number(layout.design.profile.gauge_length_mm) + " mm)");
     }
   }
 }
@@ -183,7 +177,7 @@ std::vector<BladeInfo> blade_arrangement(const BladeDesign& d) {
     const BladeInfo& b = blades[(k + 1) % d.count];
     if (wrap_angle(b.azimuth_rad - a.azimuth_rad) < 1e-9)
       throw InputError("bit.blades.angular_positions: blades " + std::to_string(a.number) + " and " +
-                       std::to_string(b.number) + " share the azimuth " + fmt(b.azimuth_rad * 180 / pi) + " deg");
+                       std::to_string(b.number) + " share the azimuth " + format_number(b.azimuth_rad * 180 / pi) + " deg");
   }
   for (auto& b : blades) b.primary = false;
   for (int j = 0; j < d.primary_count; ++j)
@@ -233,14 +227,14 @@ std::vector<PlacedCutter> lay_out_cutters(const BitDesign& design, const Profile
   const double gauge_r = profile.gauge_radius();
   if (d.radial_positions.empty()) {
     if (!(d.spacing_fraction > 0 && d.spacing_fraction <= 1))
-      throw InputError("bit.layout.spacing_fraction = " + fmt(d.spacing_fraction) +
+      throw InputError("bit.layout.spacing_fraction = " + format_number(d.spacing_fraction) +
                        ": must be in (0, 1] so that neighbouring positions overlap");
     if (!(d.innermost_radius_mm >= 0 && d.innermost_radius_mm < gauge_r))
-      throw InputError("bit.layout.innermost_radius = " + fmt(d.innermost_radius_mm) + " mm: must be in [0, " +
-                       fmt(gauge_r) + ") mm");
+      throw InputError("bit.layout.innermost_radius = " + format_number(d.innermost_radius_mm) + " mm: must be in [0, " +
+                       format_number(gauge_r) + ") mm");
     if (!(design.blades.secondary_start_mm >= 0 && design.blades.secondary_start_mm < gauge_r))
-      throw InputError("bit.blades.secondary_start = " + fmt(design.blades.secondary_start_mm) +
-                       " mm: must be in [0, " + fmt(gauge_r) + ") mm");
+      throw InputError("bit.blades.secondary_start = " + format_number(design.blades.secondary_start_mm) +
+                       " mm: must be in [0, " + format_number(gauge_r) + ") mm");
   }
   if (d.gauge_cutters_per_blade < 0)
     throw InputError("bit.layout.gauge_cutters_per_blade = " + std::to_string(d.gauge_cutters_per_blade) +

@@ -2,19 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "core/base/error.hpp"
+#include "core/base/text.hpp"
 #include "core/bit/cutter_geometry.hpp"
 
 namespace bitsim::core {
 namespace {
-
-std::string fmt(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
 
 std::string describe(const Cutter& c) {
   return "cutter " + std::to_string(c.id) + ", blade " + std::to_string(c.blade) + " row " + std::to_string(c.row);
@@ -61,15 +55,15 @@ template <class Of>
 double arc_where(const std::string& what, double target, double lo, double hi, Of&& of) {
   const double at_lo = of(lo), at_hi = of(hi);
   if (!(target >= at_lo && target <= at_hi))
-    throw InputError(what + " = " + fmt(target) + " mm: along the profile the cutter's face centre goes from " +
-                     fmt(at_lo) + " to " + fmt(at_hi) + " mm");
+    throw InputError(what + " = " + format_number(target) + " mm: along the profile the cutter's face centre goes from " +
+                     format_number(at_lo) + " to " + format_number(at_hi) + " mm");
   for (int i = 0; i < 100 && hi - lo > 1e-10; ++i) {
     const double mid = 0.5 * (lo + hi);
     (of(mid) < target ? lo : hi) = mid;
   }
   const double arc = 0.5 * (lo + hi);
   if (!(std::abs(of(arc) - target) < 1e-6))
-    throw InputError(what + " = " + fmt(target) + " mm: no place along the profile puts the cutter's face centre there");
+    throw InputError(what + " = " + format_number(target) + " mm: no place along the profile puts the cutter's face centre there");
   return arc;
 }
 
@@ -104,8 +98,8 @@ void apply_cutter_edits(const BitDesign& design, const Profile& profile, const s
       throw InputError(who + ": " + what);
     }
     if (!(exposure < shape.diameter_mm))
-      throw InputError(who + ": exposure = " + fmt(exposure) + " mm leaves the table out of its blade (the diameter is " +
-                       fmt(shape.diameter_mm) + " mm)");
+      throw InputError(who + ": exposure = " + format_number(exposure) + " mm leaves the table out of its blade (the diameter is " +
+                       format_number(shape.diameter_mm) + " mm)");
 
     // Its normal: the one the edit gives, else the profile's at its (new) point, unless an
     // earlier edit turned it.
@@ -133,12 +127,12 @@ void apply_cutter_edits(const BitDesign& design, const Profile& profile, const s
     again.record.id = before.id;
     again.record.row = before.row;
     if (again.record.reach_max_mm > profile.gauge_radius() + gauge_overreach_mm)
-      throw InputError(who + ": its table reaches r = " + fmt(again.record.reach_max_mm) +
-                       " mm, beyond the gauge radius " + fmt(profile.gauge_radius()) + " mm: the bit would drill over gauge");
+      throw InputError(who + ": its table reaches r = " + format_number(again.record.reach_max_mm) +
+                       " mm, beyond the gauge radius " + format_number(profile.gauge_radius()) + " mm: the bit would drill over gauge");
     for (std::size_t j = 0; j < placed.size(); ++j) {
       if (j == index || !cutters_clash(again.record, placed[j].record, cutter_clearance_mm)) continue;
       throw InputError(who + ": clashes with " + describe(placed[j].record) + " at " +
-                       fmt(placed[j].record.radius_mm) + " mm (cutters need " + fmt(cutter_clearance_mm) +
+                       format_number(placed[j].record.radius_mm) + " mm (cutters need " + format_number(cutter_clearance_mm) +
                        " mm clearance)");
     }
     target = std::move(again);

@@ -19,12 +19,16 @@ using nlohmann::json;
 
 // ---- bit ------------------------------------------------------------------------------------
 
+// The rakes a cutter may have, all cutters' (bit.cutter.*) or one's (bit.cutters[].*).
+const Range back_rake_range = Range::closed(-45, 60);
+const Range side_rake_range = Range::closed(-45, 45);
+
 Table<CutterDesign> cutter_table() {
   using T = CutterDesign;
   return {
       quantity<T>("diameter", &T::diameter_mm, Q::length, Range::positive(), "cutter diameter, all cutters"),
-      quantity<T>("back_rake", &T::back_rake_rad, Q::angle, Range::closed(-45, 60), "back rake, all cutters"),
-      quantity<T>("side_rake", &T::side_rake_rad, Q::angle, Range::closed(-45, 45), "side rake, all cutters"),
+      quantity<T>("back_rake", &T::back_rake_rad, Q::angle, back_rake_range, "back rake, all cutters"),
+      quantity<T>("side_rake", &T::side_rake_rad, Q::angle, side_rake_range, "side rake, all cutters"),
       quantity<T>("chamfer", &T::chamfer_size_mm, Q::length, Range::non_negative(),
                   "edge chamfer size (axial leg); 0 = sharp"),
       quantity<T>("chamfer_angle", &T::chamfer_angle_rad, Q::angle, {0, 90, true, true},
@@ -98,8 +102,8 @@ Table<CutterEdit> cutter_edit_table() {
                       "its cutting edge above the blade top"),
           quantity<T>("profile_angle", &T::profile_angle_rad, Q::angle, Range::closed(-90, 90),
                       "the normal it stands on, from -Z toward +r, instead of the profile's"),
-          quantity<T>("back_rake", &T::back_rake_rad, Q::angle, Range::closed(-45, 60), "its back rake"),
-          quantity<T>("side_rake", &T::side_rake_rad, Q::angle, Range::closed(-45, 45), "its side rake"),
+          quantity<T>("back_rake", &T::back_rake_rad, Q::angle, back_rake_range, "its back rake"),
+          quantity<T>("side_rake", &T::side_rake_rad, Q::angle, side_rake_range, "its side rake"),
           quantity<T>("diameter", &T::diameter_mm, Q::length, Range::positive(), "its diameter"),
           quantity<T>("chamfer", &T::chamfer_size_mm, Q::length, Range::non_negative(), "its chamfer size"),
       },

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/base/text.hpp"
 #include "core/config/config_keys.hpp"
 
 namespace bitsim::core {
@@ -31,12 +32,6 @@ std::string format_default(const KeySpec& k) {
   if (k.default_value.is_array()) return "[]";
   std::ostringstream out;
   out << k.default_value.get<double>();
-  return out.str();
-}
-
-std::string format_number(double v) {
-  std::ostringstream out;
-  out << v;
   return out.str();
 }
 

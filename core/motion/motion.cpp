@@ -9,6 +9,8 @@
 #include <sstream>
 #include <type_traits>
 
+#include "core/base/text.hpp"
+
 #include "core/motion/motion_types.hpp"
 
 namespace bitsim::core {
@@ -48,12 +50,6 @@ double walk_reference_rad(const MotionOptions& options) {
 
 double Motion::duration_s() const { return std::numeric_limits<double>::infinity(); }
 
-std::string format_number(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
 
 std::unique_ptr<Motion> make_motion(const MotionOptions& options, const Bit& bit) {
   return std::visit(

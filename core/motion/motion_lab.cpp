@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/base/error.hpp"
+#include "core/base/text.hpp"
 #include "core/motion/motion_types.hpp"
 
 namespace bitsim::core {

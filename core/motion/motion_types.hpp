@@ -32,8 +32,6 @@ inline Pose translation(const Vec3& offset_mm) {
   return make_pose(Eigen::Quaterniond::Identity(), offset_mm);
 }
 
-/// A number as error messages show it: up to 6 significant digits, no trailing zeros.
-std::string format_number(double value);
 
 /// `helix`: vertical hole, constant rop and bit speed w: Translate(0,0,-rop t) * Rz(-w t).
 class HelixMotion final : public Motion {

@@ -107,6 +107,11 @@ const std::array<const char*, reported_share_count>& reported_share_names() {
   return names;
 }
 
+std::vector<std::string> contact_share_names() {
+  const auto& names = reported_share_names();
+  return {names.begin() + rubbing_share_index + 1, names.end()};
+}
+
 std::array<LoadShare, reported_share_count> reported_shares(const StepLoads& loads) {
   std::array<LoadShare, reported_share_count> out{loads.cutting(), loads.rubbing};
   for (std::size_t i = 0; i < rubbing_roles.size(); ++i)

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "core/bit/bit.hpp"
@@ -61,6 +62,8 @@ constexpr std::size_t rubbing_share_index = 1;
 /// "cutting", "rubbing", "blade", "gauge", "substrate", "body".
 const std::array<const char*, reported_share_count>& reported_share_names();
 std::array<LoadShare, reported_share_count> reported_shares(const StepLoads& loads);
+/// The names of the shares after the rubbing: each kind of contact part's ("blade", ... "body").
+std::vector<std::string> contact_share_names();
 
 /// Integrates the part forces of one step at bit pose `pose` (B -> W): sums forces and their
 /// moments about the face centre pose.translation in W, then expresses both in B; the same for
