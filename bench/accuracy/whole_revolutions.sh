@@ -7,19 +7,8 @@
 #   bench/accuracy/whole_revolutions.sh BUILD_DIR [OUT_DIR]
 # OUT_DIR (default: a temporary folder, removed at the end) keeps both engines' results.
 set -euo pipefail
-build="${1:?usage: bench/accuracy/whole_revolutions.sh BUILD_DIR [OUT_DIR]}"
-root="$(cd "$(dirname "$0")/../.." && pwd)"
-bitsim="$build/tools/bitsim"
-if [ $# -ge 2 ]; then
-  work="$2"
-  mkdir -p "$work"
-else
-  work="$(mktemp -d)"
-  trap 'rm -rf "$work"' EXIT
-fi
-
-echo "machine: $(nproc) cores, $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -n 1), $(free -g | awk '/^Mem/ { print $2 }') GiB"
-echo "bitsim $("$bitsim" --version | awk '{ print $2 }'), $(date -u +%Y-%m-%d)"
+source "$(dirname "$0")/../lib.bash"
+bench_folders "bench/accuracy/whole_revolutions.sh BUILD_DIR [OUT_DIR]" "$@"
 
 run_case() {  # name, then simulate's arguments
   local name="$1"

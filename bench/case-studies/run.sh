@@ -7,19 +7,8 @@
 # OUT_DIR (default: a temporary folder, removed at the end) keeps every result; results already
 # in it are not run again.
 set -euo pipefail
-build="${1:?usage: bench/case-studies/run.sh BUILD_DIR [OUT_DIR]}"
-root="$(cd "$(dirname "$0")/../.." && pwd)"
-bitsim="$build/tools/bitsim"
-if [ $# -ge 2 ]; then
-  work="$2"
-  mkdir -p "$work"
-else
-  work="$(mktemp -d)"
-  trap 'rm -rf "$work"' EXIT
-fi
-
-echo "machine: $(nproc) cores, $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -n 1), $(free -g | awk '/^Mem/ { print $2 }') GiB"
-echo "bitsim $("$bitsim" --version | awk '{ print $2 }'), $(date -u +%Y-%m-%d)"
+source "$(dirname "$0")/../lib.bash"
+bench_folders "bench/case-studies/run.sh BUILD_DIR [OUT_DIR]" "$@"
 
 timed() {  # name, then the command
   local name="$1" start

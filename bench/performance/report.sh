@@ -4,18 +4,8 @@
 # 10 ROP, coarse) as its rubbing curves. Median of 3 runs each.
 #   bench/performance/report.sh BUILD_DIR [OUT_DIR]
 set -euo pipefail
-build="${1:?usage: bench/performance/report.sh BUILD_DIR [OUT_DIR]}"
-root="$(cd "$(dirname "$0")/../.." && pwd)"
-bitsim="$build/tools/bitsim"
-if [ $# -ge 2 ]; then
-  work="$2"
-  mkdir -p "$work"
-else
-  work="$(mktemp -d)"
-  trap 'rm -rf "$work"' EXIT
-fi
-echo "machine: $(nproc) cores, $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -n 1), $(free -g | awk '/^Mem/ { print $2 }') GiB"
-echo "bitsim $("$bitsim" --version | awk '{ print $2 }'), $(date -u +%Y-%m-%d)"
+source "$(dirname "$0")/../lib.bash"
+bench_folders "bench/performance/report.sh BUILD_DIR [OUT_DIR]" "$@"
 
 [ -f "$work/default/summary.json" ] || "$bitsim" simulate --quiet --out "$work/default"
 [ -f "$work/sweep100/sweep.csv" ] || "$bitsim" sweep "$root/examples/single-cutter-helix.json" --set voxel.size=1 \

@@ -11,7 +11,8 @@ bitsim="$build/tools/bitsim"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-echo "machine: $(nproc) cores, $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -n 1), $(free -g | awk '/^Mem/ { print $2 }') GiB"
+source "$(dirname "$0")/../lib.bash"
+bench_machine
 echo "bitsim $("$bitsim" --version | awk '{ print $2 }'), --jobs $jobs"
 times=()
 for run in $(seq "$runs"); do

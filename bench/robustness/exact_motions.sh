@@ -18,7 +18,8 @@ trap 'rm -rf "$work"' EXIT
 coarse=(--set run.step_deg=6 --set run.warmup_revolutions=1 --set run.revolutions=1 --set brep.tolerance=0.05
         --set voxel.size=0.5)
 
-echo "machine: $(nproc) cores, $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -n 1), $(free -g | awk '/^Mem/ { print $2 }') GiB"
+source "$(dirname "$0")/../lib.bash"
+bench_machine
 echo "bitsim $("$bitsim" --version | awk '{ print $2 }'), $(date -u +%Y-%m-%d)"
 printf '%-24s %-9s %14s %14s %9s %9s %9s\n' case exact "exact mm3" "voxel mm3" "voxel %" "exact s" "voxel s"
 seconds_of() { local start=$(date +%s%N); "$@"; local status=$?; awk -v a="$start" -v b="$(date +%s%N)" 'BEGIN { printf "%.1f", (b - a) / 1e9 }'; return $status; }
