@@ -2,6 +2,7 @@
 // the rock cut down around the part (contact_parts.hpp).
 #include "brep/contact_parts.hpp"
 
+#include <limits>
 #include <map>
 #include <optional>
 #include <utility>
@@ -92,6 +93,16 @@ constexpr double focus_inset_mm = 1e-6;
 double common_volume(const core::Box& a, const core::Box& b) {
   if (a.empty() || b.empty()) return 0;
   return (a.max.cwiseMin(b.max) - a.min.cwiseMax(b.min)).cwiseMax(0.0).prod();
+}
+
+// Each face of the part labelled with its triangle (face_label::part_facet).
+std::vector<int> facet_labels(const core::TriangleMesh& mesh) {
+  if (mesh.triangles.size() >= static_cast<std::size_t>(std::numeric_limits<int>::max() - face_label::part_facet))
+    throw core::InputError("brep engine: a contact part of " + std::to_string(mesh.triangles.size()) +
+                           " triangles has more than the exact engine can label");
+  std::vector<int> labels(mesh.triangles.size());
+  for (std::size_t t = 0; t < labels.size(); ++t) labels[t] = face_label::part_facet + static_cast<int>(t);
+  return labels;
 }
 
 }  // namespace
@@ -218,8 +229,7 @@ ContactParts::ContactParts(const core::Bit& bit) {
     ExactSolid::from_mesh(part.mesh, name);
     const auto [box_frame, box] = turned_box(part.mesh);
     Part s{static_cast<int>(p), "part '" + part.name + "'",
-           ExactSolid::from_mesh(scaled(part.mesh, -contact_part_shrink), name + ", shrunk",
-                                 std::vector<int>(part.mesh.triangles.size(), face_label::part)),
+           ExactSolid::from_mesh(scaled(part.mesh, -contact_part_shrink), name + ", shrunk", facet_labels(part.mesh)),
            box_frame, box, core::bounding_box(part.mesh), std::nullopt};
     // The parts of one blade share its region; a part of no blade is a region of its own.
     if (part.blade > 0) {

@@ -8,7 +8,6 @@
 namespace bitsim::brep::face_label {
 
 constexpr int rock = 0;        ///< the rock's surface (and anything built without labels)
-constexpr int part = 1;        ///< a contact part's surface
 constexpr int sweep_back = 2;  ///< a sweep's start: the part's back at its first pose
 constexpr int sweep_wall = 3;  ///< a sweep's side: where the part's silhouette passed
 constexpr int clip = 4;        ///< the box a region of interest is cut out with
@@ -21,6 +20,10 @@ constexpr int step_front = 12;
 /// The front of such a sweep while its cut is made, told from the fronts of the cuts before
 /// it: the cut becomes step_front on the part before it and step_back on the part after.
 constexpr int fresh_cut = 16;
+/// A contact part's face: part_facet + the index of the triangle of the part's mesh it lies on,
+/// so that an overlap says where on the part the rock is. Above every other label.
+constexpr int part_facet = 1 << 24;
+constexpr bool is_part(int label) { return label >= part_facet; }
 
 constexpr int front(core::CutterRegion region, int base = sweep_front) { return base + static_cast<int>(region); }
 constexpr bool in_range(int label, int base) { return label >= base && label < base + core::cutter_region_count; }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <numeric>
 #include <optional>
 
@@ -223,19 +225,22 @@ core::ContactRecord contact_record(const LabelledMesh& overlap) {
   core::ContactRecord contact;
   const double volume_mm3 = chip_sums(overlap).volume_mm3;
   std::vector<bool> on_part(overlap.mesh.triangles.size(), false);
+  std::map<std::uint32_t, double> facet_area;  // ascending by facet, as ContactRecord::facets
   std::vector<std::size_t> rock;
   Vec3 normal = Vec3::Zero(), centre = Vec3::Zero();
   for (std::size_t t = 0; t < overlap.mesh.triangles.size(); ++t) {
     if (overlap.labels[t] == face_label::rock) rock.push_back(t);
-    if (overlap.labels[t] != face_label::part) continue;
+    if (!face_label::is_part(overlap.labels[t])) continue;
     on_part[t] = true;
     const Corners c = corners(overlap, t);
     const Vec3 n = c.area_normal();
     contact.area_mm2 += n.norm();
+    facet_area[static_cast<std::uint32_t>(overlap.labels[t] - face_label::part_facet)] += n.norm();
     normal += n;
     centre += n.norm() * c.centre();
   }
   if (contact.area_mm2 <= 0) return contact;
+  for (const auto& [facet, area] : facet_area) contact.facets.push_back({facet, static_cast<float>(area)});
   contact.overlap_volume_mm3 = volume_mm3;
   contact.mean_penetration_mm = volume_mm3 / contact.area_mm2;
   if (normal.norm() > 0) contact.normal = normal.normalized();

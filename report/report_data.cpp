@@ -11,6 +11,7 @@
 #include "core/base/error.hpp"
 #include "core/base/units.hpp"
 #include "core/physics/loads.hpp"
+#include "report/rubbing_view.hpp"
 
 namespace bitsim::report {
 namespace {
@@ -265,6 +266,7 @@ Json rubbing_entries(const Json& summary) {
                        {"max_penetration_mm", field(c, "max_penetration_mm")},
                        {"max_fn_N", field(c, "max_fn_N")},
                        {"mean_fn_N", field(c, "mean_fn_N")},
+                       {"rubbing_work_J", field(c, "rubbing_work_J")},
                        {"contact_pct", measured > 0 ? 100 * number(c["steps_in_contact"]) / measured : 0.0}});
   return out;
 }
@@ -339,7 +341,8 @@ Json result_entry(const fs::path& folder) {
                     {"side_force_N", summary["loads"]["side_force_N"]}}},
               {"rubbing", rubbing_entries(summary)},
               {"metrics", metrics(summary, walk, steps)},
-              {"flags", summary["flags"]}};
+              {"flags", summary["flags"]},
+              {"rubbing_view", rubbing_view(folder)}};
 }
 
 // The columns of sweep.csv a sweep's table shows, after its swept keys: its loads, and per

@@ -1,5 +1,6 @@
 #include "report/report_page.hpp"
 
+#include <cstring>
 #include <filesystem>
 
 #include "core/base/error.hpp"
@@ -27,12 +28,19 @@ std::string script_safe(const nlohmann::ordered_json& data) {
   return out;
 }
 
-// The library's text with the scheme of the addresses in its banner dropped ("www.chartjs.org"):
-// the page names no address it could be asked to fetch.
+constexpr const char* namespace_prefix = "http://www.w3.org/";
+
+// A library's text with the scheme of the addresses in its comments dropped ("www.chartjs.org"):
+// the page names no address it could be asked to fetch. XML namespace names
+// ("http://www.w3.org/1999/xhtml", which three.js creates its elements in) are names, never
+// fetched, and stay: without them the elements would not be HTML.
 std::string without_url_schemes(std::string_view text) {
   std::string out(text);
   for (const std::string scheme : {"https://", "http://"})
-    for (std::size_t at; (at = out.find(scheme)) != std::string::npos;) out.erase(at, scheme.size());
+    for (std::size_t at = 0; (at = out.find(scheme, at)) != std::string::npos;) {
+      if (out.compare(at, std::strlen(namespace_prefix), namespace_prefix) == 0) at += scheme.size();
+      else out.erase(at, scheme.size());
+    }
   return out;
 }
 
@@ -43,6 +51,8 @@ std::string report_page(const nlohmann::ordered_json& data) {
   std::string page(asset_page_html());
   page = replaced(page, "<!--bitsim:style-->", asset_page_css());
   page = replaced(page, "<!--bitsim:chartjs-->", without_url_schemes(asset_chartjs()));
+  page = replaced(page, "<!--bitsim:threejs-->", without_url_schemes(asset_threejs()));
+  page = replaced(page, "<!--bitsim:orbit-->", without_url_schemes(asset_orbit()));
   page = replaced(page, "<!--bitsim:script-->", asset_page_js());
   page = replaced(page, "<!--bitsim:data-->", script_safe(data));
   return page;

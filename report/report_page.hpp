@@ -1,7 +1,7 @@
 #pragma once
 /// @file report_page.hpp
 /// @brief `bitsim report`'s output folder: index.html, one self-contained page that opens
-/// offline (Chart.js and the page's own script and style inside it, a Content-Security-Policy
+/// offline (Chart.js, three.js and the page's own script and style inside it, a Content-Security-Policy
 /// that forbids every request), and report.json, the data it draws (report_data.hpp).
 
 #include <string>
@@ -22,6 +22,8 @@ void write_report(const std::vector<std::string>& folders, const std::string& ou
 
 // The page's assets, in the binary (embed_assets.cmake).
 std::string_view asset_chartjs();
+std::string_view asset_threejs();
+std::string_view asset_orbit();
 std::string_view asset_page_html();
 std::string_view asset_page_js();
 std::string_view asset_page_css();

@@ -9,6 +9,7 @@ packages=(
   libtbb-dev libopenvdb-dev libboost-iostreams-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libjs-chart.js          # Chart.js, embedded into `bitsim report`'s page at build time
+  libjs-three             # three.js, the same, for the page's 3D view of where the bit rubbed
   chromium                # the tests open the report page in it, headless
 )
 

@@ -33,8 +33,8 @@ void CaseRun::run(core::ProgressHook* progress, core::RockObserver* observer) {
   for (auto& phase : core::run_phases(result_)) phases_.push_back(std::move(phase));
 }
 
-nlohmann::ordered_json CaseRun::write_results(const std::string& folder) const {
-  return core::write_results(folder, case_, result_, {seconds_since(started_), phases_});
+nlohmann::ordered_json CaseRun::write_results(const std::string& folder, bool with_rubbing_map) const {
+  return core::write_results(folder, case_, result_, {seconds_since(started_), phases_}, with_rubbing_map);
 }
 
 }  // namespace bitsim::tools

@@ -49,8 +49,9 @@ public:
   /// Adds a phase that happened outside run() (an export), for the summary.
   void add_phase(const std::string& name, double seconds) { phases_.emplace_back(name, seconds); }
 
-  /// Writes the results folder (core::write_results) and returns the summary written.
-  nlohmann::ordered_json write_results(const std::string& folder) const;
+  /// Writes the results folder (core::write_results, the rubbing map with it unless told not)
+  /// and returns the summary written.
+  nlohmann::ordered_json write_results(const std::string& folder, bool with_rubbing_map = true) const;
 
   const core::Case& run_case() const { return case_; }
   const core::Engine& engine() const { return *engine_; }

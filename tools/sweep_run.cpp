@@ -159,7 +159,8 @@ void run_set(SetTask& task, const fs::path& sweep_folder, SweepProgress& progres
       CaseRun run(task.config, engines::EngineKind::voxel);
       SweepProgress::SetHook hook(progress, slot);
       run.run(&hook);
-      task.summary = Json(run.write_results((sweep_folder / task.folder).string()));
+      // A set's folder without the rubbing map: a whole bit's, a few megabytes, for every set.
+      task.summary = Json(run.write_results((sweep_folder / task.folder).string(), false));
       task.status = SetStatus::ok;
     } catch (const std::exception& e) {
       task.status = progress.cancelled() ? SetStatus::not_run : SetStatus::failed;

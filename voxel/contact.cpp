@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 #include "voxel/rock_sampler.hpp"
 
@@ -12,6 +13,20 @@ namespace {
 
 constexpr double resolution_floor = 0.05;  // interference below this many voxels is not contact
 constexpr double deepest_march_mm = 50;    // a buried surface point deeper than this is reported at this depth
+
+// The samples' (facet, area) summed facet by facet: one entry per facet, ascending.
+std::vector<core::FacetContact> by_facet(std::vector<std::pair<std::uint32_t, double>>& samples) {
+  std::sort(samples.begin(), samples.end());
+  std::vector<core::FacetContact> out;
+  for (std::size_t i = 0; i < samples.size();) {
+    double area = 0;
+    std::size_t j = i;
+    for (; j < samples.size() && samples[j].first == samples[i].first; ++j) area += samples[j].second;
+    out.push_back({samples[i].first, static_cast<float>(area)});
+    i = j;
+  }
+  return out;
+}
 
 // One measure_contact() call: the part's blocks, then sub-blocks, are tested against the rock
 // and the samples of those that may touch are measured one by one.
@@ -135,6 +150,7 @@ private:
     normal_sum_ += a * n;
     centroid_sum_ += a * x;
     out_.box.extend(x);
+    facet_samples_.emplace_back(sample.facet, a);
     const double cell = surface_.spacing_mm;
     contact_cells_.emplace_back(static_cast<int>(std::floor(sample.point.x() / cell)),
                                 static_cast<int>(std::floor(sample.point.y() / cell)),
@@ -204,6 +220,7 @@ private:
     rec.centroid = centroid_sum_ / rec.area_mm2;
     if (normal_sum_.norm() > 0) rec.normal = normal_sum_.normalized();
     rec.patches = count_patches(contact_cells_);
+    rec.facets = by_facet(facet_samples_);
   }
 
   struct NearGroup {
@@ -224,6 +241,7 @@ private:
   ContactMeasure out_;
   core::Vec3 normal_sum_ = core::Vec3::Zero(), centroid_sum_ = core::Vec3::Zero();
   std::vector<Coord> contact_cells_;
+  std::vector<std::pair<std::uint32_t, double>> facet_samples_;  ///< (facet, area) of the samples in contact
   std::vector<NearGroup> near_groups_;
 };
 

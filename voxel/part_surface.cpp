@@ -70,8 +70,10 @@ PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_m
   // hundreds of thousands of samples).
   std::vector<TriangleRows> rows;
   std::vector<core::Vec3> normals;
+  std::vector<std::uint32_t> facets;
   rows.reserve(mesh_b.triangles.size());
   normals.reserve(mesh_b.triangles.size());
+  facets.reserve(mesh_b.triangles.size());
   std::size_t total = 0;
   for (std::size_t t = 0; t < mesh_b.triangles.size(); ++t) {
     const core::Vec3 n = core::triangle_normal(mesh_b, t);
@@ -79,6 +81,7 @@ PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_m
     const auto& tri = mesh_b.triangles[t];
     rows.emplace_back(mesh_b.vertices[tri[0]], mesh_b.vertices[tri[1]], mesh_b.vertices[tri[2]], spacing_mm);
     normals.push_back(n.normalized());
+    facets.push_back(static_cast<std::uint32_t>(t));
     total += rows.back().count();
   }
   PartSurface surface;
@@ -124,7 +127,7 @@ PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_m
   surface.samples.resize(total);
   std::size_t made = 0;
   for (std::size_t t = 0; t < rows.size(); ++t)
-    rows[t].emit([&](const core::Vec3& point, double area) { surface.samples[place[made++]] = {point, normals[t], area}; });
+    rows[t].emit([&](const core::Vec3& point, double area) { surface.samples[place[made++]] = {point, normals[t], area, facets[t]}; });
 
   // Sub-blocks are the runs of equal keys, blocks the runs of equal block parts; each gets its
   // bounding sphere about the mean of the samples it holds.

@@ -19,6 +19,7 @@ struct SurfaceSample {
   core::Vec3 point;    ///< frame B, mm
   core::Vec3 normal;   ///< unit outward normal, frame B
   double area_mm2 = 0;
+  std::uint32_t facet = 0;  ///< the triangle of the part's mesh it lies on
 };
 
 /// A sub-block: samples [begin, end) of PartSurface::samples; a block: sub-blocks [begin, end)

@@ -355,7 +355,7 @@ std::vector<NamedMesh> read_ply(const Source& source) {
   return split_groups(source, vertices, ordered);
 }
 
-void write_ply(std::ostream& out, const std::vector<NamedMesh>& parts, bool ascii) {
+void write_ply(std::ostream& out, const std::vector<NamedMesh>& parts, bool ascii, const std::vector<Rgb>& face_colours) {
   std::size_t vertex_count = 0, face_count = 0;
   for (const NamedMesh& part : parts) {
     vertex_count += part.mesh.vertices.size();
@@ -368,7 +368,12 @@ void write_ply(std::ostream& out, const std::vector<NamedMesh>& parts, bool asci
   out << "element vertex " << vertex_count << "\n"
       << "property double x\nproperty double y\nproperty double z\n"
       << "element face " << face_count << "\n"
-      << "property list uchar int vertex_indices\nproperty int part\nend_header\n";
+      << "property list uchar int vertex_indices\nproperty int part\n";
+  const bool coloured = !face_colours.empty();
+  assert(!coloured || face_colours.size() == face_count);
+  if (coloured) out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  out << "end_header\n";
+  std::size_t face = 0;
   for (const NamedMesh& part : parts) {
     for (const Vec3& v : part.mesh.vertices) {
       if (ascii) {
@@ -383,13 +388,18 @@ void write_ply(std::ostream& out, const std::vector<NamedMesh>& parts, bool asci
   for (std::size_t i = 0; i < parts.size(); ++i) {
     for (const auto& t : parts[i].mesh.triangles) {
       if (ascii) {
-        out << "3 " << first_vertex + t[0] << ' ' << first_vertex + t[1] << ' ' << first_vertex + t[2] << ' ' << i
-            << '\n';
+        out << "3 " << first_vertex + t[0] << ' ' << first_vertex + t[1] << ' ' << first_vertex + t[2] << ' ' << i;
+        if (coloured)
+          for (const std::uint8_t c : face_colours[face]) out << ' ' << static_cast<int>(c);
+        out << '\n';
       } else {
         put_unsigned_le(out, 3, 1);
         for (std::uint32_t corner : t) put_unsigned_le(out, first_vertex + corner, 4);
         put_unsigned_le(out, i, 4);
+        if (coloured)
+          for (const std::uint8_t c : face_colours[face]) put_unsigned_le(out, c, 1);
       }
+      ++face;
     }
     first_vertex += parts[i].mesh.vertices.size();
   }

@@ -12,8 +12,8 @@
 namespace bitsim::core::mesh_formats {
 namespace {
 
-constexpr const char* names_array = "part_names";  // dataset FIELD array: one name per part
-constexpr const char* part_array = "part";         // cell array: the part of each cell
+constexpr const char* names_array = part_names_array;
+constexpr const char* part_array = part_cell_array;
 
 constexpr long long max_count = std::numeric_limits<std::uint32_t>::max();
 
@@ -495,44 +495,6 @@ std::vector<NamedMesh> read_vtk(const Source& source) {
     fail(source, cell_data_line, "CELL_DATA " + std::to_string(cell_data_count) + " for " + std::to_string(cells) +
                                      " cells");
   return split_groups(source, data.points, grouped_triangles(source, data));
-}
-
-void write_vtp(std::ostream& out, const std::vector<NamedMesh>& parts) {
-  std::size_t vertex_count = 0, triangle_count = 0;
-  for (const NamedMesh& part : parts) {
-    vertex_count += part.mesh.vertices.size();
-    triangle_count += part.mesh.triangles.size();
-  }
-  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n";
-  out << "<FieldData>\n<Array type=\"String\" Name=\"" << names_array << "\" NumberOfTuples=\"" << parts.size()
-      << "\" format=\"ascii\">\n";
-  // A String array's values are its names' bytes as numbers, each name ended by a 0.
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    for (unsigned char c : name_for_file(parts[i], i)) out << static_cast<int>(c) << ' ';
-    out << "0\n";
-  }
-  out << "</Array>\n</FieldData>\n";
-  out << "<Piece NumberOfPoints=\"" << vertex_count << "\" NumberOfPolys=\"" << triangle_count << "\">\n";
-  out << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const NamedMesh& part : parts)
-    for (const Vec3& v : part.mesh.vertices) {
-      put_point(out, v);
-      out << '\n';
-    }
-  out << "</DataArray>\n</Points>\n<Polys>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  std::size_t first_vertex = 0;
-  for (const NamedMesh& part : parts) {
-    for (const auto& t : part.mesh.triangles)
-      out << first_vertex + t[0] << ' ' << first_vertex + t[1] << ' ' << first_vertex + t[2] << '\n';
-    first_vertex += part.mesh.vertices.size();
-  }
-  out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::size_t t = 1; t <= triangle_count; ++t) out << 3 * t << '\n';
-  out << "</DataArray>\n</Polys>\n<CellData Scalars=\"" << part_array << "\">\n<DataArray type=\"Int32\" Name=\""
-      << part_array << "\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < parts.size(); ++i)
-    for (std::size_t t = 0; t < parts[i].mesh.triangles.size(); ++t) out << i << '\n';
-  out << "</DataArray>\n</CellData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
 }
 
 void write_vtk(std::ostream& out, const std::vector<NamedMesh>& parts) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.hpp"
+#include "core/mesh/mesh_io.hpp"
 
 namespace bitsim::core::mesh_formats {
 
@@ -35,11 +36,20 @@ std::vector<NamedMesh> read_vtk(const Source& source);
 void write_stl_ascii(std::ostream& out, const std::vector<NamedMesh>& parts);
 void write_stl_binary(std::ostream& out, const std::vector<NamedMesh>& parts);
 void write_obj(std::ostream& out, const std::vector<NamedMesh>& parts);
-void write_ply(std::ostream& out, const std::vector<NamedMesh>& parts, bool ascii);
+/// PLY faces carry `part`, and `red green blue` when `face_colours` holds one per triangle.
+void write_ply(std::ostream& out, const std::vector<NamedMesh>& parts, bool ascii, const std::vector<Rgb>& face_colours);
 void write_vtk(std::ostream& out, const std::vector<NamedMesh>& parts);
 /// VTK XML PolyData (.vtp, ASCII): one Piece holding every part, the cell array `part` giving each
-/// triangle's part and the field array `part_names` their names (as write_vtk). Written only.
-void write_vtp(std::ostream& out, const std::vector<NamedMesh>& parts);
+/// triangle's part and the field array `part_names` their names (as write_vtk), then
+/// `cell_arrays` (one value per triangle of all parts, in their order; checked by the caller).
+void write_vtp(std::ostream& out, const std::vector<NamedMesh>& parts, const std::vector<CellArray>& cell_arrays);
+/// What write_vtp wrote (mesh_io.hpp, read_vtp_file).
+VtpContents read_vtp(const Source& source);
+
+/// The VTK formats' names for a part's name (a dataset field array of strings) and for the part
+/// of each cell (a cell array).
+constexpr const char* part_names_array = "part_names";
+constexpr const char* part_cell_array = "part";
 
 // ---- text ---------------------------------------------------------------------------------
 

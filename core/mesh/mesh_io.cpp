@@ -98,6 +98,13 @@ std::vector<NamedMesh> read_mesh_file(const std::string& path) {
 void write_mesh_file(const std::string& path, const std::vector<NamedMesh>& parts,
                      const MeshWriteOptions& options) {
   const Format format = format_of(path);
+  if (!options.ply_face_colours.empty()) {
+    std::size_t triangles = 0;
+    for (const NamedMesh& part : parts) triangles += part.mesh.triangles.size();
+    if (format != Format::ply || options.ply_face_colours.size() != triangles)
+      throw RunError(path + ": " + std::to_string(options.ply_face_colours.size()) + " face colours for " +
+                     std::to_string(triangles) + " triangles" + (format != Format::ply ? " (PLY only)" : ""));
+  }
   const std::string partial = path + ".partial";
   std::ofstream out(partial, std::ios::binary | std::ios::trunc);
   if (!out) throw RunError(path + ": cannot create '" + partial + "': " + system_message());
@@ -109,7 +116,7 @@ void write_mesh_file(const std::string& path, const std::vector<NamedMesh>& part
         write_stl_ascii(out, parts);
       break;
     case Format::obj: write_obj(out, parts); break;
-    case Format::ply: write_ply(out, parts, options.ascii_ply); break;
+    case Format::ply: write_ply(out, parts, options.ascii_ply, options.ply_face_colours); break;
     case Format::vtk: write_vtk(out, parts); break;
   }
   out.close();
@@ -127,8 +134,20 @@ void write_mesh_file(const std::string& path, const std::vector<NamedMesh>& part
   }
 }
 
-void write_vtp_file(const std::string& path, const std::vector<NamedMesh>& parts) {
-  write_file_atomically(path, [&parts](std::ostream& out) { mesh_formats::write_vtp(out, parts); });
+void write_vtp_file(const std::string& path, const std::vector<NamedMesh>& parts,
+                    const std::vector<CellArray>& cell_arrays) {
+  std::size_t triangles = 0;
+  for (const NamedMesh& part : parts) triangles += part.mesh.triangles.size();
+  for (const CellArray& array : cell_arrays)
+    if (array.values.size() != triangles)
+      throw RunError(path + ": cell array " + array.name + " holds " + std::to_string(array.values.size()) +
+                     " values for " + std::to_string(triangles) + " triangles");
+  write_file_atomically(path, [&](std::ostream& out) { mesh_formats::write_vtp(out, parts, cell_arrays); });
+}
+
+VtpContents read_vtp_file(const std::string& path) {
+  const std::string bytes = read_whole_file(path);
+  return read_vtp({path, fs::path(path).stem().string(), bytes});
 }
 
 }  // namespace bitsim::core

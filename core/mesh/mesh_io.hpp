@@ -8,6 +8,8 @@
 /// indices, finite coordinates); whether a mesh is closed and outward is check_mesh's job
 /// (mesh_check.hpp).
 
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -50,10 +52,16 @@ bool is_mesh_file_path(const std::string& path);
 ///        or an out-of-range index, or holds no triangle at all.
 std::vector<NamedMesh> read_mesh_file(const std::string& path);
 
+/// A colour, 0 - 255 per channel.
+using Rgb = std::array<std::uint8_t, 3>;
+
 /// Options for write_mesh_file.
 struct MeshWriteOptions {
   bool binary_stl = false;  ///< STL: binary (float32; all parts merged, names lost) instead of ASCII
   bool ascii_ply = false;   ///< PLY: ASCII instead of binary little endian
+  /// PLY: a colour per triangle of all parts in their order (face properties red, green, blue,
+  /// which MeshLab and ParaView show), or none.
+  std::vector<Rgb> ply_face_colours;
 };
 
 /// Writes `parts` to `path` in the format of its extension, so that read_mesh_file gives the
@@ -77,9 +85,33 @@ struct MeshWriteOptions {
 void write_mesh_file(const std::string& path, const std::vector<NamedMesh>& parts,
                      const MeshWriteOptions& options = {});
 
+/// One value per triangle of a list of parts (in the parts' order, each part's in its own), under
+/// a name: what ParaView colours a .vtp by.
+struct CellArray {
+  std::string name;
+  std::vector<double> values;
+};
+
 /// Writes `parts` as VTK XML PolyData (.vtp, what a ParaView .pvd series indexes), as
-/// write_mesh_file writes (atomically, names as there). bitsim writes .vtp but does not read it.
-/// @throw RunError naming the file when it cannot be created, written or renamed.
-void write_vtp_file(const std::string& path, const std::vector<NamedMesh>& parts);
+/// write_mesh_file writes (atomically, names as there): ASCII, one Piece holding every part's
+/// points and triangles, the cell array `part` (each triangle's part index), the field array
+/// `part_names` (their names), then `cell_arrays` (Float64).
+/// @throw RunError naming the file when it cannot be created, written or renamed, or a cell array
+///        does not hold one value per triangle.
+void write_vtp_file(const std::string& path, const std::vector<NamedMesh>& parts,
+                    const std::vector<CellArray>& cell_arrays = {});
+
+/// A .vtp file's parts and cell arrays (without `part`), as read_vtp_file reads them.
+struct VtpContents {
+  std::vector<NamedMesh> parts;  ///< each holding only the vertices its triangles use, in file order
+  std::vector<CellArray> cell_arrays;
+};
+
+/// Reads a .vtp as write_vtp_file writes it (ASCII PolyData of triangles, parts by the `part`
+/// cell array, named by `part_names`; every other one-component cell array kept), so that bitsim
+/// reads back its own .vtp (the report reads bit_rubbing.vtp). Triangles keep their file order
+/// within a part; parts come in increasing `part`.
+/// @throw InputError naming the file (and line) when it is missing or not such a file.
+VtpContents read_vtp_file(const std::string& path);
 
 }  // namespace bitsim::core

@@ -5,6 +5,7 @@
 /// layer and the writers.
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,13 @@ struct CutRecord {
   Vec3 velocity_mm_s = Vec3::Zero(); ///< of the bit material point at the centroid
 };
 
+/// Where on a contact part the rock is: one facet of the part's mesh (its index in
+/// Part::mesh.triangles) and its area inside the rock.
+struct FacetContact {
+  std::uint32_t facet = 0;
+  float area_mm2 = 0;
+};
+
 /// Interference of a contact part with the current rock at the end of one step.
 struct ContactRecord {
   double overlap_volume_mm3 = 0;
@@ -42,6 +50,9 @@ struct ContactRecord {
   Vec3 centroid = Vec3::Zero();      ///< of the contact patch, mm, W
   Vec3 velocity_mm_s = Vec3::Zero(); ///< of the bit material point at the centroid
   int patches = 0;                   ///< connected contact patches
+  /// The patch facet by facet, ascending by facet; the areas sum to area_mm2 (to float
+  /// rounding). What the rubbing map (core/results/rubbing_map.hpp) accumulates.
+  std::vector<FacetContact> facets;
 };
 
 /// One part over one step. Exactly one of cut / contact is meaningful, per the part's role.

@@ -5,6 +5,7 @@
 
 #include "core/base/error.hpp"
 #include "core/base/file_output.hpp"
+#include "core/results/rubbing_map.hpp"
 
 namespace bitsim::core {
 namespace {
@@ -37,9 +38,10 @@ fs::path prepare_folder(const std::string& out_dir) {
 }  // namespace
 
 nlohmann::ordered_json write_results(const std::string& out_dir, const Case& c, const RunResult& run,
-                                     const RunTiming& timing) {
+                                     const RunTiming& timing, bool with_rubbing_map) {
   // Computed before anything is touched, so that a failure here leaves an older result whole.
   nlohmann::ordered_json summary_content = summary_json(c, run, timing);
+  const RubbingMap map = with_rubbing_map ? rubbing_map(c, run) : RubbingMap{};
   const std::string summary = summary_content.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 
   const fs::path dir = prepare_folder(out_dir);
@@ -62,6 +64,15 @@ nlohmann::ordered_json write_results(const std::string& out_dir, const Case& c, 
       write_file((staging / name).string(), [&, writer = writer](std::ostream& out) { writer(out, c, run); });
     write_file((staging / summary_name).string(), [&](std::ostream& out) { out << summary; });
     for (const auto& [name, writer] : tables) move_into_place(staging / name, dir / name);
+    for (const char* name : {rubbing_vtp_name, rubbing_ply_name}) {
+      // An older result's map goes with it; a new one comes in its place.
+      fs::remove(dir / name, ec);
+      if (ec) fail(dir / name, "remove the older result's rubbing map", ec.message());
+    }
+    if (with_rubbing_map) {
+      write_rubbing_files(staging.string(), c.bit(), map);
+      for (const char* name : {rubbing_vtp_name, rubbing_ply_name}) move_into_place(staging / name, dir / name);
+    }
     move_into_place(staging / summary_name, dir / summary_name);
   } catch (...) {
     fs::remove_all(staging, ec);

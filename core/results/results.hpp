@@ -40,7 +40,8 @@
 ///           depth_mm, ft_N, fn_N (statistics objects), out_of_rock_pct (the share of the
 ///           statistics steps in which it removed nothing), substrate_rubbing_mm3}],
 /// contacts [{part, role, max_volume_mm3, max_area_mm2, max_penetration_mm, max_fn_N,
-///            mean_fn_N (normal force, mean over the measured steps), steps_in_contact}], one
+///            mean_fn_N (normal force, mean over the measured steps), steps_in_contact,
+///            rubbing_work_J (friction work over the measured steps, rubbing_map.hpp)}], one
 ///            per contact part (every role but cutter), zeros when never in contact,
 /// flags [{part (name, null when the flag names no part), reason, t0_s, t1_s,
 ///         box_mm [xmin, ymin, zmin, xmax, ymax, zmax], value}] from every step, warm-up
@@ -70,8 +71,9 @@ struct RunTiming {
 };
 
 /// Writes summary.json, steps.csv, cutters.csv and contacts.csv of `run` (a run of `c`: one
-/// record and one force per part per step) into `out_dir` (created with its parents when
-/// missing), so that an interrupted write never leaves a complete-looking
+/// record and one force per part per step), and, `with_rubbing_map`, bit_rubbing.vtp and
+/// bit_rubbing.ply (rubbing_map.hpp; an older result's are removed either way), into `out_dir`
+/// (created with its parents when missing), so that an interrupted write never leaves a complete-looking
 /// folder: an older summary.json in `out_dir` is deleted first, every file is written into
 /// `out_dir/.partial/` and then renamed into place, summary.json last (its presence marks a
 /// complete result), and `.partial/` is removed. Other files in `out_dir` are left alone.
@@ -81,7 +83,7 @@ struct RunTiming {
 ///        moved into place may remain, marked incomplete by the missing summary.
 /// @return the summary written.
 nlohmann::ordered_json write_results(const std::string& out_dir, const Case& c, const RunResult& run,
-                                     const RunTiming& timing);
+                                     const RunTiming& timing, bool with_rubbing_map = true);
 
 /// The content of summary.json (see the file comment).
 nlohmann::ordered_json summary_json(const Case& c, const RunResult& run, const RunTiming& timing);

@@ -3,10 +3,12 @@
 #include <cassert>
 #include <cmath>
 #include <filesystem>
+#include <numeric>
 
 #include "core/results/results.hpp"
 
 #include "core/results/flags.hpp"
+#include "core/results/rubbing_map.hpp"
 #include "core/base/units.hpp"
 
 #ifndef BITSIM_VERSION
@@ -150,7 +152,7 @@ Json cutter_json(const Case& c, const RunResult& run, int cutter_index,
   return j;
 }
 
-Json contacts_json(const Bit& bit, const std::vector<const StepResult*>& measured) {
+Json contacts_json(const Bit& bit, const std::vector<const StepResult*>& measured, const RubbingMap& map) {
   Json contacts = Json::array();
   for (std::size_t p = 0; p < bit.parts.size(); ++p) {
     const Part& part = bit.parts[p];
@@ -173,7 +175,8 @@ Json contacts_json(const Bit& bit, const std::vector<const StepResult*>& measure
                             {"max_penetration_mm", penetration},
                             {"max_fn_N", force},
                             {"mean_fn_N", measured.empty() ? 0.0 : force_sum / static_cast<double>(measured.size())},
-                            {"steps_in_contact", in_contact}});
+                            {"steps_in_contact", in_contact},
+                            {"rubbing_work_J", std::accumulate(map.work_J[p].begin(), map.work_J[p].end(), 0.0)}});
   }
   return contacts;
 }
@@ -262,7 +265,7 @@ nlohmann::ordered_json summary_json(const Case& c, const RunResult& run, const R
   Json cutters = Json::array();
   for (std::size_t k = 0; k < bit.cutters.size(); ++k) cutters.push_back(cutter_json(c, run, static_cast<int>(k), measured));
   s["cutters"] = std::move(cutters);
-  s["contacts"] = contacts_json(bit, measured);
+  s["contacts"] = contacts_json(bit, measured, rubbing_map(c, run));
   s["flags"] = flags_json(bit, run);
   return s;
 }

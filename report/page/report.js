@@ -1,5 +1,5 @@
 // The report page (report/report_page.hpp): draws report.json's data, embedded in the page, with
-// Chart.js. Every number drawn is in the data as it is; what the page computes is only colours,
+// Chart.js and, for the bit in 3D, three.js. Every number drawn is in the data as it is; what the page computes is only colours,
 // normalisation of the spider graph's axes (stated on the page) and layout.
 'use strict';
 
@@ -225,8 +225,123 @@ function rubbing(result, parent) {
     element('p', {class: 'note', text: 'No contact part touched the rock in the measured steps.'}, parent);
     return;
   }
-  table(parent, ['part', 'role', 'max area mm²', 'max penetration mm', 'max F_n N', 'mean F_n N', 'in contact %'],
-        touching.map((r) => [r.part, r.role, r.max_area_mm2, r.max_penetration_mm, r.max_fn_N, r.mean_fn_N, r.contact_pct]));
+  table(parent, ['part', 'role', 'max area mm²', 'max penetration mm', 'max F_n N', 'mean F_n N', 'in contact %', 'rubbing work J'],
+        touching.map((r) => [r.part, r.role, r.max_area_mm2, r.max_penetration_mm, r.max_fn_N, r.mean_fn_N, r.contact_pct,
+                             r.rubbing_work_J]));
+}
+
+// Where the bit rubbed, in 3D (three.js): each facet of a contact part coloured by its share of
+// the measured time in contact, or by its rubbing work; cutting parts and facets never in
+// contact grey. The colour stops come with the data (the coloured PLY uses the same).
+function rubbingView(result, parent) {
+  const v = result.rubbing_view;
+  element('h3', {text: 'Where the bit rubbed'}, parent);
+  if (!v) {
+    element('p', {class: 'note', text: 'This result has no rubbing map (bit_rubbing.vtp): a sweep\'s set, or a result ' +
+      'of an older bitsim. Run the case with simulate to see it.'}, parent);
+    return;
+  }
+  const quantities = {contact_share_pct: 'share of the measured time in contact %', rubbing_work_J: 'rubbing work J'};
+  const pick = element('select', {}, element('label', {text: 'colour by'}, parent));
+  for (const [k, text] of Object.entries(quantities)) element('option', {value: k, text}, pick);
+  element('p', {class: 'note', text: 'The bit in its own frame, face down; drag to turn, wheel to zoom, right-drag to ' +
+    'pan; hover a facet for its part and numbers. Also in the results folder as bit_rubbing.vtp (ParaView) and ' +
+    'bit_rubbing.ply (coloured by the share of time in contact).'}, parent);
+  const box = element('div', {class: 'view3d'}, parent);
+  const drawing = element('canvas', {'data-figure': slug(`${figurePrefix} rubbing map`)}, box);
+  const tip = element('div', {class: 'tip'}, box);
+  const legend = element('div', {class: 'legend'}, parent);
+  let renderer;
+  try {
+    renderer = new THREE.WebGLRenderer({canvas: drawing, antialias: true, preserveDrawingBuffer: true});
+  } catch (e) {
+    box.remove();
+    element('p', {class: 'note', text: 'This browser draws no WebGL: the 3D view is not shown (open bit_rubbing.vtp ' +
+      'in ParaView).'}, parent);
+    return;
+  }
+  renderer.setClearColor(0xffffff);
+  const triangles = v.part.length;
+  const positions = new Float32Array(9 * triangles), colours = new Float32Array(9 * triangles);
+  for (let t = 0; t < triangles; ++t)
+    for (let k = 0; k < 3; ++k) {
+      const corner = v.triangles[3 * t + k];
+      for (let a = 0; a < 3; ++a) positions[9 * t + 3 * k + a] = v.positions[3 * corner + a];
+    }
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+  geometry.setAttribute('color', new THREE.BufferAttribute(colours, 3));
+  geometry.computeVertexNormals();  // unshared corners: flat facets
+  geometry.computeBoundingSphere();
+  const scene = new THREE.Scene();
+  scene.add(new THREE.Mesh(geometry, new THREE.MeshLambertMaterial({vertexColors: THREE.VertexColors,
+                                                                    side: THREE.DoubleSide})));
+  scene.add(new THREE.AmbientLight(0xffffff, 0.55));
+  const {center, radius} = geometry.boundingSphere;
+  const camera = new THREE.PerspectiveCamera(30, 1, radius / 100, radius * 20);
+  camera.up.set(0, 0, 1);
+  // From below and a little aside (the face, its blades and the gauge pads at once), far enough
+  // for the bit's bounding sphere to fill the height of the view.
+  const away = new THREE.Vector3(0.35, -0.5, -0.8).normalize().multiplyScalar(radius / Math.sin(15 * Math.PI / 180));
+  camera.position.copy(center).add(away);
+  const light = new THREE.DirectionalLight(0xffffff, 0.6);
+  camera.add(light);
+  scene.add(camera);
+  const controls = new THREE.OrbitControls(camera, drawing);
+  controls.target.copy(center);
+  const render = () => renderer.render(scene, camera);
+  const resize = () => {
+    renderer.setSize(box.clientWidth, box.clientHeight, false);
+    camera.aspect = box.clientWidth / Math.max(1, box.clientHeight);
+    camera.updateProjectionMatrix();
+    render();
+  };
+  controls.addEventListener('change', render);
+  controls.update();
+  const rgbOf = (share) => {
+    if (!(share > 0)) return v.never_in_contact_rgb;
+    const stops = v.colour_scale, s = Math.min(share, stops[stops.length - 1].share_pct);
+    let i = 1;
+    while (i + 1 < stops.length && stops[i].share_pct < s) ++i;
+    const lo = stops[i - 1], hi = stops[i], w = (s - lo.share_pct) / (hi.share_pct - lo.share_pct);
+    return lo.rgb.map((c, k) => c + w * (hi.rgb[k] - c));
+  };
+  const draw = () => {
+    const key = pick.value;
+    const values = v[key];
+    let top = 0;
+    for (let t = 0; t < triangles; ++t) if (v.parts[v.part[t]].contact_part) top = Math.max(top, values[t]);
+    // Work on the share's scale: the largest a facet took is the top stop.
+    const scale = key === 'contact_share_pct' || top === 0 ? 1 : v.colour_scale[v.colour_scale.length - 1].share_pct / top;
+    for (let t = 0; t < triangles; ++t) {
+      const rgb = v.parts[v.part[t]].contact_part ? rgbOf(values[t] * scale) : v.never_in_contact_rgb;
+      for (let k = 0; k < 3; ++k) for (let a = 0; a < 3; ++a) colours[9 * t + 3 * k + a] = rgb[a] / 255;
+    }
+    geometry.attributes.color.needsUpdate = true;
+    legend.replaceChildren();
+    const gradient = v.colour_scale.map((stop) => `rgb(${stop.rgb.join(',')}) ${stop.share_pct}%`).join(', ');
+    element('span', {text: 'never in contact', class: 'swatch', style: `background: rgb(${v.never_in_contact_rgb.join(',')})`}, legend);
+    element('span', {text: '0', class: 'end'}, legend);
+    element('span', {class: 'bar', style: `background: linear-gradient(to right, ${gradient})`}, legend);
+    element('span', {text: key === 'contact_share_pct' ? '100 %' : `${number(top)} J`, class: 'end'}, legend);
+    render();
+  };
+  const ray = new THREE.Raycaster(), pointer = new THREE.Vector2();
+  drawing.addEventListener('mousemove', (event) => {
+    const r = drawing.getBoundingClientRect();
+    pointer.set(((event.clientX - r.left) / r.width) * 2 - 1, -((event.clientY - r.top) / r.height) * 2 + 1);
+    ray.setFromCamera(pointer, camera);
+    const hit = ray.intersectObjects(scene.children)[0];
+    if (!hit) { tip.textContent = ''; return; }
+    const t = hit.faceIndex, part = v.parts[v.part[t]];
+    tip.textContent = part.contact_part
+      ? `${part.name}: in contact ${number(v.contact_share_pct[t], 2)} % of the time, rubbing work ${number(v.rubbing_work_J[t])} J`
+      : `${part.name} (cuts)`;
+  });
+  pick.addEventListener('change', draw);
+  window.addEventListener('resize', resize);
+  draw();
+  resize();
 }
 
 function flags(result, parent) {
@@ -318,6 +433,7 @@ data.results.forEach((result, k) => {
   loadsOverTime(result, section);
   dynamicCurves(result, section);
   rubbing(result, section);
+  rubbingView(result, section);
   flags(result, section);
 });
 

@@ -33,7 +33,7 @@ ExactSolid labelled_box(const Vec3& min, const Vec3& max, int label, const std::
 }
 
 TEST(ExactSolid, AMovedSolidKeepsItsVolumeAndLandsWhereItsMeshDoes) {
-  const ExactSolid cube = labelled_box({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, face_label::part, "cube");
+  const ExactSolid cube = labelled_box({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, face_label::part_facet, "cube");
   const core::Pose pose = turned(30, {4, 5, 6});
   const ExactSolid moved = cube.transformed(pose);
   EXPECT_NEAR(moved.volume(), 1, 1e-14);
@@ -45,7 +45,7 @@ TEST(ExactSolid, AMovedSolidKeepsItsVolumeAndLandsWhereItsMeshDoes) {
 
 TEST(ExactSolid, AMovedSolidRoundedToDoublesIsItsMeshMovedWithItsLabels) {
   const core::TriangleMesh mesh = test::box_mesh({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5});
-  const ExactSolid cube = labelled_box({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, face_label::part, "cube");
+  const ExactSolid cube = labelled_box({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, face_label::part_facet, "cube");
   const core::Pose pose = turned(30, {4, 5, 6});
   const std::optional<ExactSolid> moved = cube.transformed_to_doubles(pose);
   ASSERT_TRUE(moved);
@@ -56,14 +56,14 @@ TEST(ExactSolid, AMovedSolidRoundedToDoublesIsItsMeshMovedWithItsLabels) {
   ASSERT_EQ(surface.mesh.vertices.size(), expected.vertices.size());
   for (std::size_t v = 0; v < expected.vertices.size(); ++v) EXPECT_EQ(surface.mesh.vertices[v], expected.vertices[v]);
   EXPECT_EQ(surface.mesh.triangles, expected.triangles);
-  EXPECT_EQ(surface.labels, std::vector<int>(12, face_label::part));
+  EXPECT_EQ(surface.labels, std::vector<int>(12, face_label::part_facet));
 }
 
 // Each case against ExactSolid::intersection and against its closed form.
 TEST(IndexedSolid, GivesWhatTheBooleanGivesInsideOutsideAcrossAndAround) {
   const ExactSolid block = labelled_box({0, 0, 0}, {10, 10, 10}, 0, "block");
   const IndexedSolid indexed(block);
-  const ExactSolid cube = labelled_box({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, face_label::part, "cube");
+  const ExactSolid cube = labelled_box({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, face_label::part_facet, "cube");
   using Relation = IndexedSolid::Relation;
   struct Case {
     const char* name;
@@ -78,7 +78,7 @@ TEST(IndexedSolid, GivesWhatTheBooleanGivesInsideOutsideAcrossAndAround) {
       {"beside, boxes overlapping", cube.transformed(turned(45, {10.6, 10.6, 5}, Vec3::UnitZ())), 0, Relation::apart},
       {"inside", cube.transformed(turned(30, {4, 5, 6})), 1, Relation::inside},
       {"across a face", cube.transformed(turned(0, {10, 5, 5})), 0.5, Relation::crossing},
-      {"around", labelled_box({-1, -1, -1}, {11, 11, 11}, face_label::part, "around"), 1000, Relation::crossing},
+      {"around", labelled_box({-1, -1, -1}, {11, 11, 11}, face_label::part_facet, "around"), 1000, Relation::crossing},
   };
   for (const Case& c : cases) {
     EXPECT_EQ(indexed.relation(c.part), c.relation) << c.name;
@@ -92,7 +92,7 @@ TEST(IndexedSolid, GivesWhatTheBooleanGivesInsideOutsideAcrossAndAround) {
       const LabelledMesh m = s.labelled_mesh();
       double area = 0;
       for (std::size_t t = 0; t < m.labels.size(); ++t)
-        if (m.labels[t] == face_label::part) area += 0.5 * core::triangle_normal(m.mesh, t).norm();
+        if (face_label::is_part(m.labels[t])) area += 0.5 * core::triangle_normal(m.mesh, t).norm();
       return area;
     };
     EXPECT_NEAR(part_area(fast), part_area(boolean), 1e-12) << c.name;

@@ -10,7 +10,8 @@ quick=(--quiet --set voxel.size=1 --set run.step_deg=6 --set run.warmup_revoluti
 "$BITSIM" report "$WORK/before" "$WORK/after" "$WORK/rake" --out "$WORK/report" > "$WORK/out.txt"
 grep -q "wrote $WORK/report/index.html and $WORK/report/report.json" "$WORK/out.txt" || fail "$(cat "$WORK/out.txt")"
 [ -s "$WORK/report/report.json" ] || fail "no report.json"
-grep -qE 'https?://' "$WORK/report/index.html" && fail "the page names a web address"
+grep -oE 'https?://[^"]*' "$WORK/report/index.html" | grep -vq '^http://www\.w3\.org/' &&
+  fail "the page names a web address (beyond XML namespace names)"
 
 expect_exit 2 "nowhere: no such results folder" -- "$BITSIM" report "$WORK/nowhere" --out "$WORK/r2"
 mkdir -p "$WORK/empty"
@@ -22,9 +23,11 @@ if [ -z "$browser" ]; then
   echo "SKIPPED: chromium is not installed (scripts/setup.sh installs it): the page was not opened"
   exit 77
 fi
-# Every chart as a PNG: 11 per result, the spider graph, 2 per sweep.
-[ "$(ls "$WORK/report/figures" | wc -l)" -eq 25 ] || fail "figures: $(ls "$WORK/report/figures" | tr '\n' ' ')"
-grep -q "figures: 25 written in $WORK/report/figures" "$WORK/out.txt" || fail "$(cat "$WORK/out.txt")"
+# Every chart as a PNG: 11 per result and its 3D rubbing map, the spider graph, 2 per sweep.
+[ "$(ls "$WORK/report/figures" | wc -l)" -eq 27 ] || fail "figures: $(ls "$WORK/report/figures" | tr '\n' ' ')"
+grep -q "figures: 27 written in $WORK/report/figures" "$WORK/out.txt" || fail "$(cat "$WORK/out.txt")"
+# The 3D view drew the bit: its PNG is far from a blank canvas's few kB.
+[ "$(stat -c %s "$WORK/report/figures/result-1-rubbing-map.png")" -gt 30000 ] || fail "the rubbing map looks blank"
 for png in "$WORK/report/figures/"*.png; do
   [ "$(head -c 8 "$png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "$png is not a PNG"
 done
@@ -37,7 +40,7 @@ fi
 # The page's script ran to its end: it marks the body when every chart is made.
 grep -q 'data-drawn="yes"' "$WORK/dom.html" || fail "the page's script did not run to its end"
 # The script ran: every section's headings are in the page it built.
-for heading in "Sweep $WORK/rake" "rank the sets by" "Designs side by side" "Cutter graph" "Load swing" "Bit loads over time" "Dynamic curves" "Rubbing"; do
+for heading in "Sweep $WORK/rake" "rank the sets by" "Designs side by side" "Cutter graph" "Load swing" "Bit loads over time" "Dynamic curves" "Rubbing" "Where the bit rubbed"; do
   grep -q "$heading" "$WORK/dom.html" || fail "the page has no '$heading'"
 done
 timeout 120 "$browser" --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1200,2400 \

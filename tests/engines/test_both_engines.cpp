@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -140,6 +141,46 @@ TEST_P(BothEngines, GaugeOffsetPenetration) {
     std::printf("%s, offset %.2f mm: %s penetrates %.4f mm\n", e.name.c_str(), offset_mm, pad.c_str(), deepest);
     EXPECT_EQ(pad, "gauge_1");
     EXPECT_NEAR(deepest, offset_mm - relief_mm, e.penetration_tolerance_mm);
+    // Where on the pad: its facets in the rock, ascending, summing to the contact's area. The
+    // pad's outer face (facing the displacement) lies wholly in the rock: each of its facets
+    // with its whole area. The rest is the band of the faces that meet it, no wider than the
+    // penetration: at most the outer face's perimeter times the deepest point.
+    std::size_t p = 0;
+    while (bit.parts[p].name != "gauge_1") ++p;
+    const core::ContactRecord& contact = out.parts[p].contact;
+    const core::TriangleMesh& mesh = bit.parts[p].mesh;
+    const core::Vec3 toward(std::cos(azimuth), std::sin(azimuth), 0);
+    const auto is_outer = [&](std::size_t t) { return core::triangle_normal(mesh, t).normalized().dot(toward) > 0.5; };
+    const auto area_of = [&](std::size_t t) { return 0.5 * core::triangle_normal(mesh, t).norm(); };
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> outer_edges;  // how many outer facets hold each
+    double outer_area = 0;
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+      if (!is_outer(t)) continue;
+      outer_area += area_of(t);
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = mesh.triangles[t][k], b = mesh.triangles[t][(k + 1) % 3];
+        ++outer_edges[{std::min(a, b), std::max(a, b)}];
+      }
+    }
+    double perimeter = 0;
+    for (const auto& [edge, count] : outer_edges)
+      if (count == 1) perimeter += (mesh.vertices[edge.first] - mesh.vertices[edge.second]).norm();
+    double sum = 0, outer = 0;
+    for (std::size_t i = 0; i < contact.facets.size(); ++i) {
+      const core::FacetContact& f = contact.facets[i];
+      ASSERT_LT(f.facet, mesh.triangles.size());
+      if (i > 0) {
+        EXPECT_LT(contact.facets[i - 1].facet, f.facet);
+      }
+      EXPECT_LE(f.area_mm2, area_of(f.facet) * (1 + 1e-6));
+      sum += f.area_mm2;
+      if (is_outer(f.facet)) outer += f.area_mm2;
+    }
+    EXPECT_NEAR(sum, contact.area_mm2, 1e-5 * contact.area_mm2);
+    EXPECT_NEAR(outer, outer_area, 1e-3 * outer_area);
+    EXPECT_LE(sum - outer, perimeter * (deepest + e.penetration_tolerance_mm));
+    std::printf("  outer face %.1f of %.1f mm2 in the rock, %.1f mm2 on the faces that meet it (perimeter %.1f mm)\n",
+                outer, outer_area, sum - outer, perimeter);
   }
 }
 

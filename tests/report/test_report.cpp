@@ -17,6 +17,7 @@
 #include "engines/engine_factory.hpp"
 #include "report/report_data.hpp"
 #include "report/report_page.hpp"
+#include "report/rubbing_view.hpp"
 #include "tests/core/test_support.hpp"
 
 namespace bitsim {
@@ -146,6 +147,52 @@ TEST(Report, RubbingPartsAndTheirShareOfStepsInContact) {
   EXPECT_TRUE(substrate);
 }
 
+// The 3D view: the bit's own facets in order, each contact facet's share of the measured steps
+// in contact counted here from the step records, and each part's rubbing work against its
+// friction force times the sliding distance of its patch's centroid.
+TEST(Report, TheRubbingViewHoldsEachFacetsTimeInContact) {
+  const Reported& r = reported();
+  const Json& view = r.report["results"][0]["rubbing_view"];
+  ASSERT_TRUE(view.is_object());
+  const core::Bit& bit = r.c.bit();
+  ASSERT_EQ(view["parts"].size(), bit.parts.size());
+  std::size_t first_triangle = 0, first_vertex = 0, contact_facets = 0;
+  for (std::size_t p = 0; p < bit.parts.size(); ++p) {
+    const core::Part& part = bit.parts[p];
+    EXPECT_EQ(view["parts"][p]["name"], part.name);
+    EXPECT_EQ(view["parts"][p]["contact_part"].get<bool>(), !core::removes_rock(part.role)) << part.name;
+    const core::Vec3& v0 = part.mesh.vertices[part.mesh.triangles[0][0]];
+    const std::size_t corner = view["triangles"][3 * first_triangle].get<std::size_t>();
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(view["positions"][3 * corner + k].get<double>(), v0[k], 0.5 * report::view_rounding_mm) << part.name;
+    if (!core::removes_rock(part.role)) {
+      std::vector<int> steps_in_contact(part.mesh.triangles.size(), 0);
+      double work_J = 0;
+      for (const core::StepResult* s : r.measured()) {
+        for (const core::FacetContact& f : s->interactions.parts[p].contact.facets) steps_in_contact[f.facet] += f.area_mm2 > 0;
+        const core::ContactRecord& c = s->interactions.parts[p].contact;
+        if (c.area_mm2 <= 0) continue;
+        const core::Vec3 n = c.normal.normalized();
+        const core::Vec3 sliding = c.velocity_mm_s - c.velocity_mm_s.dot(n) * n;
+        work_J += s->forces[p].tangential_N * sliding.norm() * (s->t1_s - s->t0_s) / 1000;
+      }
+      double view_work = 0;
+      for (std::size_t t = 0; t < part.mesh.triangles.size(); ++t) {
+        const double expected = 100.0 * steps_in_contact[t] / static_cast<double>(r.measured().size());
+        EXPECT_NEAR(view["contact_share_pct"][first_triangle + t].get<double>(), expected, 0.005 + 1e-9) << part.name << " " << t;
+        view_work += view["rubbing_work_J"][first_triangle + t].get<double>();
+        contact_facets += steps_in_contact[t] > 0;
+      }
+      EXPECT_NEAR(view_work, work_J, 0.02 * work_J + 1e-9) << part.name;
+    }
+    first_triangle += part.mesh.triangles.size();
+    first_vertex += part.mesh.vertices.size();
+  }
+  EXPECT_EQ(view["part"].size(), first_triangle);
+  EXPECT_EQ(view["positions"].size(), 3 * first_vertex);
+  EXPECT_GT(contact_facets, 0u);
+}
+
 // Each cutter's row of the swing map holds its section at each measured step (not reduced here).
 TEST(Report, TheSwingMapHoldsEveryCuttersSection) {
   const Reported& r = reported();
@@ -192,7 +239,9 @@ TEST(Report, NoNameCanBreakThePage) {
 TEST(Report, ThePageIsSelfContained) {
   const std::string page = report::report_page(reported().report);
   EXPECT_NE(page.find("Content-Security-Policy\" content=\"default-src 'none';"), std::string::npos);
-  EXPECT_EQ(page.find("http://"), std::string::npos);
+  // XML namespace names (three.js makes its elements in XHTML's) are the only ones, never fetched.
+  for (std::size_t at = page.find("http://"); at != std::string::npos; at = page.find("http://", at + 1))
+    EXPECT_EQ(page.compare(at, 18, "http://www.w3.org/"), 0) << page.substr(at, 60);
   EXPECT_EQ(page.find("https://"), std::string::npos);
   EXPECT_EQ(page.find("<!--bitsim:"), std::string::npos);
   // The data sits whole inside its script element.

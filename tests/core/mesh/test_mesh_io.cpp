@@ -502,6 +502,65 @@ TEST_F(MeshIo, VtkErrorsGiveFileLineAndCause) {
   }
 }
 
+// bitsim's own .vtp: parts, names and exact coordinates, and its cell arrays in the parts' order.
+TEST_F(MeshIo, VtpRoundTripKeepsPartsNamesCoordinatesAndCellArrays) {
+  auto parts = sample_parts();
+  parts.push_back({"50% worn\tcutter", test::corner_tetrahedron()});
+  std::size_t triangles = 0;
+  for (const NamedMesh& p : parts) triangles += p.mesh.triangles.size();
+  CellArray share{"share", {}};
+  for (std::size_t t = 0; t < triangles; ++t) share.values.push_back(0.1 * static_cast<double>(t) + 1e-17);
+  write_vtp_file(file("bit.vtp"), parts, {share});
+  const VtpContents read = read_vtp_file(file("bit.vtp"));
+  ASSERT_EQ(read.parts.size(), parts.size());
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    EXPECT_EQ(read.parts[i].name, parts[i].name) << i;
+    EXPECT_EQ(read.parts[i].mesh.vertices, parts[i].mesh.vertices) << parts[i].name;
+    EXPECT_EQ(read.parts[i].mesh.triangles, parts[i].mesh.triangles) << parts[i].name;
+  }
+  ASSERT_EQ(read.cell_arrays.size(), 1u);
+  EXPECT_EQ(read.cell_arrays[0].name, "share");
+  EXPECT_EQ(read.cell_arrays[0].values, share.values);
+  EXPECT_THROW(write_vtp_file(file("short.vtp"), parts, {{"short", {1.0}}}), RunError);
+}
+
+TEST_F(MeshIo, VtpErrorsNameTheFileAndLine) {
+  const std::string head = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\">\n<PolyData>\n";
+  const std::string points = "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n"
+                             "0 0 0\n1 0 0\n0 1 0\n</DataArray>\n</Points>\n";
+  const auto polys = [](const std::string& connectivity, const std::string& offsets) {
+    return "<Polys>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n" + connectivity +
+           "\n</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n" + offsets +
+           "\n</DataArray>\n</Polys>\n";
+  };
+  const std::string piece = "<Piece NumberOfPoints=\"3\" NumberOfPolys=\"1\">\n";
+  const std::string tail = "</Piece>\n</PolyData>\n</VTKFile>\n";
+  struct Case {
+    std::string text, expected;
+  };
+  const std::vector<Case> cases = {
+      {"<VTKFile type=\"UnstructuredGrid\">\n</VTKFile>\n", ": not VTK XML PolyData (no <VTKFile type=\"PolyData\">)"},
+      {head + "<Piece NumberOfPoints=\"x\" NumberOfPolys=\"1\">\n" + points + polys("0 1 2", "3") + tail,
+       ":4: NumberOfPoints 'x' is not a count"},
+      {head + piece + points + polys("0 1 2", "4") + tail, ":12: polygon 0 is not a triangle; bitsim's .vtp hold triangles"},
+      {head + piece + points + polys("0 1 3", "3") + tail, ":12: point index 3 is not an index below 3"},
+      {head + piece + points + polys("0 1", "3") + tail, ":12: connectivity holds 2 indices for 1 triangles"},
+      {head + piece + "<Points>\n<DataArray format=\"binary\">\nAAAA\n</DataArray>\n</Points>\n" + polys("0 1 2", "3") +
+           tail, ":6: Points: format 'binary'; bitsim reads ASCII .vtp only"},
+      {head + piece + "<Points>\n<DataArray format=\"ascii\">\n0 0 0 1 0 nan 0 1 0\n</DataArray>\n</Points>\n" +
+           polys("0 1 2", "3") + tail, ":6: Points: 'nan' is not a finite number"},
+      {head + piece + points + polys("0 1 2", "3") +
+           "<CellData>\n<DataArray Name=\"share\" format=\"ascii\">\n1 2\n</DataArray>\n</CellData>\n" + tail,
+       ":21: cell array share holds 2 values for 1 triangles"},
+      {head + piece + points + tail, ": no <Polys> where a .vtp has one"},
+      {head + piece + "<Points>\n<DataArray>\n0 0 0\n</Points>\n" + tail, ":6: <DataArray> has no </DataArray>"},
+  };
+  for (const Case& c : cases) {
+    const std::string path = write_bytes("bad.vtp", c.text);
+    EXPECT_EQ(input_error_of([&] { read_vtp_file(path); }), path + c.expected) << c.text;
+  }
+}
+
 // Every strict prefix of a binary file is an error, never a crash or a silently short mesh.
 TEST_F(MeshIo, EveryTruncationOfABinaryFileIsAnInputError) {
   const std::vector<NamedMesh> parts = {{"tetra", test::corner_tetrahedron()}};

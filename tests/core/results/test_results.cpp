@@ -12,6 +12,7 @@
 
 #include "core/base/error.hpp"
 #include "core/base/units.hpp"
+#include "tests/core/fake_rotary.hpp"
 #include "tests/core/mesh_shapes.hpp"
 #include "tests/core/test_support.hpp"
 
@@ -58,22 +59,7 @@ Bit two_cutter_bit() {
   return bit;
 }
 
-// Helix-like: turns about -z at `spin` and descends at `rop`.
-class FakeRotary final : public Motion {
-public:
-  double spin = 2 * pi;  // 60 rpm
-  double rop = 1;
-  Pose pose(double t) const override {
-    Pose p;
-    p.rotation = axis_angle(-Vec3::UnitZ(), spin * t);
-    p.translation = Vec3(0, 0, -rop * t);
-    return p;
-  }
-  Twist twist(double) const override { return {Vec3(0, 0, -rop), Vec3(0, 0, -spin)}; }
-  double spin_rate_rad_s() const override { return spin; }
-  double rop_mm_s() const override { return rop; }
-  MotionType type() const override { return MotionType::helix; }
-};
+using test::FakeRotary;
 
 // Scratch test: translates along +X at 1 mm/s from X = -`start` at t = 0.
 class FakeLinear final : public Motion {
@@ -525,7 +511,8 @@ TEST(Results, OlderResultIsReplacedAndNoStagingIsLeft) {
   EXPECT_EQ(parse_csv(read_text(dir.path() / "steps.csv")).size(), 1 + step_count);
   std::set<std::string> entries;
   for (const auto& e : fs::directory_iterator(dir.path())) entries.insert(e.path().filename().string());
-  EXPECT_EQ(entries, (std::set<std::string>{"summary.json", "steps.csv", "cutters.csv", "contacts.csv", "notes.txt"}));
+  EXPECT_EQ(entries, (std::set<std::string>{"summary.json", "steps.csv", "cutters.csv", "contacts.csv", "bit_rubbing.vtp",
+                                             "bit_rubbing.ply", "notes.txt"}));
 }
 
 TEST(Results, UnwritableFolderIsARunErrorNamingIt) {
