@@ -26,5 +26,5 @@ add_custom_command(
           ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
   COMMENT "Embedding the report page's assets"
   VERBATIM)
-add_library(bitsim_report STATIC report_data.cpp report_page.cpp report_figures.cpp rubbing_view.cpp ${generated})
+add_library(bitsim_report STATIC report_data.cpp report_page.cpp report_figures.cpp refinement.cpp rubbing_view.cpp ${generated})
 target_link_libraries(bitsim_report PUBLIC bitsim_core)

@@ -11,6 +11,7 @@
 #include "core/base/error.hpp"
 #include "core/base/units.hpp"
 #include "core/physics/loads.hpp"
+#include "report/refinement.hpp"
 #include "report/rubbing_view.hpp"
 
 namespace bitsim::report {
@@ -428,10 +429,16 @@ Json sweep_entry(const fs::path& folder) {
 nlohmann::ordered_json report_data(const std::vector<std::string>& folders) {
   Json results = Json::array(), sweeps = Json::array();
   for (const std::string& folder : folders) {
-    if (fs::exists(fs::path(folder) / "sweep.json"))
+    if (fs::exists(fs::path(folder) / "sweep.json")) {
       sweeps.push_back(sweep_entry(folder));
-    else
+    } else if (is_refine_folder(folder)) {
+      // A refine folder: its refined result, with what refine made of each flag of the voxel one.
+      Json entry = result_entry(refined_results(folder));
+      entry["refinement"] = refinement(folder);
+      results.push_back(std::move(entry));
+    } else {
       results.push_back(result_entry(folder));
+    }
   }
   return Json{{"report", "bitsim"}, {"results", results}, {"sweeps", sweeps}};
 }

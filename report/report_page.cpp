@@ -1,6 +1,5 @@
 #include "report/report_page.hpp"
 
-#include <cstring>
 #include <filesystem>
 
 #include "core/base/error.hpp"
@@ -28,19 +27,19 @@ std::string script_safe(const nlohmann::ordered_json& data) {
   return out;
 }
 
-constexpr const char* namespace_prefix = "http://www.w3.org/";
-
 // A library's text with the scheme of the addresses in its comments dropped ("www.chartjs.org"):
-// the page names no address it could be asked to fetch. XML namespace names
-// ("http://www.w3.org/1999/xhtml", which three.js creates its elements in) are names, never
-// fetched, and stay: without them the elements would not be HTML.
+// the page names no address it could be asked to fetch. XHTML's namespace name, which three.js
+// makes its canvas in (document.createElementNS("http://www.w3.org/1999/xhtml", ...)), is a
+// name, never fetched, that must stay whole: it is written as two joined string literals, the
+// same string at run time, so that no address stands in the page.
 std::string without_url_schemes(std::string_view text) {
+  constexpr std::string_view xhtml = "\"http://www.w3.org/1999/xhtml\"";
+  constexpr std::string_view joined = "\"http:/\" + \"/www.w3.org/1999/xhtml\"";
   std::string out(text);
+  for (std::size_t at = 0; (at = out.find(xhtml, at)) != std::string::npos; at += joined.size())
+    out.replace(at, xhtml.size(), joined);
   for (const std::string scheme : {"https://", "http://"})
-    for (std::size_t at = 0; (at = out.find(scheme, at)) != std::string::npos;) {
-      if (out.compare(at, std::strlen(namespace_prefix), namespace_prefix) == 0) at += scheme.size();
-      else out.erase(at, scheme.size());
-    }
+    for (std::size_t at; (at = out.find(scheme)) != std::string::npos;) out.erase(at, scheme.size());
   return out;
 }
 

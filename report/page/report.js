@@ -348,7 +348,28 @@ function flags(result, parent) {
   const counts = {};
   for (const f of result.flags) counts[f.reason] = (counts[f.reason] || 0) + 1;
   element('h3', {text: `Flags (${result.flags.length})`}, parent);
-  if (result.flags.length) table(parent, ['reason', 'count'], Object.entries(counts));
+  const r = result.refinement;
+  if (!r) {
+    if (result.flags.length) table(parent, ['reason', 'count'], Object.entries(counts));
+    return;
+  }
+  // A refined result: what the exact engine made of each flag of the voxel run.
+  element('p', {class: 'note', text: `refine re-ran the voxel run's ${r.flags} flags on the exact engine in their ` +
+    `boxes and windows: ${r.real_flags} real (the exact engine removes rock there, or finds contact), ` +
+    `${r.flags - r.real_flags} not. These loads are the voxel run's with the flagged parts' records replaced by ` +
+    'the exact ones.'}, parent);
+  table(parent, ['reason', 'flags', 'real', 'not real'], r.by_reason.map((b) => [b.reason, b.flags, b.real, b.flags - b.real]));
+  const loads = [['mean WOB N', 'wob_N'], ['mean TOB N·m', 'tob_Nm'], ['mean side force N', 'side_force_N'], ['mean MSE MPa', 'mse_MPa']];
+  table(parent, ['load', 'voxel', 'refined'], loads.map(([label, key]) => [label, r.loads.voxel?.[key] ?? null,
+                                                                           r.loads.refined?.[key] ?? null]));
+  const holder = element('div', {class: 'scroll'}, parent);
+  const value = (v, cuts) => (cuts ? v.removed_volume_mm3 : v.max_penetration_mm);
+  table(holder, ['part', 'reason', 't₀ s', 't₁ s', 'voxel', 'exact', 'of', 'real'],
+        [...r.rows].sort((a, b) => b.real - a.real).map((f) => {
+          const cuts = f.reason === 'thin_chip' || f.reason === 'rock_sliver';
+          return [f.part, f.reason, f.t0_s, f.t1_s, value(f.voxel, cuts), value(f.exact, cuts),
+                  cuts ? 'removed mm³' : 'penetration mm', f.real ? 'yes' : 'no'];
+        }));
 }
 
 // Spider graph of several results: each axis divided by its largest value over the results.

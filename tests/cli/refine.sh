@@ -34,6 +34,21 @@ awk -v b="$before" -v a="$after" -v v="$voxel" -v e="$exact" \
   'BEGIN { r = (a / b) / (e / v); exit !(b > 0 && r > 0.97 && r < 1.03) }' ||
   fail "refined WOB $after vs voxel $before does not follow the volumes $exact / $voxel: $line"
 
+# The report of a refine folder: its refined result, with each flag's verdict as refined.json has it.
+"$BITSIM" report "$WORK/refined" --no-figures --out "$WORK/report" > /dev/null
+/usr/bin/python3 - "$json" "$WORK/report/report.json" <<'PY' || fail "the report's refinement differs from refined.json"
+import json, sys
+refined, report = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+result = report["results"][0]
+r = result["refinement"]
+assert result["header"]["engine"] == "voxel+brep", result["header"]
+assert r["flags"] == len(refined["flags"]) and r["real_flags"] == refined["real_flags"], r
+assert sum(b["flags"] for b in r["by_reason"]) == r["flags"]
+for row, flag in zip(r["rows"], refined["flags"]):
+    assert row["real"] == flag["real"] and row["exact"] == flag["exact"] and row["voxel"] == flag["voxel"], (row, flag)
+assert r["loads"]["refined"]["wob_N"] == refined["loads"]["refined"]["wob_N"]["mean"]
+PY
+
 # A sweep folder: every set refined into its own folder, listed in the top refined.json.
 "$BITSIM" sweep "${case_args[@]}" --grid motion.depth=0.3mm,0.4mm --out "$WORK/sweep" --quiet
 "$BITSIM" refine "$WORK/sweep" --out "$WORK/sweep-refined" --quiet

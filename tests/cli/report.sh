@@ -10,8 +10,7 @@ quick=(--quiet --set voxel.size=1 --set run.step_deg=6 --set run.warmup_revoluti
 "$BITSIM" report "$WORK/before" "$WORK/after" "$WORK/rake" --out "$WORK/report" > "$WORK/out.txt"
 grep -q "wrote $WORK/report/index.html and $WORK/report/report.json" "$WORK/out.txt" || fail "$(cat "$WORK/out.txt")"
 [ -s "$WORK/report/report.json" ] || fail "no report.json"
-grep -oE 'https?://[^"]*' "$WORK/report/index.html" | grep -vq '^http://www\.w3\.org/' &&
-  fail "the page names a web address (beyond XML namespace names)"
+grep -qE 'https?://' "$WORK/report/index.html" && fail "the page names a web address"
 
 expect_exit 2 "nowhere: no such results folder" -- "$BITSIM" report "$WORK/nowhere" --out "$WORK/r2"
 mkdir -p "$WORK/empty"

@@ -239,9 +239,9 @@ TEST(Report, NoNameCanBreakThePage) {
 TEST(Report, ThePageIsSelfContained) {
   const std::string page = report::report_page(reported().report);
   EXPECT_NE(page.find("Content-Security-Policy\" content=\"default-src 'none';"), std::string::npos);
-  // XML namespace names (three.js makes its elements in XHTML's) are the only ones, never fetched.
-  for (std::size_t at = page.find("http://"); at != std::string::npos; at = page.find("http://", at + 1))
-    EXPECT_EQ(page.compare(at, 18, "http://www.w3.org/"), 0) << page.substr(at, 60);
+  EXPECT_EQ(page.find("http://"), std::string::npos);
+  // three.js's namespace name stays whole, as two joined literals.
+  EXPECT_NE(page.find("\"http:/\" + \"/www.w3.org/1999/xhtml\""), std::string::npos);
   EXPECT_EQ(page.find("https://"), std::string::npos);
   EXPECT_EQ(page.find("<!--bitsim:"), std::string::npos);
   // The data sits whole inside its script element.

@@ -1,0 +1,72 @@
+#include "report/refinement.hpp"
+
+#include <fstream>
+#include <map>
+
+#include "core/base/error.hpp"
+
+namespace bitsim::report {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+constexpr const char* refined_name = "refined.json";
+
+Json read_refined(const fs::path& folder) {
+  const fs::path path = folder / refined_name;
+  std::ifstream in(path);
+  Json refined = Json::parse(in, nullptr, false);
+  const auto bad = [&](const std::string& what) {
+    return core::InputError(path.string() + ": " + what + " (not refine's refined.json? refine again)");
+  };
+  if (refined.is_discarded() || !refined.is_object()) throw bad("does not read as JSON");
+  if (!refined.contains("flags") || !refined["flags"].is_array()) throw bad("has no flags list");
+  if (!refined.contains("refined_folder") || !refined["refined_folder"].is_string()) throw bad("has no refined_folder");
+  for (const Json& flag : refined["flags"])
+    for (const char* key : {"part", "reason", "real", "voxel", "exact"})
+      if (!flag.is_object() || !flag.contains(key)) throw bad(std::string("has a flag without ") + key);
+  return refined;
+}
+
+}  // namespace
+
+bool is_refine_folder(const fs::path& folder) { return fs::exists(folder / refined_name); }
+
+fs::path refined_results(const fs::path& folder) {
+  return folder / read_refined(folder)["refined_folder"].get<std::string>();
+}
+
+nlohmann::ordered_json refinement(const fs::path& folder) {
+  const Json refined = read_refined(folder);
+  std::map<std::string, std::pair<int, int>> by_reason;  // flags, real
+  Json rows = Json::array();
+  for (const Json& flag : refined["flags"]) {
+    const bool real = flag["real"].get<bool>();
+    auto& [count, real_count] = by_reason[flag["reason"].get<std::string>()];
+    ++count;
+    real_count += real;
+    Json row = Json::object();
+    for (const char* key : {"part", "reason", "t0_s", "t1_s", "value", "real", "voxel", "exact"})
+      row[key] = flag.contains(key) ? flag[key] : Json(nullptr);
+    rows.push_back(row);
+  }
+  Json reasons = Json::array();
+  int real_flags = 0;
+  for (const auto& [reason, counts] : by_reason) {
+    reasons.push_back(Json{{"reason", reason}, {"flags", counts.first}, {"real", counts.second}});
+    real_flags += counts.second;
+  }
+  Json loads = Json::object();
+  if (refined.contains("loads") && refined["loads"].is_object())
+    for (const char* run : {"voxel", "refined"}) {
+      const Json& of = refined["loads"].value(run, Json::object());
+      Json means = Json::object();
+      for (const char* key : {"wob_N", "tob_Nm", "side_force_N", "mse_MPa"})
+        means[key] = of.contains(key) && of[key].is_object() ? of[key].value("mean", Json(nullptr)) : Json(nullptr);
+      loads[run] = means;
+    }
+  return Json{{"flags", rows.size()}, {"real_flags", real_flags}, {"by_reason", reasons}, {"rows", rows}, {"loads", loads}};
+}
+
+}  // namespace bitsim::report
