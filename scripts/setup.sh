@@ -11,6 +11,7 @@ packages=(
   libjs-chart.js          # Chart.js, embedded into `bitsim report`'s page at build time
   libjs-three             # three.js, the same, for the page's 3D view of where the bit rubbed
   chromium                # the tests open the report page in it, headless
+  slurm-wlm munge         # the test cli.slurm runs the sweep recipe on a one-node Slurm it starts
 )
 
 missing=()

@@ -27,8 +27,9 @@ void register_sweep_command(CLI::App& app) {
   grid->excludes(cases);
   command->add_option("--shard", arguments->shard,
                       "run only the I-th of N deterministic shares of the sets (set n is in share (n-1) mod N + 1), "
-                      "e.g. one per job of a cluster array; join them with --merge")
-      ->type_name("I/N");
+                      "e.g. one per job of a cluster array; auto: this task's of a Slurm job array "
+                      "(SLURM_ARRAY_TASK_ID of SLURM_ARRAY_TASK_COUNT); join them with --merge")
+      ->type_name("I/N|auto");
   command->add_option("--jobs", arguments->jobs, "sets run at once (default: one per core)")
       ->check(CLI::PositiveNumber);
   command->add_option("--out", arguments->out,

@@ -153,7 +153,30 @@ std::vector<ParameterSet> case_sets(const std::string& path) {
 
 std::string Shard::text() const { return std::to_string(index) + "/" + std::to_string(count); }
 
+Shard slurm_array_shard(const std::function<const char*(const char*)>& environment) {
+  const auto read = [&](const char* name, long long fallback) -> long long {
+    const char* value = environment(name);
+    if (!value) {
+      if (fallback >= 0) return fallback;
+      throw InputError(std::string("--shard auto: ") + name + " is not set (not a task of a Slurm job array); give --shard I/N");
+    }
+    const std::string text(value);
+    if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError(std::string("--shard auto: ") + name + "='" + text + "' is not a whole number");
+    return std::stoll(text);
+  };
+  const long long id = read("SLURM_ARRAY_TASK_ID", -1), count = read("SLURM_ARRAY_TASK_COUNT", -1);
+  const long long min = read("SLURM_ARRAY_TASK_MIN", 1), step = read("SLURM_ARRAY_TASK_STEP", 1);
+  const long long index = step > 0 && id >= min && (id - min) % step == 0 ? (id - min) / step + 1 : 0;
+  if (count < 1 || index < 1 || index > count)
+    throw InputError("--shard auto: task " + std::to_string(id) + " of an array of " + std::to_string(count) +
+                     " from " + std::to_string(min) + " in steps of " + std::to_string(step) +
+                     " is not one of its shares (an array with gaps, e.g. --array=1,4,9? give --shard I/N)");
+  return {static_cast<std::size_t>(index), static_cast<std::size_t>(count)};
+}
+
 Shard parse_shard(const std::string& text) {
+  if (text == "auto") return slurm_array_shard([](const char* name) { return std::getenv(name); });
   const auto bad = [&text](const std::string& why) {
     return InputError("--shard " + text + ": " + why + " (expected I/N with 1 <= I <= N, e.g. 3/10)");
   };

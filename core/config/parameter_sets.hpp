@@ -5,6 +5,7 @@
 /// deterministic shares (`--shard I/N`) that spread one sweep over several machines.
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -58,7 +59,15 @@ struct Shard {
   std::string text() const;
 };
 
-/// Parses "I/N". @throw InputError unless 1 <= I <= N.
+/// Parses "I/N", or "auto": the share of this task of a Slurm job array (slurm_array_shard with
+/// the process's environment). @throw InputError unless 1 <= I <= N, or for "auto" outside an array.
 Shard parse_shard(const std::string& text);
+
+/// The share of this task of a Slurm job array, from what Slurm sets in each task's environment
+/// (`environment` looks a name up, null when unset): SLURM_ARRAY_TASK_COUNT shares, this one the
+/// ((SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN) / SLURM_ARRAY_TASK_STEP + 1)-th (MIN 1 and
+/// STEP 1 when unset), so that --array=1-10, 0-9 and 1-19:2 all give shares 1 to N.
+/// @throw InputError naming the variable that is missing or does not fit.
+Shard slurm_array_shard(const std::function<const char*(const char*)>& environment);
 
 }  // namespace bitsim::core

@@ -97,6 +97,12 @@ expect_exit 2 "set 2 \(motion.rpm=-5\): .*motion.rpm.*must be > 0" -- \
 [ ! -e "$WORK/bad" ] || fail "a refused sweep left a folder"
 expect_exit 2 "--grid motion.rpm=60:120: expected three fields" -- "$BITSIM" sweep "${base[@]}" --grid motion.rpm=60:120
 expect_exit 2 "--shard 3/2: I is out of range" -- "$BITSIM" sweep "${base[@]}" "${grid[@]}" --shard 3/2
+expect_exit 2 "--shard auto: SLURM_ARRAY_TASK_ID is not set \(not a task of a Slurm job array\); give --shard I/N" -- \
+  env -u SLURM_ARRAY_TASK_ID "$BITSIM" sweep "${base[@]}" "${grid[@]}" --shard auto
+# In an array's task: its share, named as --shard I/N names it.
+SLURM_ARRAY_TASK_ID=2 SLURM_ARRAY_TASK_COUNT=2 SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_STEP=1 \
+  "$BITSIM" sweep "${base[@]}" "${grid[@]}" --shard auto --quiet --out "$WORK/auto-share"
+grep -q '"shard": "2/2"' "$WORK/auto-share/sweep.json" || fail "--shard auto in task 2 of 2: $(cat "$WORK/auto-share/sweep.json")"
 expect_exit 2 "give the sets with --grid" -- "$BITSIM" sweep "${base[@]}"
 expect_exit 2 "sweep --merge: give the merged sweep's folder with --out" -- "$BITSIM" sweep --merge "$WORK/share1"
 echo "1 passed, 0 failed"

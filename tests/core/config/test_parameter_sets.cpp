@@ -1,6 +1,7 @@
 // The parameter sets of a sweep (core/config/parameter_sets.hpp): lists, ranges, the product, cases
 // files and shares.
 #include <fstream>
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -91,6 +92,48 @@ TEST(ParameterSets, SharesSplitTheSetsWithoutOverlapOrGap) {
   EXPECT_TRUE(parse_shard("1/3").holds(sets[3]));  // set 4
   EXPECT_EQ(parse_shard("2/3").text(), "2/3");
   for (const char* bad : {"0/3", "4/3", "3", "a/3", "1/0", "-1/3", "1/3x"}) EXPECT_THROW(parse_shard(bad), InputError);
+}
+
+// A Slurm array's tasks, however numbered, are shares 1 to N, each once.
+TEST(ParameterSets, ASlurmArrayTaskIsItsShare) {
+  struct Array {
+    int min, step, count;
+  };
+  for (const Array a : {Array{1, 1, 10}, Array{0, 1, 4}, Array{1, 2, 5}, Array{7, 3, 3}}) {
+    std::set<std::size_t> seen;
+    for (int k = 0; k < a.count; ++k) {
+      const std::map<std::string, std::string> env{{"SLURM_ARRAY_TASK_ID", std::to_string(a.min + k * a.step)},
+                                                   {"SLURM_ARRAY_TASK_COUNT", std::to_string(a.count)},
+                                                   {"SLURM_ARRAY_TASK_MIN", std::to_string(a.min)},
+                                                   {"SLURM_ARRAY_TASK_STEP", std::to_string(a.step)}};
+      const Shard shard = slurm_array_shard([&env](const char* name) {
+        const auto it = env.find(name);
+        return it == env.end() ? nullptr : it->second.c_str();
+      });
+      EXPECT_EQ(shard.count, static_cast<std::size_t>(a.count));
+      EXPECT_EQ(shard.index, static_cast<std::size_t>(k + 1));
+      seen.insert(shard.index);
+    }
+    EXPECT_EQ(seen.size(), static_cast<std::size_t>(a.count));
+  }
+  // Without MIN and STEP (older Slurm): from 1 in steps of 1.
+  const auto only = [](std::map<std::string, std::string> env) {
+    return [env = std::move(env)](const char* name) {
+      const auto it = env.find(name);
+      return it == env.end() ? nullptr : it->second.c_str();
+    };
+  };
+  EXPECT_EQ(slurm_array_shard(only({{"SLURM_ARRAY_TASK_ID", "3"}, {"SLURM_ARRAY_TASK_COUNT", "4"}})).text(), "3/4");
+  EXPECT_THROW(slurm_array_shard(only({})), InputError);                                         // not an array
+  EXPECT_THROW(slurm_array_shard(only({{"SLURM_ARRAY_TASK_ID", "3"}})), InputError);             // no count
+  EXPECT_THROW(slurm_array_shard(only({{"SLURM_ARRAY_TASK_ID", "x"}, {"SLURM_ARRAY_TASK_COUNT", "4"}})), InputError);
+  EXPECT_THROW(slurm_array_shard(only({{"SLURM_ARRAY_TASK_ID", "9"}, {"SLURM_ARRAY_TASK_COUNT", "3"},
+                                       {"SLURM_ARRAY_TASK_MIN", "1"}})), InputError);             // --array=1,4,9
+  try {
+    slurm_array_shard(only({}));
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--shard auto: SLURM_ARRAY_TASK_ID is not set (not a task of a Slurm job array); give --shard I/N");
+  }
 }
 
 }  // namespace
