@@ -184,7 +184,7 @@ struct ContactParts::Part {
         const IndexedSolid::Relation relation = around.relation(part);
         if (relation != IndexedSolid::Relation::crossing) {
           overlapped = relation == IndexedSolid::Relation::inside;
-          if (overlapped) out[k].parts[index].contact = contact_record(part.labelled_mesh());
+          if (overlapped) out[k].parts[index].contact = contact_record(part.labelled_mesh(), pose);
           overlapped_once = overlapped_once || overlapped;
           continue;
         }
@@ -205,7 +205,7 @@ struct ContactParts::Part {
       overlapped = !overlap.empty();
       overlapped_once = overlapped_once || overlapped;
       if (!overlapped) continue;
-      out[k].parts[index].contact = contact_record(overlap.labelled_mesh());
+      out[k].parts[index].contact = contact_record(overlap.labelled_mesh(), pose);
       if (!in_focus && refocus(overlap, pose, what)) focused.reset();
     }
     // A focus serves a part that rubs the rock in one place from window to window.

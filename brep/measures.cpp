@@ -221,11 +221,15 @@ core::CutRecord cut_record(const ChipSums& sums, const ChipFront& front, double 
   return cut;
 }
 
-core::ContactRecord contact_record(const LabelledMesh& overlap) {
+core::ContactRecord contact_record(const LabelledMesh& overlap, const core::Pose& part_to_world) {
   core::ContactRecord contact;
   const double volume_mm3 = chip_sums(overlap).volume_mm3;
   std::vector<bool> on_part(overlap.mesh.triangles.size(), false);
-  std::map<std::uint32_t, double> facet_area;  // ascending by facet, as ContactRecord::facets
+  struct FacetSums {
+    double area = 0;
+    Vec3 moment = Vec3::Zero();  // of the area about the origin, W
+  };
+  std::map<std::uint32_t, FacetSums> facet_area;  // ascending by facet
   std::vector<std::size_t> rock;
   Vec3 normal = Vec3::Zero(), centre = Vec3::Zero();
   for (std::size_t t = 0; t < overlap.mesh.triangles.size(); ++t) {
@@ -235,12 +239,20 @@ core::ContactRecord contact_record(const LabelledMesh& overlap) {
     const Corners c = corners(overlap, t);
     const Vec3 n = c.area_normal();
     contact.area_mm2 += n.norm();
-    facet_area[static_cast<std::uint32_t>(overlap.labels[t] - face_label::part_facet)] += n.norm();
+    FacetSums& sums = facet_area[static_cast<std::uint32_t>(overlap.labels[t] - face_label::part_facet)];
+    sums.area += n.norm();
+    sums.moment += n.norm() * c.centre();
     normal += n;
     centre += n.norm() * c.centre();
   }
   if (contact.area_mm2 <= 0) return contact;
-  for (const auto& [facet, area] : facet_area) contact.facets.push_back({facet, static_cast<float>(area)});
+  const core::Pose to_b = part_to_world.inverse();
+  for (const auto& [facet, sums] : facet_area) {
+    if (!(sums.area > 0)) continue;  // faces of no area (slivers a boolean leaves) hold no contact
+    const Vec3 centre = to_b.apply(sums.moment / sums.area);
+    contact.facets.push_back({facet, static_cast<float>(sums.area),
+                              {static_cast<float>(centre.x()), static_cast<float>(centre.y()), static_cast<float>(centre.z())}});
+  }
   contact.overlap_volume_mm3 = volume_mm3;
   contact.mean_penetration_mm = volume_mm3 / contact.area_mm2;
   if (normal.norm() > 0) contact.normal = normal.normalized();

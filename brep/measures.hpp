@@ -65,10 +65,11 @@ private:
 /// weights, all face when it has none) and depth.
 core::CutRecord cut_record(const ChipSums& sums, const ChipFront& front, double depth_mm);
 
-/// The record of a contact part's overlap with the rock (part ∩ rock):
-/// the part's faces inside the rock give the area, normal, centroid and patches; the penetration
-/// is the largest distance to the rock's faces of their vertices and of the feet of the rock's
-/// vertices on them.
-core::ContactRecord contact_record(const LabelledMesh& overlap);
+/// The record of a contact part's overlap with the rock (part ∩ rock), the part placed by
+/// `part_to_world` (B -> W): the part's faces inside the rock give the area, normal, centroid and
+/// patches, and, by their labels (face_label::part_facet), the area and its centre (in B) facet
+/// by facet; the penetration is the largest distance to the rock's faces of their vertices and of
+/// the feet of the rock's vertices on them.
+core::ContactRecord contact_record(const LabelledMesh& overlap, const core::Pose& part_to_world);
 
 }  // namespace bitsim::brep

@@ -21,11 +21,27 @@ Json read_refined(const fs::path& folder) {
     return core::InputError(path.string() + ": " + what + " (not refine's refined.json? refine again)");
   };
   if (refined.is_discarded() || !refined.is_object()) throw bad("does not read as JSON");
+  if (refined.contains("sets"))
+    throw core::InputError(path.string() + ": the refinement of a sweep: report its sets' folders (" +
+                           (folder / "sets").string() + "/NNN), one refine folder each");
   if (!refined.contains("flags") || !refined["flags"].is_array()) throw bad("has no flags list");
   if (!refined.contains("refined_folder") || !refined["refined_folder"].is_string()) throw bad("has no refined_folder");
   for (const Json& flag : refined["flags"])
     for (const char* key : {"part", "reason", "real", "voxel", "exact"})
-      if (!flag.is_object() || !flag.contains(key)) throw bad(std::string("has a flag without ") + key);
+      if (!flag.is_object() || !flag.contains(key) || flag[key].is_null()) throw bad(std::string("has a flag without ") + key);
+  // refine writes into the result's own folder unless told otherwise; a result simulated there
+  // again since has other flags than these.
+  const fs::path summary_path = folder / "summary.json";
+  if (fs::exists(summary_path)) {
+    std::ifstream summary_in(summary_path);
+    const Json summary = Json::parse(summary_in, nullptr, false);
+    const Json stored = refined.contains("voxel_rerun") ? refined["voxel_rerun"].value("stored_removed_volume_mm3", Json())
+                                                         : Json();
+    if (summary.is_object() && stored.is_number() && summary.value("removed_volume_mm3", Json()) != stored)
+      throw core::InputError(path.string() + ": is the refinement of an earlier result than " + summary_path.string() +
+                             " (removed volume " + stored.dump() + " mm3, now " +
+                             summary.value("removed_volume_mm3", Json()).dump() + "): refine it again");
+  }
   return refined;
 }
 

@@ -14,15 +14,29 @@ namespace {
 constexpr double resolution_floor = 0.05;  // interference below this many voxels is not contact
 constexpr double deepest_march_mm = 50;    // a buried surface point deeper than this is reported at this depth
 
-// The samples' (facet, area) summed facet by facet: one entry per facet, ascending.
-std::vector<core::FacetContact> by_facet(std::vector<std::pair<std::uint32_t, double>>& samples) {
-  std::sort(samples.begin(), samples.end());
+// A surface sample in contact: its facet, area and point (B).
+struct FacetSample {
+  std::uint32_t facet;
+  double area_mm2;
+  core::Vec3 point_b;
+};
+
+// The samples summed facet by facet: one entry per facet, ascending, its centre the samples'
+// area-weighted mean.
+std::vector<core::FacetContact> by_facet(std::vector<FacetSample>& samples) {
+  std::sort(samples.begin(), samples.end(), [](const FacetSample& a, const FacetSample& b) { return a.facet < b.facet; });
   std::vector<core::FacetContact> out;
   for (std::size_t i = 0; i < samples.size();) {
     double area = 0;
+    core::Vec3 moment = core::Vec3::Zero();
     std::size_t j = i;
-    for (; j < samples.size() && samples[j].first == samples[i].first; ++j) area += samples[j].second;
-    out.push_back({samples[i].first, static_cast<float>(area)});
+    for (; j < samples.size() && samples[j].facet == samples[i].facet; ++j) {
+      area += samples[j].area_mm2;
+      moment += samples[j].area_mm2 * samples[j].point_b;
+    }
+    const core::Vec3 centre = moment / area;
+    out.push_back({samples[i].facet, static_cast<float>(area),
+                   {static_cast<float>(centre.x()), static_cast<float>(centre.y()), static_cast<float>(centre.z())}});
     i = j;
   }
   return out;
@@ -150,7 +164,7 @@ private:
     normal_sum_ += a * n;
     centroid_sum_ += a * x;
     out_.box.extend(x);
-    facet_samples_.emplace_back(sample.facet, a);
+    facet_samples_.push_back({sample.facet, a, sample.point});
     const double cell = surface_.spacing_mm;
     contact_cells_.emplace_back(static_cast<int>(std::floor(sample.point.x() / cell)),
                                 static_cast<int>(std::floor(sample.point.y() / cell)),
@@ -241,7 +255,7 @@ private:
   ContactMeasure out_;
   core::Vec3 normal_sum_ = core::Vec3::Zero(), centroid_sum_ = core::Vec3::Zero();
   std::vector<Coord> contact_cells_;
-  std::vector<std::pair<std::uint32_t, double>> facet_samples_;  ///< (facet, area) of the samples in contact
+  std::vector<FacetSample> facet_samples_;  ///< the samples in contact
   std::vector<NearGroup> near_groups_;
 };
 

@@ -30,7 +30,7 @@ public:
     for (std::size_t at = text_.find(open, from); at != std::string_view::npos && at < limit;
          at = text_.find(open, at + 1)) {
       const std::size_t after = at + open.size();
-      if (after >= text_.size() || !(text_[after] == ' ' || text_[after] == '>' || text_[after] == '\n')) continue;
+      if (after >= text_.size() || std::string_view(" \t\r\n>/").find(text_[after]) == std::string_view::npos) continue;
       const std::size_t close = text_.find('>', after);
       if (close == std::string_view::npos) fail(source_, line_at(at), "<" + std::string(tag) + " is not closed");
       out.at = at;
@@ -181,8 +181,9 @@ VtpContents read_vtp(const Source& source) {
     for (std::size_t from = field.at + 1; text.find("Array", from, field.end, array); from = array.end)
       if (VtpText::attribute(array, "Name") == part_names_array) {
         std::string name;
+        const std::size_t line = text.line_at(array.at);
         for (const double byte : text.numbers(array, part_names_array)) {
-          const std::size_t b = index_in(source, text.line_at(array.at), byte, 256, "a byte of a part name");
+          const std::size_t b = index_in(source, line, byte, 256, "a byte of a part name");
           if (b == 0) names.push_back(std::move(name)), name.clear();
           else name += static_cast<char>(b);
         }

@@ -108,8 +108,9 @@ struct VtpContents {
 };
 
 /// Reads a .vtp as write_vtp_file writes it (ASCII PolyData of triangles, parts by the `part`
-/// cell array, named by `part_names`; every other one-component cell array kept), so that bitsim
-/// reads back its own .vtp (the report reads bit_rubbing.vtp). Triangles keep their file order
+/// cell array, named by `part_names`; every other cell array kept, each of one value per
+/// triangle: one of more components is refused), so that bitsim reads back its own .vtp (the
+/// report reads bit_rubbing.vtp). Triangles keep their file order
 /// within a part; parts come in increasing `part`.
 /// @throw InputError naming the file (and line) when it is missing or not such a file.
 VtpContents read_vtp_file(const std::string& path);

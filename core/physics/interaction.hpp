@@ -34,10 +34,11 @@ struct CutRecord {
 };
 
 /// Where on a contact part the rock is: one facet of the part's mesh (its index in
-/// Part::mesh.triangles) and its area inside the rock.
+/// Part::mesh.triangles), its area inside the rock and that area's centre.
 struct FacetContact {
   std::uint32_t facet = 0;
   float area_mm2 = 0;
+  std::array<float, 3> centre_b{};  ///< of the area in the rock, bit frame B, mm
 };
 
 /// Interference of a contact part with the current rock at the end of one step.

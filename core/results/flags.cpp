@@ -11,6 +11,7 @@ std::vector<Flag> merged_flags(const RunResult& run) {
   // The open flag (index into `merged`) of each part and reason.
   std::map<std::pair<int, std::string>, std::size_t> open;
   for (const StepResult& step : run.steps) {
+    if (!step.measured) continue;
     for (const Flag& flag : step.interactions.flags) {
       const auto key = std::make_pair(flag.part, flag.reason);
       const auto it = open.find(key);

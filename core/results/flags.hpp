@@ -10,8 +10,10 @@
 
 namespace bitsim::core {
 
-/// The run's flags, merged: a flag joins the previous one of the same part and reason when its
-/// window starts where that one ended. A merged flag spans the union of the windows and boxes;
+/// The flags of the run's measured steps, merged: a flag joins the previous one of the same part
+/// and reason when its window starts where that one ended. The warm-up's are left out: no result
+/// reads its steps (the statistics, the loads and refine's all cover the measured ones), and
+/// refining them would spend exact runs on rock that only shapes the hole. A merged flag spans the union of the windows and boxes;
 /// its value is the smallest of the merged values (the thinnest chip or contact, the closest
 /// miss), or the largest for "deep_contact". Ordered by first step, then as the engine listed
 /// them.

@@ -40,8 +40,8 @@ fs::path prepare_folder(const std::string& out_dir) {
 nlohmann::ordered_json write_results(const std::string& out_dir, const Case& c, const RunResult& run,
                                      const RunTiming& timing, bool with_rubbing_map) {
   // Computed before anything is touched, so that a failure here leaves an older result whole.
-  nlohmann::ordered_json summary_content = summary_json(c, run, timing);
-  const RubbingMap map = with_rubbing_map ? rubbing_map(c, run) : RubbingMap{};
+  const RubbingMap map = rubbing_map(c, run);
+  nlohmann::ordered_json summary_content = summary_json(c, run, timing, map);
   const std::string summary = summary_content.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 
   const fs::path dir = prepare_folder(out_dir);

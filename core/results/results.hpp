@@ -44,8 +44,8 @@
 ///            rubbing_work_J (friction work over the measured steps, rubbing_map.hpp)}], one
 ///            per contact part (every role but cutter), zeros when never in contact,
 /// flags [{part (name, null when the flag names no part), reason, t0_s, t1_s,
-///         box_mm [xmin, ymin, zmin, xmax, ymax, zmax], value}] from every step, warm-up
-///        included.
+///         box_mm [xmin, ymin, zmin, xmax, ymax, zmax], value}] of the measured steps
+///        (merged_flags).
 /// A statistics object is {mean, median, min, max, p2p, std, cv} (cv null for a zero mean).
 /// substrate_rubbing_mm3 sums, over the measured steps, the overlap volume of the cutter's
 /// substrate parts (mm^3 x steps: a rubbing measure, not a volume of rock).
@@ -57,6 +57,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/results/rubbing_map.hpp"
 #include "core/run/case.hpp"
 #include "core/run/simulation.hpp"
 
@@ -87,6 +88,8 @@ nlohmann::ordered_json write_results(const std::string& out_dir, const Case& c, 
 
 /// The content of summary.json (see the file comment).
 nlohmann::ordered_json summary_json(const Case& c, const RunResult& run, const RunTiming& timing);
+/// The same, with the run's rubbing map made already (rubbing_map(c, run)).
+nlohmann::ordered_json summary_json(const Case& c, const RunResult& run, const RunTiming& timing, const RubbingMap& map);
 
 /// steps.csv, one row per step: step, t_s (end of the step, where pose and bit angle are
 /// taken), measured (0/1), bit_angle_deg, x_mm, y_mm, z_mm, qw, qx, qy, qz (bit pose B -> W),

@@ -230,6 +230,12 @@ std::vector<std::size_t> cutter_statistics_steps(const Case& c, const RunResult&
 
 nlohmann::ordered_json summary_json(const Case& c, const RunResult& run, const RunTiming& timing) {
   check_inputs(c, run);
+  return summary_json(c, run, timing, rubbing_map(c, run));
+}
+
+nlohmann::ordered_json summary_json(const Case& c, const RunResult& run, const RunTiming& timing,
+                                    const RubbingMap& map) {
+  check_inputs(c, run);
   const Bit& bit = c.bit();
   const std::vector<const StepResult*> measured = measured_steps(run);
 
@@ -265,7 +271,7 @@ nlohmann::ordered_json summary_json(const Case& c, const RunResult& run, const R
   Json cutters = Json::array();
   for (std::size_t k = 0; k < bit.cutters.size(); ++k) cutters.push_back(cutter_json(c, run, static_cast<int>(k), measured));
   s["cutters"] = std::move(cutters);
-  s["contacts"] = contacts_json(bit, measured, rubbing_map(c, run));
+  s["contacts"] = contacts_json(bit, measured, map);
   s["flags"] = flags_json(bit, run);
   return s;
 }

@@ -25,8 +25,8 @@ RubbingMap rubbing_map(const Case& c, const RunResult& run) {
   RubbingMap map;
   map.contact_s.resize(bit.parts.size());
   map.work_J.resize(bit.parts.size());
-  // Each facet's centre and unit normal in B, once.
-  std::vector<std::vector<Vec3>> centres(bit.parts.size()), normals(bit.parts.size());
+  // Each facet's unit normal in B, once.
+  std::vector<std::vector<Vec3>> normals(bit.parts.size());
   for (std::size_t p = 0; p < bit.parts.size(); ++p) {
     const Part& part = bit.parts[p];
     if (removes_rock(part.role)) continue;
@@ -34,8 +34,6 @@ RubbingMap rubbing_map(const Case& c, const RunResult& run) {
     map.contact_s[p].assign(n, 0.0);
     map.work_J[p].assign(n, 0.0);
     for (std::size_t t = 0; t < n; ++t) {
-      const auto& tri = part.mesh.triangles[t];
-      centres[p].push_back((part.mesh.vertices[tri[0]] + part.mesh.vertices[tri[1]] + part.mesh.vertices[tri[2]]) / 3);
       const Vec3 normal = triangle_normal(part.mesh, t);
       normals[p].push_back(normal.norm() > 0 ? Vec3(normal.normalized()) : Vec3::Zero());
     }
@@ -63,7 +61,7 @@ RubbingMap rubbing_map(const Case& c, const RunResult& run) {
         map.contact_s[p][f.facet] += dt;
         if (friction_N_per_mm2 <= 0) continue;
         const Vec3 n = rotation * normals[p][f.facet];
-        Vec3 v = twist.velocity_at(step.pose.apply(centres[p][f.facet]), origin);
+        Vec3 v = twist.velocity_at(step.pose.apply(Vec3(f.centre_b[0], f.centre_b[1], f.centre_b[2])), origin);
         v -= v.dot(n) * n;
         map.work_J[p][f.facet] += friction_N_per_mm2 * f.area_mm2 * v.norm() * dt / mJ_per_J;
       }

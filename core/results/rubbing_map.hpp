@@ -8,8 +8,9 @@
 /// From the engines' ContactRecord::facets (the area of each facet inside the rock at a step's
 /// end) and the forces layer's friction on the part: a facet is in contact over a step when any
 /// of it is at the step's end (as a part is in contact, contacts.csv), and takes the part's
-/// friction force in proportion to its area, times its own sliding speed (the bit point at its
-/// centre, less the speed along its normal) over the step. Its work summed over the part's
+/// friction force in proportion to its area in the rock, times its own sliding speed there (the
+/// bit's velocity at the centre of that area, less its part along the facet's normal) over the
+/// step. Its work summed over the part's
 /// facets is the part's friction force times its sliding distance where the sliding speed is
 /// the same over the patch.
 

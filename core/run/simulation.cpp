@@ -141,6 +141,10 @@ RunResult run_simulation(const Case& c, Engine& engine, ProgressHook* progress, 
                        std::to_string(bit.parts.size()) + " parts");
       }
       complete_step(step, c);
+      // Where on the parts the warm-up touched is no result's (the rubbing map covers the
+      // measured steps): not kept through the run.
+      if (!step.measured)
+        for (Interaction& part : step.interactions.parts) part.contact.facets = {};
       result.steps.push_back(std::move(step));
     }
     times.forces_s += seconds_since(phase);

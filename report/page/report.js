@@ -363,7 +363,7 @@ function flags(result, parent) {
   table(parent, ['load', 'voxel', 'refined'], loads.map(([label, key]) => [label, r.loads.voxel?.[key] ?? null,
                                                                            r.loads.refined?.[key] ?? null]));
   const holder = element('div', {class: 'scroll'}, parent);
-  const value = (v, cuts) => (cuts ? v.removed_volume_mm3 : v.max_penetration_mm);
+  const value = (v, cuts) => (v ? (cuts ? v.removed_volume_mm3 : v.max_penetration_mm) : null);
   table(holder, ['part', 'reason', 't₀ s', 't₁ s', 'voxel', 'exact', 'of', 'real'],
         [...r.rows].sort((a, b) => b.real - a.real).map((f) => {
           const cuts = f.reason === 'thin_chip' || f.reason === 'rock_sliver';

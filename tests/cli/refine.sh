@@ -49,6 +49,13 @@ for row, flag in zip(r["rows"], refined["flags"]):
 assert r["loads"]["refined"]["wob_N"] == refined["loads"]["refined"]["wob_N"]["mean"]
 PY
 
+# Refined in its own folder, then simulated there again: the report refuses the earlier refinement.
+cp -r "$WORK/thin" "$WORK/again-here"
+"$BITSIM" refine "$WORK/again-here" --quiet
+"$BITSIM" simulate "${case_args[@]}" --set motion.depth=0.4mm --out "$WORK/again-here" --quiet
+expect_exit 2 "refined.json: is the refinement of an earlier result than .*summary.json .*: refine it again" -- \
+  "$BITSIM" report "$WORK/again-here" --no-figures --out "$WORK/report-again"
+
 # A sweep folder: every set refined into its own folder, listed in the top refined.json.
 "$BITSIM" sweep "${case_args[@]}" --grid motion.depth=0.3mm,0.4mm --out "$WORK/sweep" --quiet
 "$BITSIM" refine "$WORK/sweep" --out "$WORK/sweep-refined" --quiet
@@ -57,6 +64,7 @@ for set in 001 002; do
   [ -s "$WORK/sweep-refined/sets/$set/refined/summary.json" ] || fail "set $set has no refined results"
 done
 [ "$(grep -c '"set":' "$WORK/sweep-refined/refined.json")" -eq 2 ] || fail "top refined.json: $(cat "$WORK/sweep-refined/refined.json")"
+expect_exit 2 "the refinement of a sweep: report its sets' folders" -- "$BITSIM" report "$WORK/sweep-refined" --out "$WORK/r-sweep"
 
 # Only voxel results are refined; a folder that is no result is named.
 expect_exit 2 "a voxel\+brep result; refine re-runs the flags of voxel results" -- \

@@ -173,6 +173,17 @@ TEST_P(BothEngines, GaugeOffsetPenetration) {
         EXPECT_LT(contact.facets[i - 1].facet, f.facet);
       }
       EXPECT_LE(f.area_mm2, area_of(f.facet) * (1 + 1e-6));
+      // The centre of its area in the rock lies on it (in its plane, within its corners' box).
+      const core::Vec3 centre(f.centre_b[0], f.centre_b[1], f.centre_b[2]);
+      const auto& tri = mesh.triangles[f.facet];
+      const core::Vec3 n = core::triangle_normal(mesh, f.facet).normalized();
+      EXPECT_NEAR(n.dot(centre - mesh.vertices[tri[0]]), 0, 1e-3);
+      core::Box corners;
+      for (const std::uint32_t v : tri) corners.extend(mesh.vertices[v]);
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_GE(centre[k], corners.min[k] - 1e-3);
+        EXPECT_LE(centre[k], corners.max[k] + 1e-3);
+      }
       sum += f.area_mm2;
       if (is_outer(f.facet)) outer += f.area_mm2;
     }

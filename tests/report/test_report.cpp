@@ -157,6 +157,7 @@ TEST(Report, TheRubbingViewHoldsEachFacetsTimeInContact) {
   const core::Bit& bit = r.c.bit();
   ASSERT_EQ(view["parts"].size(), bit.parts.size());
   std::size_t first_triangle = 0, first_vertex = 0, contact_facets = 0;
+  double work_seen_J = 0;
   for (std::size_t p = 0; p < bit.parts.size(); ++p) {
     const core::Part& part = bit.parts[p];
     EXPECT_EQ(view["parts"][p]["name"], part.name);
@@ -184,10 +185,12 @@ TEST(Report, TheRubbingViewHoldsEachFacetsTimeInContact) {
         contact_facets += steps_in_contact[t] > 0;
       }
       EXPECT_NEAR(view_work, work_J, 0.02 * work_J + 1e-9) << part.name;
+      work_seen_J += work_J;
     }
     first_triangle += part.mesh.triangles.size();
     first_vertex += part.mesh.vertices.size();
   }
+  EXPECT_GT(work_seen_J, 0);  // the substrate rubs: not a check of zeros
   EXPECT_EQ(view["part"].size(), first_triangle);
   EXPECT_EQ(view["positions"].size(), 3 * first_vertex);
   EXPECT_GT(contact_facets, 0u);

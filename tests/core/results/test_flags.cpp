@@ -24,6 +24,7 @@ RunResult run_of(const std::vector<std::vector<Flag>>& per_step) {
     s.t0_s = static_cast<double>(k);
     s.t1_s = static_cast<double>(k + 1);
     s.interactions.flags = per_step[k];
+    s.measured = true;
     r.steps.push_back(s);
   }
   return r;
@@ -47,6 +48,22 @@ TEST(Flags, ConsecutiveStepsOfOnePartAndReasonBecomeOneFlag) {
   // A step without the flag breaks the run.
   EXPECT_DOUBLE_EQ(m[2].t0_s, 4);
   EXPECT_DOUBLE_EQ(m[2].value, 0.50);
+}
+
+// The warm-up's flags are no result's: left out, and a flag running on from the warm-up starts
+// with the measured steps.
+TEST(Flags, OnlyTheMeasuredStepsFlagsAreKept) {
+  RunResult r = run_of({{flag(3, "near_miss", 0, 1, 0.05, {0, 0, 0}), flag(5, "thin_chip", 0, 1, 0.1, {0, 0, 0})},
+                        {flag(3, "near_miss", 1, 2, 0.30, {1, 0, 0})},
+                        {flag(3, "near_miss", 2, 3, 0.20, {2, 0, 0})}});
+  r.steps[0].measured = false;
+  const std::vector<Flag> m = merged_flags(r);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].part, 3);
+  EXPECT_DOUBLE_EQ(m[0].t0_s, 1);
+  EXPECT_DOUBLE_EQ(m[0].t1_s, 3);
+  EXPECT_DOUBLE_EQ(m[0].value, 0.20);
+  EXPECT_EQ(m[0].box.min, Vec3(1, 0, 0));
 }
 
 TEST(Flags, DeepContactKeepsTheDeepest) {

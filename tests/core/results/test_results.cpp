@@ -149,7 +149,7 @@ RunResult rotary_run(const Bit& bit) {
     l.by_role[static_cast<std::size_t>(PartRole::cutter)] = {0.8 * l.wob_N, 0.9 * l.tob_Nmm, 40};
     l.by_role[static_cast<std::size_t>(PartRole::gauge)] = {0.2 * l.wob_N, 0.1 * l.tob_Nmm, 7.0 * i};
     l.rubbing = l.by_role[static_cast<std::size_t>(PartRole::gauge)];
-    if (i == 1) {
+    if (i == 1 || i == 3) {  // step 1 is in the warm-up: its flag is left out
       Flag f;
       f.part = 4;
       f.reason = "thin_contact";
@@ -330,8 +330,8 @@ TEST(Results, ContactsListEveryContactPartAndFlagsEveryStep) {
   ASSERT_EQ(flags.size(), 2u);
   EXPECT_EQ(flags[0].at("part"), "gauge_1");
   EXPECT_EQ(flags[0].at("reason"), "thin_contact");
-  EXPECT_DOUBLE_EQ(flags[0].at("t0_s").get<double>(), dt);
-  EXPECT_DOUBLE_EQ(flags[0].at("t1_s").get<double>(), 2 * dt);
+  EXPECT_DOUBLE_EQ(flags[0].at("t0_s").get<double>(), 3 * dt);
+  EXPECT_DOUBLE_EQ(flags[0].at("t1_s").get<double>(), 4 * dt);
   EXPECT_EQ(flags[0].at("box_mm"), Json::array({50, -1, -2, 55, 1, 3}));
   EXPECT_DOUBLE_EQ(flags[0].at("value").get<double>(), 0.02);
   EXPECT_TRUE(flags[1].at("part").is_null());

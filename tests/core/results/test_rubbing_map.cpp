@@ -17,12 +17,11 @@
 namespace bitsim::core {
 namespace {
 
-// The pad turns about -z at 60 rpm and descends at 1 mm/s.
+// The pad turns about -z at 60 rpm (and descends, which its underside does not feel as sliding).
 const test::FakeRotary turning;
-const double spin = turning.spin, rop = turning.rop;
+const double spin = turning.spin;
 
-// Part 0 a cutter (no map), part 1 a gauge pad [50, 55] x [-5, 5] x [10, 40] whose outer face
-// (x = 55) rubs the wall.
+// Part 0 a cutter (no map), part 1 a gauge pad [50, 55] x [-5, 5] x [10, 40].
 Bit pad_bit() {
   Bit bit;
   bit.name = "pad";
@@ -46,28 +45,26 @@ Bit pad_bit() {
   return bit;
 }
 
-// The two triangles of the pad's outer face.
-std::vector<std::uint32_t> outer_facets(const TriangleMesh& mesh) {
+// The two triangles of the pad's underside (z = 10, facing -z).
+std::vector<std::uint32_t> under_facets(const TriangleMesh& mesh) {
   std::vector<std::uint32_t> out;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
-    if (triangle_normal(mesh, t).normalized().x() > 0.999) out.push_back(static_cast<std::uint32_t>(t));
+    if (triangle_normal(mesh, t).normalized().z() < -0.999) out.push_back(static_cast<std::uint32_t>(t));
   return out;
-}
-
-Vec3 centre(const TriangleMesh& mesh, std::uint32_t t) {
-  const auto& tri = mesh.triangles[t];
-  return (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) / 3;
 }
 
 constexpr double dt = 0.125;
 constexpr double friction_N = 6;
-constexpr float area_a = 10, area_b = 20;  // mm^2 of the two outer facets in the rock
+constexpr float area_a = 10, area_b = 20;  // mm^2 of the two facets in the rock
+// Where on each facet its area in the rock lies (B): at two radii, neither the facet's centroid.
+const std::array<float, 3> centre_a{51, 1, 10}, centre_b{54, -4, 10};
 
-// 2 warm-up steps, then 4 measured: the pad rubs on measured steps 3 and 5 with both outer
-// facets, on step 4 with the first only, and in the warm-up (step 0).
+// 2 warm-up steps, then 4 measured: the pad's underside rubs on measured steps 3 and 5 with both
+// facets, on step 4 with the first only, in the warm-up (step 0), and on step 2, which the engine
+// did not record.
 struct PadRun {
   Case run_case{Config{}, pad_bit(), std::make_unique<test::FakeRotary>()};
-  std::vector<std::uint32_t> outer = outer_facets(run_case.bit().parts[1].mesh);
+  std::vector<std::uint32_t> under = under_facets(run_case.bit().parts[1].mesh);
   RunResult run;
 
   PadRun() {
@@ -77,12 +74,13 @@ struct PadRun {
       s.t0_s = i * dt;
       s.t1_s = (i + 1) * dt;
       s.measured = i >= 2;
+      s.interactions.recorded = i != 2;
       s.pose = run_case.motion().pose(s.t1_s);
       s.interactions.parts.resize(2);
       s.forces.resize(2);
       ContactRecord& pad = s.interactions.parts[1].contact;
-      if (i == 0 || i == 3 || i == 5) pad.facets = {{outer[0], area_a}, {outer[1], area_b}};
-      if (i == 4) pad.facets = {{outer[0], area_a}};
+      if (i == 0 || i == 2 || i == 3 || i == 5) pad.facets = {{under[0], area_a, centre_a}, {under[1], area_b, centre_b}};
+      if (i == 4) pad.facets = {{under[0], area_a, centre_a}};
       for (const FacetContact& f : pad.facets) pad.area_mm2 += f.area_mm2;
       if (pad.area_mm2 > 0) s.forces[1].tangential_N = friction_N;
       run.steps.push_back(std::move(s));
@@ -92,36 +90,34 @@ struct PadRun {
 
 TEST(RubbingMap, TimeInContactAndFrictionWorkFacetByFacet) {
   const PadRun r;
-  ASSERT_EQ(r.outer.size(), 2u);
+  ASSERT_EQ(r.under.size(), 2u);
   const RubbingMap map = rubbing_map(r.run_case, r.run);
-  EXPECT_DOUBLE_EQ(map.measured_s, 4 * dt);
-  EXPECT_TRUE(map.contact_s[0].empty());  // a cutting part has no map
+  EXPECT_DOUBLE_EQ(map.measured_s, 3 * dt);  // steps 3, 4, 5: step 2 was not recorded
+  EXPECT_TRUE(map.contact_s[0].empty());     // a cutting part has no map
   const TriangleMesh& mesh = r.run_case.bit().parts[1].mesh;
   ASSERT_EQ(map.contact_s[1].size(), mesh.triangles.size());
-  EXPECT_DOUBLE_EQ(map.contact_s[1][r.outer[0]], 3 * dt);
-  EXPECT_DOUBLE_EQ(map.contact_s[1][r.outer[1]], 2 * dt);
-  EXPECT_DOUBLE_EQ(map.contact_share_pct(1, r.outer[0]), 75);
-  EXPECT_DOUBLE_EQ(map.contact_share_pct(1, r.outer[1]), 50);
-  // In B the face's normal is +x and its centre c turns about -z: the bit point there moves
-  // at (0, -w c_x, -rop) once the part along the normal (w c_y) is taken out, whatever the
-  // step's angle. The facet's share of the friction is its share of the area.
-  const auto work = [&](std::uint32_t facet, double share, int steps) {
-    const Vec3 c = centre(mesh, facet);
-    const double sliding_mm_s = std::hypot(spin * c.x(), rop);
-    return steps * friction_N * share * sliding_mm_s * dt / 1000;
+  EXPECT_DOUBLE_EQ(map.contact_s[1][r.under[0]], 3 * dt);
+  EXPECT_DOUBLE_EQ(map.contact_s[1][r.under[1]], 2 * dt);
+  EXPECT_DOUBLE_EQ(map.contact_share_pct(1, r.under[0]), 100);
+  EXPECT_NEAR(map.contact_share_pct(1, r.under[1]), 200.0 / 3, 1e-12);
+  // On the underside (normal -z) the bit's point at c slides at w |c_xy| once its descent along
+  // the normal is taken out, whatever the step's angle; each facet takes its share of the
+  // friction by area, at the speed of where its area in the rock lies.
+  const auto work = [&](const std::array<float, 3>& c, double share, int steps) {
+    return steps * friction_N * share * spin * std::hypot(double(c[0]), double(c[1])) * dt / 1000;
   };
   const double both = area_a + area_b;
-  EXPECT_NEAR(map.work_J[1][r.outer[0]], work(r.outer[0], area_a / both, 2) + work(r.outer[0], 1, 1), 1e-12);
-  EXPECT_NEAR(map.work_J[1][r.outer[1]], work(r.outer[1], area_b / both, 2), 1e-12);
+  EXPECT_NEAR(map.work_J[1][r.under[0]], work(centre_a, area_a / both, 2) + work(centre_a, 1, 1), 1e-12);
+  EXPECT_NEAR(map.work_J[1][r.under[1]], work(centre_b, area_b / both, 2), 1e-12);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    if (t == r.outer[0] || t == r.outer[1]) continue;
+    if (t == r.under[0] || t == r.under[1]) continue;
     EXPECT_EQ(map.contact_s[1][t], 0) << t;
   }
 }
 
 TEST(RubbingMap, AFacetNotOfThePartIsARunError) {
   PadRun r;
-  r.run.steps[3].interactions.parts[1].contact.facets = {{12, 1.0f}};
+  r.run.steps[3].interactions.parts[1].contact.facets = {{12, 1.0f, {}}};
   EXPECT_THROW(rubbing_map(r.run_case, r.run), RunError);
 }
 
@@ -153,7 +149,7 @@ TEST(RubbingMap, FilesReadBackWithTheirArraysAndColours) {
     EXPECT_EQ(vtp.cell_arrays[a].values, expected[a].values) << expected[a].name;
   }
   const std::size_t table_triangles = r.run_case.bit().parts[0].mesh.triangles.size();
-  EXPECT_EQ(vtp.cell_arrays[2].values[table_triangles + r.outer[0]], 75);  // contact_share_pct
+  EXPECT_EQ(vtp.cell_arrays[2].values[table_triangles + r.under[0]], 100);  // contact_share_pct
 
   std::ifstream ply(dir.path() / rubbing_ply_name, std::ios::binary);
   std::stringstream bytes;
