@@ -34,8 +34,8 @@ BrepEngine::BrepEngine(const core::BrepOptions& options) : impl_(std::make_uniqu
 }
 
 BrepEngine::BrepEngine(const core::BrepOptions& options, const RegionOfInterest& region) : BrepEngine(options) {
-  if (region.box.empty() || !(region.t0_s < region.t1_s))
-    throw core::InputError("brep engine: a region of interest needs a box and a time window t0 < t1");
+  if (!(region.t0_s < region.t1_s))
+    throw core::InputError("brep engine: a region of interest needs a time window t0 < t1");
   impl_->region = region;
 }
 
@@ -50,14 +50,15 @@ void BrepEngine::start(const core::Bit& bit, const core::RockOptions& rock, cons
   m.bit = &bit;
   m.cutters.clear();
   m.work = {};
-  m.region_part = -1;
-  if (m.region && !m.region->part.empty()) {
-    for (std::size_t p = 0; p < bit.parts.size() && m.region_part < 0; ++p)
-      if (bit.parts[p].name == m.region->part) m.region_part = static_cast<int>(p);
-    if (m.region_part < 0)
-      throw core::InputError("brep engine: the region of interest's part '" + m.region->part +
-                             "' is not a part of the bit");
-  }
+  m.region_parts.clear();
+  if (m.region)
+    for (const std::string& name : m.region->parts) {
+      std::size_t p = 0;
+      while (p < bit.parts.size() && bit.parts[p].name != name) ++p;
+      if (p == bit.parts.size())
+        throw core::InputError("brep engine: the region of interest's part '" + name + "' is not a part of the bit");
+      m.region_parts.push_back(static_cast<int>(p));
+    }
   for (std::size_t p = 0; p < bit.parts.size(); ++p) {
     const core::Part& part = bit.parts[p];
     if (core::removes_rock(part.role)) {
@@ -107,7 +108,7 @@ void BrepEngine::start(const core::Bit& bit, const core::RockOptions& rock, cons
   const core::TriangleMesh surface = initial_rock_surface(bit, rock, motion, reach, m.options.tolerance_mm);
   m.rock = ExactSolid::from_mesh(
       surface, rock.initial == core::InitialRock::mesh ? rock.mesh_file + ": rock mesh" : "brep engine: initial rock");
-  if (m.region) {
+  if (m.region && !m.region->box.empty()) {
     const core::TriangleMesh grid = core::gridded_box_mesh(m.region->box.min, m.region->box.max, clip_cell_mm);
     const ExactSolid box = ExactSolid::from_mesh(grid, "region of interest",
                                                  std::vector<int>(grid.triangles.size(), face_label::clip));

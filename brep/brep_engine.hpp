@@ -53,13 +53,13 @@ inline double real_contact_penetration_mm(double tolerance_mm) { return std::max
 /// enter it, replays the steps before the window without measuring them (only the removals
 /// that reach the box), and measures the steps that overlap the window; the others report
 /// nothing (StepInteractions::recorded false). What it measures is what happens in the box: a
-/// chip is the rock removed there. With `part` named, only that part is measured (a flag's
-/// part: the other parts' sweeps still take their rock out, but their chips are not cut into
-/// the steps' and their records stay empty).
+/// chip is the rock removed there. Without a box (empty), the whole rock. With `parts` named,
+/// only those are measured (flags' parts: the other parts' sweeps still take their rock out, but
+/// their chips are not cut into the steps' and their records stay empty).
 struct RegionOfInterest {
-  core::Box box;
+  core::Box box;                   ///< empty: the whole rock
   double t0_s = 0, t1_s = 0;
-  std::string part;  ///< the one part measured; empty: every part
+  std::vector<std::string> parts;  ///< the parts measured; empty: every part
 };
 
 class BrepEngine final : public core::Engine {

@@ -4,6 +4,7 @@
 /// shared by the files that plan a window's sweeps (window_planning.cpp), take them out of the
 /// rock (rock_removal.cpp) and step the engine (brep_engine.cpp).
 
+#include <algorithm>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -43,10 +44,11 @@ struct BrepEngine::Impl {
   std::optional<RegionOfInterest> region;
   BrepWork work;
 
-  int region_part = -1;  ///< index in the bit of the region of interest's part, -1 for every part
+  std::vector<int> region_parts;  ///< indices in the bit of the region of interest's parts; none: every part
 
-  // Whether `box` can matter: always without a region of interest, else when it meets its box.
-  bool in_region(const core::Box& box) const { return !region || box.meets(region->box); }
+  // Whether `box` can matter: always without a region of interest or its box, else when it
+  // meets the box.
+  bool in_region(const core::Box& box) const { return !region || region->box.empty() || box.meets(region->box); }
 
   // Whether the steps of `window` are measured, or the window only takes its rock out: before a
   // region of interest's time window; wholly in a warm-up, unless brep.warmup measures it (the
@@ -66,7 +68,9 @@ struct BrepEngine::Impl {
   }
 
   // Whether bit part `part` is measured: every part, or the region of interest's.
-  bool measures_part(int part) const { return region_part < 0 || part == region_part; }
+  bool measures_part(int part) const {
+    return region_parts.empty() || std::find(region_parts.begin(), region_parts.end(), part) != region_parts.end();
+  }
 
   // Plans the sweeps of every cutter's pieces over window `window_index` (its poses `at`) into
   // `kept` (whose elements keep their addresses) and lists, cutter by cutter, those that can

@@ -28,7 +28,7 @@ Json read_refined(const fs::path& folder) {
   if (!refined.contains("refined_folder") || !refined["refined_folder"].is_string()) throw bad("has no refined_folder");
   for (const Json& flag : refined["flags"])
     for (const char* key : {"part", "reason", "real", "voxel", "exact"})
-      if (!flag.is_object() || !flag.contains(key) || flag[key].is_null()) throw bad(std::string("has a flag without ") + key);
+      if (!flag.is_object() || !flag.contains(key)) throw bad(std::string("has a flag without ") + key);
   // refine writes into the result's own folder unless told otherwise; a result simulated there
   // again since has other flags than these.
   const fs::path summary_path = folder / "summary.json";
@@ -55,23 +55,29 @@ fs::path refined_results(const fs::path& folder) {
 
 nlohmann::ordered_json refinement(const fs::path& folder) {
   const Json refined = read_refined(folder);
-  std::map<std::string, std::pair<int, int>> by_reason;  // flags, real
+  struct Counts {
+    int flags = 0, refined = 0, real = 0;
+  };
+  std::map<std::string, Counts> by_reason;
   Json rows = Json::array();
   for (const Json& flag : refined["flags"]) {
-    const bool real = flag["real"].get<bool>();
-    auto& [count, real_count] = by_reason[flag["reason"].get<std::string>()];
-    ++count;
-    real_count += real;
+    // A flag `refine --top` left out has no exact values and no verdict.
+    const bool was_refined = flag["real"].is_boolean();
+    Counts& counts = by_reason[flag["reason"].get<std::string>()];
+    ++counts.flags;
+    counts.refined += was_refined;
+    counts.real += was_refined && flag["real"].get<bool>();
     Json row = Json::object();
-    for (const char* key : {"part", "reason", "t0_s", "t1_s", "value", "real", "voxel", "exact"})
+    for (const char* key : {"part", "reason", "t0_s", "t1_s", "value", "real", "voxel", "exact", "effect"})
       row[key] = flag.contains(key) ? flag[key] : Json(nullptr);
     rows.push_back(row);
   }
   Json reasons = Json::array();
-  int real_flags = 0;
+  int real_flags = 0, refined_flags = 0;
   for (const auto& [reason, counts] : by_reason) {
-    reasons.push_back(Json{{"reason", reason}, {"flags", counts.first}, {"real", counts.second}});
-    real_flags += counts.second;
+    reasons.push_back(Json{{"reason", reason}, {"flags", counts.flags}, {"refined", counts.refined}, {"real", counts.real}});
+    real_flags += counts.real;
+    refined_flags += counts.refined;
   }
   Json loads = Json::object();
   if (refined.contains("loads") && refined["loads"].is_object())
@@ -82,7 +88,8 @@ nlohmann::ordered_json refinement(const fs::path& folder) {
         means[key] = of.contains(key) && of[key].is_object() ? of[key].value("mean", Json(nullptr)) : Json(nullptr);
       loads[run] = means;
     }
-  return Json{{"flags", rows.size()}, {"real_flags", real_flags}, {"by_reason", reasons}, {"rows", rows}, {"loads", loads}};
+  return Json{{"flags", rows.size()}, {"refined_flags", refined_flags}, {"real_flags", real_flags},
+              {"by_reason", reasons}, {"rows", rows}, {"loads", loads}};
 }
 
 }  // namespace bitsim::report

@@ -17,10 +17,11 @@ bool is_refine_folder(const std::filesystem::path& folder);
 /// @throw core::InputError naming refined.json when it does not read as refine's.
 std::filesystem::path refined_results(const std::filesystem::path& folder);
 
-/// {flags, real_flags, by_reason [{reason, flags, real}], rows [{part, reason, t0_s, t1_s, value,
-/// real, voxel, exact}] (voxel and exact: the window's removed volume, largest contact volume,
-/// area and penetration), loads {voxel, refined} (mean WOB, TOB, side force, MSE)} from
-/// `folder`'s refined.json.
+/// {flags, refined_flags, real_flags, by_reason [{reason, flags, refined, real}], rows [{part,
+/// reason, t0_s, t1_s, value, real, voxel, exact, effect}] (voxel and exact: the window's removed
+/// volume, largest contact volume, area and penetration; exact and real null for a flag `refine
+/// --top` left out), loads {voxel, refined} (mean WOB, TOB, side force, MSE)} from `folder`'s
+/// refined.json.
 /// @throw core::InputError naming refined.json when it does not read as refine's.
 nlohmann::ordered_json refinement(const std::filesystem::path& folder);
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <set>
 
@@ -20,6 +21,7 @@
 #include "core/base/file_output.hpp"
 #include "core/results/results.hpp"
 #include "core/base/wall_clock.hpp"
+#include "core/run/refine_plan.hpp"
 #include "core/run/refined_run.hpp"
 #include "engines/engine_factory.hpp"
 #include "tools/commands.hpp"
@@ -36,31 +38,46 @@ using OrderedJson = nlohmann::ordered_json;
 // What the label "engine" of the refined results folder says.
 const char* const refined_engine_name = "voxel+brep";
 
+// Which exact runs answer the flags (core/run/refine_plan.hpp).
+enum class RefinePlan { automatic, regions, whole };
+
+struct RefineOptions {
+  RefinePlan plan = RefinePlan::automatic;
+  std::size_t top = 0;  ///< refine only the flags of this many largest effects; 0: all
+  bool quiet = false;
+};
+
 struct RefineArguments {
   std::string result;  ///< a simulate or sweep results folder
   std::string out;     ///< "" = the result folder itself
-  bool quiet = false;
+  RefineOptions options;
 };
+
+std::vector<std::size_t> all_indices(std::size_t count) {
+  std::vector<std::size_t> out(count);
+  for (std::size_t i = 0; i < count; ++i) out[i] = i;
+  return out;
+}
+
+OrderedJson box_json(const core::Box& box) {
+  if (box.empty()) return nullptr;  // the whole rock
+  return {box.min.x(), box.min.y(), box.min.z(), box.max.x(), box.max.y(), box.max.z()};
+}
+
+// A flag's row of refined.json: the flag as the summary has it, and its possible effect.
+OrderedJson flag_row(const Json& flag, const core::FlagEffect& effect) {
+  OrderedJson row;
+  for (const char* key : {"part", "reason", "t0_s", "t1_s", "box_mm", "value"})
+    if (flag.contains(key)) row[key] = flag[key];
+  row["effect"] = {{"force_N", effect.force_N}, {"torque_Nm", effect.torque_Nm}, {"basis", effect.basis}};
+  return row;
+}
 
 OrderedJson values_json(const core::WindowValues& v) {
   return {{"removed_volume_mm3", v.removed_volume_mm3},
           {"contact_volume_mm3", v.contact_volume_mm3},
           {"contact_area_mm2", v.contact_area_mm2},
           {"max_penetration_mm", v.max_penetration_mm}};
-}
-
-// The flag's box, padded so that what the voxel engine saw at its edge (a voxel or two off the
-// exact surface) lies inside, over the flag's time window, measuring only the flag's part (its
-// records are all the refined results take from the run).
-brep::RegionOfInterest flag_region(const Json& flag, double margin_mm) {
-  const Json& b = flag.at("box_mm");
-  brep::RegionOfInterest region;
-  region.box.extend(core::Vec3(b.at(0), b.at(1), b.at(2)) - core::Vec3::Constant(margin_mm));
-  region.box.extend(core::Vec3(b.at(3), b.at(4), b.at(5)) + core::Vec3::Constant(margin_mm));
-  region.t0_s = flag.at("t0_s");
-  region.t1_s = flag.at("t1_s");
-  region.part = flag.at("part").get<std::string>();
-  return region;
 }
 
 std::size_t part_index(const core::Bit& bit, const std::string& name, const fs::path& result) {
@@ -91,7 +108,9 @@ std::string number(double value) {
 
 // Refines one results folder into `out`: refined.json and refined/ (the run with exact records).
 // Returns the number of flags and of those that are real.
-std::pair<std::size_t, std::size_t> refine_result(const fs::path& result, const fs::path& out, bool quiet) {
+std::pair<std::size_t, std::size_t> refine_result(const fs::path& result, const fs::path& out,
+                                                  const RefineOptions& options) {
+  const bool quiet = options.quiet;
   const Json summary = read_summary(result);
   const std::string folder_of_config = summary.value("config_folder", std::string("."));
   core::Config config =
@@ -113,51 +132,105 @@ std::pair<std::size_t, std::size_t> refine_result(const fs::path& result, const 
   const double stored = summary.value("removed_volume_mm3", 0.0);
   const double rerun = voxel_summary.value("removed_volume_mm3", 0.0);
 
-  const Json& flags = summary.at("flags");
-  OrderedJson flag_rows = OrderedJson::array();
+  // The flags as the plan takes them, each with its part's index.
+  const Json& flag_list = summary.at("flags");
+  std::vector<core::Flag> flags;
+  for (const Json& flag : flag_list) {
+    core::Flag f;
+    f.part = static_cast<int>(part_index(refined_case.bit(), flag.at("part").get<std::string>(), result));
+    f.reason = flag.at("reason").get<std::string>();
+    f.t0_s = flag.at("t0_s");
+    f.t1_s = flag.at("t1_s");
+    const Json& b = flag.at("box_mm");
+    f.box.extend(core::Vec3(b.at(0), b.at(1), b.at(2)));
+    f.box.extend(core::Vec3(b.at(3), b.at(4), b.at(5)));
+    f.value = flag.value("value", 0.0);
+    flags.push_back(f);
+  }
+  std::vector<core::FlagEffect> effects;
+  for (const core::Flag& f : flags) effects.push_back(core::flag_effect(f, refined_case, voxel, config.voxel.size_mm));
+  // The flags refined: all, or the `top` that could move the loads most.
+  std::vector<core::Flag> chosen;
+  std::vector<std::size_t> chosen_index;  // into flags
+  for (const std::size_t f : options.top > 0 ? core::top_flags(effects, options.top) : all_indices(flags.size())) {
+    chosen.push_back(flags[f]);
+    chosen_index.push_back(f);
+  }
+  std::vector<core::ExactRunPlan> runs = core::region_runs(chosen, margin_mm);
+  const bool whole = options.plan == RefinePlan::whole ||
+                     (options.plan == RefinePlan::automatic && runs.size() >= core::whole_run_from_regions);
+  if (whole && !chosen.empty()) runs = {core::whole_run(chosen)};
+  if (!quiet && !chosen.empty())
+    std::cout << "refine: " << chosen.size() << " of " << flags.size() << " flags in " << runs.size()
+              << (whole ? " whole exact run" : " exact region runs") << "\n";
+
+  std::vector<OrderedJson> flag_rows(flags.size());
+  OrderedJson run_rows = OrderedJson::array();
   std::set<std::size_t> changed_steps;
   std::size_t real_count = 0;
-  for (std::size_t f = 0; f < flags.size(); ++f) {
-    const Json& flag = flags[f];
-    const std::string part_name = flag.at("part").get<std::string>();
-    const std::size_t part = part_index(refined_case.bit(), part_name, result);
-    const brep::RegionOfInterest region = flag_region(flag, margin_mm);
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const core::ExactRunPlan& plan = runs[r];
+    brep::RegionOfInterest region;
+    region.box = plan.box;
+    region.t0_s = plan.t0_s;
+    region.t1_s = plan.t1_s;
+    for (const int part : plan.parts) region.parts.push_back(refined_case.bit().parts[static_cast<std::size_t>(part)].name);
     core::RunResult exact_run;
     {
-      TerminalProgress progress(ProgressOptions::of("refine: flag " + std::to_string(f + 1) + "/" +
-                                                        std::to_string(flags.size()) + " " + part_name + " " +
-                                                        flag.at("reason").get<std::string>(),
+      const core::Flag& first = chosen[plan.flags.front()];
+      TerminalProgress progress(ProgressOptions::of("refine: run " + std::to_string(r + 1) + "/" + std::to_string(runs.size()) +
+                                                        (whole ? " (whole)" : " " + refined_case.bit().parts[static_cast<std::size_t>(first.part)].name +
+                                                                                  " " + first.reason),
                                                     quiet));
       exact_run = core::run_simulation(refined_case, *engines::make_exact_engine(config, region), &progress);
     }
-    const core::WindowValues voxel_values = core::window_values(voxel, part, region.t0_s, region.t1_s);
-    const core::WindowValues exact_values = core::window_values(exact_run, part, region.t0_s, region.t1_s);
-    const bool cuts = core::removes_rock(refined_case.bit().parts[part].role);
-    const bool real = cuts ? exact_values.removed_volume_mm3 > 0
-                           : exact_values.max_penetration_mm >= brep::real_contact_penetration_mm(config.brep.tolerance_mm);
-    real_count += real;
-    // The exact records replace the voxel ones for this part over the window.
-    core::take_records(refined, exact_run, part, region.t0_s, region.t1_s, changed_steps);
-    OrderedJson row;
-    for (const char* key : {"part", "reason", "t0_s", "t1_s", "box_mm", "value"})
-      if (flag.contains(key)) row[key] = flag[key];
-    row["region_mm"] = {region.box.min.x(), region.box.min.y(), region.box.min.z(),
-                        region.box.max.x(), region.box.max.y(), region.box.max.z()};
-    row["voxel"] = values_json(voxel_values);
-    row["exact"] = values_json(exact_values);
-    row["real"] = real;
-    row["exact_wall_time_s"] = exact_run.times.total_s;
-    flag_rows.push_back(row);
-    if (!quiet) {
-      std::cout << "flag " << f + 1 << "/" << flags.size() << " " << part_name << " " << flag.at("reason").get<std::string>()
-                << ": " << (cuts ? "removed " + number(voxel_values.removed_volume_mm3) + " -> " +
-                                       number(exact_values.removed_volume_mm3) + " mm3"
-                                 : "penetration " + number(voxel_values.max_penetration_mm) + " -> " +
-                                       number(exact_values.max_penetration_mm) + " mm, volume " +
-                                       number(voxel_values.contact_volume_mm3) + " -> " +
-                                       number(exact_values.contact_volume_mm3) + " mm3")
-                << (real ? " (real)" : " (not real)") << "\n";
+    for (const std::size_t c : plan.flags) {
+      const std::size_t f = chosen_index[c];
+      const core::Flag& flag = flags[f];
+      const auto part = static_cast<std::size_t>(flag.part);
+      const core::WindowValues voxel_values = core::window_values(voxel, part, flag.t0_s, flag.t1_s);
+      const core::WindowValues exact_values = core::window_values(exact_run, part, flag.t0_s, flag.t1_s);
+      const bool cuts = core::removes_rock(refined_case.bit().parts[part].role);
+      const bool real = cuts ? exact_values.removed_volume_mm3 > 0
+                             : exact_values.max_penetration_mm >= brep::real_contact_penetration_mm(config.brep.tolerance_mm);
+      real_count += real;
+      // The exact records replace the voxel ones for this part over the flag's window.
+      core::take_records(refined, exact_run, part, flag.t0_s, flag.t1_s, changed_steps);
+      OrderedJson row = flag_row(flag_list[f], effects[f]);
+      row["region_mm"] = box_json(plan.box);
+      row["exact_run"] = r + 1;
+      row["voxel"] = values_json(voxel_values);
+      row["exact"] = values_json(exact_values);
+      row["real"] = real;
+      flag_rows[f] = row;
+      if (!quiet) {
+        std::cout << "flag " << f + 1 << "/" << flags.size() << " " << refined_case.bit().parts[part].name << " " << flag.reason
+                  << ": " << (cuts ? "removed " + number(voxel_values.removed_volume_mm3) + " -> " +
+                                         number(exact_values.removed_volume_mm3) + " mm3"
+                                   : "penetration " + number(voxel_values.max_penetration_mm) + " -> " +
+                                         number(exact_values.max_penetration_mm) + " mm, volume " +
+                                         number(voxel_values.contact_volume_mm3) + " -> " +
+                                         number(exact_values.contact_volume_mm3) + " mm3")
+                  << (real ? " (real)" : " (not real)") << "\n";
+      }
     }
+    run_rows.push_back({{"run", r + 1},
+                        {"box_mm", box_json(plan.box)},
+                        {"t0_s", plan.t0_s},
+                        {"t1_s", plan.t1_s},
+                        {"parts", region.parts},
+                        {"flags", plan.flags.size()},
+                        {"wall_time_s", exact_run.times.total_s}});
+  }
+  // The flags left out by --top: their effect, no exact values.
+  for (std::size_t f = 0; f < flags.size(); ++f) {
+    if (!flag_rows[f].is_null()) continue;
+    OrderedJson row = flag_row(flag_list[f], effects[f]);
+    row["exact_run"] = nullptr;
+    row["voxel"] = values_json(core::window_values(voxel, static_cast<std::size_t>(flags[f].part), flags[f].t0_s, flags[f].t1_s));
+    row["exact"] = nullptr;
+    row["real"] = nullptr;
+    flag_rows[f] = row;
   }
   core::complete_steps(refined, changed_steps, refined_case);
   const OrderedJson refined_summary = core::write_results((out / "refined").string(), refined_case, refined, timing);
@@ -168,6 +241,10 @@ std::pair<std::size_t, std::size_t> refine_result(const fs::path& result, const 
   content["voxel_rerun"] = {{"removed_volume_mm3", rerun},
                             {"stored_removed_volume_mm3", stored},
                             {"matches", std::abs(rerun - stored) <= 1e-9 * std::max(1.0, std::abs(stored))}};
+  content["plan"] = {{"kind", chosen.empty() ? "none" : whole ? "whole" : "regions"},
+                     {"refined_flags", chosen.size()},
+                     {"top", options.top > 0 ? OrderedJson(options.top) : OrderedJson(nullptr)},
+                     {"runs", run_rows}};
   content["flags"] = flag_rows;
   content["real_flags"] = real_count;
   content["loads"] = {{"voxel", voxel_summary.at("loads")}, {"refined", refined_summary.at("loads")}};
@@ -178,8 +255,8 @@ std::pair<std::size_t, std::size_t> refine_result(const fs::path& result, const 
     const auto mean = [](const OrderedJson& loads, const char* key) { return number(loads.at(key).at("mean")); };
     const OrderedJson& before = voxel_summary.at("loads");
     const OrderedJson& after = refined_summary.at("loads");
-    std::cout << (out / "refined.json").string() << ": " << flags.size() << " flags, " << real_count
-              << " real; mean WOB " << mean(before, "wob_N") << " -> " << mean(after, "wob_N") << " N, mean TOB "
+    std::cout << (out / "refined.json").string() << ": " << flags.size() << " flags, " << chosen.size()
+              << " refined, " << real_count << " real; mean WOB " << mean(before, "wob_N") << " -> " << mean(after, "wob_N") << " N, mean TOB "
               << mean(before, "tob_Nm") << " -> " << mean(after, "tob_Nm") << " N·m\n";
   }
   return {flags.size(), real_count};
@@ -189,7 +266,7 @@ void refine(const RefineArguments& arguments) {
   const fs::path result(arguments.result);
   const fs::path out = arguments.out.empty() ? result : fs::path(arguments.out);
   if (!fs::exists(result / sweep_definition_name)) {
-    refine_result(result, out, arguments.quiet);
+    refine_result(result, out, arguments.options);
     return;
   }
   // A sweep: each complete set into out/<its folder>.
@@ -202,8 +279,8 @@ void refine(const RefineArguments& arguments) {
   for (const std::vector<std::string>& row : table.rows) {
     if (row[static_cast<std::size_t>(status_column)] != "ok") continue;
     const std::string& folder = row[static_cast<std::size_t>(folder_column)];
-    if (!arguments.quiet) std::cout << "set " << row[static_cast<std::size_t>(set_column)] << " (" << folder << ")\n";
-    const auto [flag_count, real_count] = refine_result(result / folder, out / folder, arguments.quiet);
+    if (!arguments.options.quiet) std::cout << "set " << row[static_cast<std::size_t>(set_column)] << " (" << folder << ")\n";
+    const auto [flag_count, real_count] = refine_result(result / folder, out / folder, arguments.options);
     sets.push_back({{"set", std::stoul(row[static_cast<std::size_t>(set_column)])},
                     {"refined", (fs::path(folder) / "refined.json").string()},
                     {"flags", flag_count},
@@ -228,7 +305,20 @@ void register_refine_command(CLI::App& app) {
                       "where refined.json and refined/ (the run with the exact records) go "
                       "(default: the result folder)")
       ->type_name("DIR");
-  command->add_flag("-q,--quiet", arguments->quiet, "no progress bars and no summary on stdout");
+  const std::map<std::string, RefinePlan> plans{
+      {"auto", RefinePlan::automatic}, {"regions", RefinePlan::regions}, {"whole", RefinePlan::whole}};
+  command->add_option("--plan", arguments->options.plan,
+                      "which exact runs answer the flags: regions (one per part's chain of flags, in their boxes), "
+                      "whole (one run of the whole rock measuring the flagged parts), or auto (whole from " +
+                          std::to_string(core::whole_run_from_regions) + " region runs on)")
+      ->transform(CLI::CheckedTransformer(plans))
+      ->default_str("auto");
+  command->add_option("--top", arguments->options.top,
+                      "refine only the K flags that could move the loads most (refined.json gives each flag's "
+                      "estimate and its basis)")
+      ->type_name("K")
+      ->check(CLI::PositiveNumber);
+  command->add_flag("-q,--quiet", arguments->options.quiet, "no progress bars and no summary on stdout");
   command->callback([arguments]() {
     if (!fs::is_directory(arguments->result))
       throw core::InputError(arguments->result + ": no such results folder");

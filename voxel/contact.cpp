@@ -11,7 +11,7 @@
 namespace bitsim::voxel {
 namespace {
 
-constexpr double resolution_floor = 0.05;  // interference below this many voxels is not contact
+constexpr double resolution_floor = core::contact_resolution_voxels;
 constexpr double deepest_march_mm = 50;    // a buried surface point deeper than this is reported at this depth
 
 // A surface sample in contact: its facet, area and point (B).

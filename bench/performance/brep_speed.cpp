@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "--part wants --region\n");
       return 2;
     }
-    region->part = part;
+    region->parts = {part};
   }
   if (cases.empty()) cases.push_back("bit.template=single-cutter");
   std::printf("| case | wall s | solids s | removal s | chips s | rounding s | contacts s | windows | sweeps (hulls) | "

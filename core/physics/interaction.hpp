@@ -13,6 +13,10 @@
 
 namespace bitsim::core {
 
+/// The voxel engine reads interference shallower than this many voxels as no contact: a part
+/// flush with the rock reads a few hundredths of a voxel either way from interpolation alone.
+constexpr double contact_resolution_voxels = 0.05;
+
 /// A place where an engine is not sure of its answer.
 struct Flag {
   int part = -1;               ///< index into Bit::parts

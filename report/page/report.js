@@ -354,21 +354,23 @@ function flags(result, parent) {
     return;
   }
   // A refined result: what the exact engine made of each flag of the voxel run.
-  element('p', {class: 'note', text: `refine re-ran the voxel run's ${r.flags} flags on the exact engine in their ` +
-    `boxes and windows: ${r.real_flags} real (the exact engine removes rock there, or finds contact), ` +
-    `${r.flags - r.real_flags} not. These loads are the voxel run's with the flagged parts' records replaced by ` +
-    'the exact ones.'}, parent);
-  table(parent, ['reason', 'flags', 'real', 'not real'], r.by_reason.map((b) => [b.reason, b.flags, b.real, b.flags - b.real]));
+  element('p', {class: 'note', text: `refine re-ran ${r.refined_flags} of the voxel run's ${r.flags} flags on the ` +
+    `exact engine: ${r.real_flags} real (the exact engine removes rock there, or finds contact), ` +
+    `${r.refined_flags - r.real_flags} not. These loads are the voxel run's with the refined flags' parts' records ` +
+    'replaced by the exact ones.'}, parent);
+  table(parent, ['reason', 'flags', 'refined', 'real', 'not real'],
+        r.by_reason.map((b) => [b.reason, b.flags, b.refined, b.real, b.refined - b.real]));
   const loads = [['mean WOB N', 'wob_N'], ['mean TOB N·m', 'tob_Nm'], ['mean side force N', 'side_force_N'], ['mean MSE MPa', 'mse_MPa']];
   table(parent, ['load', 'voxel', 'refined'], loads.map(([label, key]) => [label, r.loads.voxel?.[key] ?? null,
                                                                            r.loads.refined?.[key] ?? null]));
   const holder = element('div', {class: 'scroll'}, parent);
   const value = (v, cuts) => (v ? (cuts ? v.removed_volume_mm3 : v.max_penetration_mm) : null);
-  table(holder, ['part', 'reason', 't₀ s', 't₁ s', 'voxel', 'exact', 'of', 'real'],
-        [...r.rows].sort((a, b) => b.real - a.real).map((f) => {
+  const verdict = (f) => (f.real === null ? 'not refined' : f.real ? 'yes' : 'no');
+  table(holder, ['part', 'reason', 't₀ s', 't₁ s', 'voxel', 'exact', 'of', 'real', 'could move N'],
+        [...r.rows].sort((a, b) => (b.real === true) - (a.real === true)).map((f) => {
           const cuts = f.reason === 'thin_chip' || f.reason === 'rock_sliver';
           return [f.part, f.reason, f.t0_s, f.t1_s, value(f.voxel, cuts), value(f.exact, cuts),
-                  cuts ? 'removed mm³' : 'penetration mm', f.real ? 'yes' : 'no'];
+                  cuts ? 'removed mm³' : 'penetration mm', verdict(f), f.effect?.force_N ?? null];
         }));
 }
 

@@ -322,7 +322,7 @@ TEST(BrepEngine, ARegionOfInterestWithAPartMeasuresItAlone) {
   for (const auto& s : whole.result.steps)
     if (!s.measured) everywhere.t0_s = s.t1_s;
   everywhere.t1_s = whole.result.steps.back().t1_s;
-  everywhere.part = whole.bit.parts[twin].name;
+  everywhere.parts = {whole.bit.parts[twin].name};
   const SimulatedCase region = simulate(twins, everywhere, add_twin);
   double twin_volume = 0, cutter_volume = 0;
   for (std::size_t k = 0; k < whole.result.steps.size(); ++k) {
@@ -338,7 +338,7 @@ TEST(BrepEngine, ARegionOfInterestWithAPartMeasuresItAlone) {
   EXPECT_GT(twin_volume, 0);
   EXPECT_GT(cutter_volume, 0);
 
-  everywhere.part = "no_such_part";
+  everywhere.parts = {"no_such_part"};
   EXPECT_THROW(simulate(twins, everywhere, add_twin), core::InputError);
 }
 
@@ -356,10 +356,10 @@ TEST(BrepEngine, SweepsWhoseChipsAreNotWantedGoOutUnited) {
   centre.t0_s = 0;
   centre.t1_s = 1;
   const SimulatedCase every_part = simulate(centre_cut, centre);
-  centre.part = "cutter_b3_01";
+  centre.parts = {"cutter_b3_01"};
   const SimulatedCase one_part = simulate(centre_cut, centre);
   std::size_t part = 0;
-  while (every_part.bit.parts[part].name != centre.part) ++part;
+  while (every_part.bit.parts[part].name != centre.parts.front()) ++part;
   double volume = 0;
   for (std::size_t k = 0; k < every_part.result.steps.size(); ++k) {
     const double expected = every_part.result.steps[k].interactions.parts[part].cut.removed_volume_mm3;

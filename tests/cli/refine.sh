@@ -34,6 +34,35 @@ awk -v b="$before" -v a="$after" -v v="$voxel" -v e="$exact" \
   'BEGIN { r = (a / b) / (e / v); exit !(b > 0 && r > 0.97 && r < 1.03) }' ||
   fail "refined WOB $after vs voxel $before does not follow the volumes $exact / $voxel: $line"
 
+# The flags answered together by one whole exact run, or by a region run each: the same answers.
+"$BITSIM" refine "$WORK/thin" --out "$WORK/whole" --plan whole --quiet
+"$BITSIM" refine "$WORK/thin" --out "$WORK/regions" --plan regions --quiet
+/usr/bin/python3 - "$WORK/whole/refined.json" "$WORK/regions/refined.json" <<'PY' || fail "whole and region runs answer differently"
+import json, sys
+whole, regions = (json.load(open(p)) for p in sys.argv[1:])
+assert whole["plan"]["kind"] == "whole" and len(whole["plan"]["runs"]) == 1, whole["plan"]
+assert regions["plan"]["kind"] == "regions" and len(regions["plan"]["runs"]) == len(regions["flags"]) == 2, regions["plan"]
+for a, b in zip(whole["flags"], regions["flags"]):
+    assert a["real"] == b["real"], (a, b)
+    for key, x in a["exact"].items():
+        y = b["exact"][key]
+        assert abs(x - y) <= 1e-9 * max(abs(x), abs(y), 1e-12), (a["part"], key, x, y)
+assert whole["loads"]["refined"]["wob_N"]["mean"] - regions["loads"]["refined"]["wob_N"]["mean"] < 1e-9 * whole["loads"]["refined"]["wob_N"]["mean"]
+PY
+# --top 1: the flag that could move the loads most is refined, the other keeps its voxel values.
+"$BITSIM" refine "$WORK/thin" --out "$WORK/top" --top 1 --quiet
+/usr/bin/python3 - "$WORK/top/refined.json" <<'PY' || fail "--top 1 did not refine the flag of largest effect alone"
+import json, sys
+r = json.load(open(sys.argv[1]))
+flags = r["flags"]
+refined = [f for f in flags if f["exact"] is not None]
+assert r["plan"]["refined_flags"] == 1 and len(refined) == 1, r["plan"]
+assert refined[0]["effect"]["force_N"] == max(f["effect"]["force_N"] for f in flags), flags
+assert all(f["real"] is None for f in flags if f["exact"] is None)
+PY
+"$BITSIM" report "$WORK/top" --no-figures --out "$WORK/report-top" > /dev/null
+grep -q '"refined_flags": 1' "$WORK/report-top/report.json" || fail "the report of --top 1 does not count one refined flag"
+
 # The report of a refine folder: its refined result, with each flag's verdict as refined.json has it.
 "$BITSIM" report "$WORK/refined" --no-figures --out "$WORK/report" > /dev/null
 /usr/bin/python3 - "$json" "$WORK/report/report.json" <<'PY' || fail "the report's refinement differs from refined.json"
