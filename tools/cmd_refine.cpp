@@ -1,7 +1,7 @@
-// `bitsim refine`: every flag of a voxel result re-run on the exact engine in the flag's box and
-// time window; refined.json puts the voxel and exact values side by side, and a results folder
-// holds the run with the flagged parts' records replaced by the exact ones and the loads
-// recomputed from them.
+// `bitsim refine`: a voxel result's flags re-run on the exact engine, by the plan of
+// core/run/refine_plan.hpp (region runs in the flags' boxes, or one whole run); refined.json puts
+// the voxel and exact values side by side, and a results folder holds the run with the refined
+// flags' parts' records replaced by the exact ones and the loads recomputed from them.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -299,7 +299,7 @@ void refine(const RefineArguments& arguments) {
 void register_refine_command(CLI::App& app) {
   auto arguments = std::make_shared<RefineArguments>();
   auto* command = app.add_subcommand(
-      "refine", "re-run every flag of a voxel result on the exact engine in its box and time window");
+      "refine", "re-run a voxel result's flags on the exact engine (in their boxes, or in one whole run)");
   command->add_option("result_dir", arguments->result, "a simulate or sweep results folder")->required();
   command->add_option("--out", arguments->out,
                       "where refined.json and refined/ (the run with the exact records) go "

@@ -232,6 +232,14 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
     m.leaves.rebuild(*m.rock);
   }
   m.work.sweep_s += seconds_since(phase);
+  // A warm-up step only takes its rock out (voxel.warmup): it builds the hole the measured steps
+  // cut, and no result reads its records; the slivers and the contact parts are not measured.
+  if (!span.measured && !m.options.measure_warmup) {
+    out.parts.assign(m.bit->parts.size(), core::Interaction{});
+    out.flags.clear();
+    out.recorded = false;
+    return out;
+  }
 
   // Then the rock is only read: the slivers the carvings left and the contact parts against
   // the rock at the end of the step, all in one parallel loop (one wait for the slowest task

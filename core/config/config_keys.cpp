@@ -303,11 +303,16 @@ Table<RunOptions> run_table() {
   };
 }
 
+// Both engines' warm-up key.
+constexpr const char* warmup_meaning =
+    "warm-up steps: only the rock they remove taken out (their rows left blank), or measured";
+
 Table<VoxelOptions> voxel_table() {
   using T = VoxelOptions;
   return {
       quantity<T>("size", &T::size_mm, Q::length, Range::positive(), "voxel edge length"),
       number<T>("band", &T::band_voxels, Range::closed(2, 64), "narrow-band half-width, voxels"),
+      choice<T>("warmup", &T::measure_warmup, {{"remove", false}, {"measure", true}}, warmup_meaning),
   };
 }
 
@@ -315,8 +320,7 @@ Table<BrepOptions> brep_table() {
   using T = BrepOptions;
   return {
       quantity<T>("tolerance", &T::tolerance_mm, Q::length, Range::positive(), "sagitta tolerance of rotating sweeps"),
-      choice<T>("warmup", &T::measure_warmup, {{"remove", false}, {"measure", true}},
-                "warm-up steps: only the rock they remove taken out (their rows left blank), or measured"),
+      choice<T>("warmup", &T::measure_warmup, {{"remove", false}, {"measure", true}}, warmup_meaning),
   };
 }
 

@@ -7,6 +7,8 @@ namespace bitsim::core {
 struct VoxelOptions {
   double size_mm = 0.25;   ///< voxel edge length
   int band_voxels = 3;     ///< half-width of the narrow band, in voxels
+  /// As BrepOptions::measure_warmup: the warm-up's steps measured, or only their rock taken out.
+  bool measure_warmup = false;
 };
 
 struct BrepOptions {

@@ -2,9 +2,11 @@
 # .vtp in <out>/series/, indexed by series.pvd; the last frame's hole is the run's final hole.
 source "$(dirname "$0")/lib.bash"
 
-# 60 steps of 6 deg: frames at steps 9, 19, ..., 59. Case #2's substrate rubs in every step.
+# 60 steps of 6 deg: frames at steps 9, 19, ..., 59. Case #2's substrate rubs in every step, the
+# warm-up's too when they are measured (voxel.warmup=measure).
 "$BITSIM" simulate "$SOURCE_DIR/examples/case2-substrate-rubbing.json" --quiet --set voxel.size=1 --set run.step_deg=6 \
-  --set run.warmup_revolutions=0.5 --set run.revolutions=0.5 --export-series 10 --export-hole "$WORK/final.vtk" \
+  --set run.warmup_revolutions=0.5 --set run.revolutions=0.5 --set voxel.warmup=measure --export-series 10 \
+  --export-hole "$WORK/final.vtk" \
   --out "$WORK/run"
 series="$WORK/run/series"
 [ -s "$series/series.pvd" ] || fail "no series.pvd"

@@ -78,8 +78,14 @@ TEST(Report, BitLoadsOverTimeAreEveryStepsOwn) {
   ASSERT_EQ(loads["t_s"].size(), r.run.steps.size());  // fewer than max_series_points: not reduced
   for (std::size_t i = 0; i < r.run.steps.size(); ++i) {
     EXPECT_NEAR(loads["t_s"][i].get<double>(), r.run.steps[i].t1_s, 1e-12);
+    // The warm-up's steps only take their rock out (voxel.warmup): their loads are blank.
+    if (!r.run.steps[i].interactions.recorded) {
+      EXPECT_TRUE(loads["wob_N"][i].is_null()) << i;
+      continue;
+    }
     EXPECT_NEAR(loads["wob_N"][i].get<double>(), r.run.steps[i].loads.wob_N, 1e-9 * (1 + r.run.steps[i].loads.wob_N));
   }
+  EXPECT_FALSE(r.run.steps.front().interactions.recorded);  // the case has a warm-up
   // The warm-up ends at the last step not measured.
   double warmup_end = 0;
   for (const auto& s : r.run.steps)
