@@ -16,6 +16,7 @@
 #include "core/bit/bit_source.hpp"
 #include "core/physics/closed_forms.hpp"
 #include "core/config/config.hpp"
+#include "core/run/case.hpp"
 #include "core/run/simulation.hpp"
 #include "core/base/units.hpp"
 #include "engines/engine_factory.hpp"
@@ -218,6 +219,45 @@ INSTANTIATE_TEST_SUITE_P(Engines, BothEngines,
                                          EngineCase{"brep", {"brep.tolerance=0.05", "run.step_deg=6"}, 0.005, 0.01,
                                                     0.05}),
                          [](const testing::TestParamInfo<EngineCase>& info) { return info.param.name; });
+
+// A warm-up that only carves its rock (voxel.warmup=remove, the default) leaves the measured run
+// as a measured warm-up does, to the bit; its own steps are not recorded. Case #2's substrate
+// rubs all along, so the contact measures it skips are real ones.
+TEST(VoxelEngine, AWarmUpThatOnlyCarvesLeavesTheMeasuredRunAsItWas) {
+  const std::vector<std::string> coarse{"voxel.size=1", "run.step_deg=6", "run.warmup_revolutions=0.5",
+                                        "run.revolutions=0.5"};
+  const auto run = [&](const char* warmup) {
+    std::vector<std::string> overrides = coarse;
+    overrides.push_back(std::string("voxel.warmup=") + warmup);
+    const core::Config config =
+        core::load_config(std::string(BITSIM_SOURCE_DIR) + "/examples/case2-substrate-rubbing.json", overrides);
+    const core::Case c(config);
+    return core::run_simulation(c, *make_engine("voxel", config));
+  };
+  const core::RunResult carved = run("remove"), measured = run("measure");
+  ASSERT_EQ(carved.steps.size(), measured.steps.size());
+  std::size_t warmup = 0, touching = 0;
+  for (std::size_t k = 0; k < carved.steps.size(); ++k) {
+    const core::StepResult &a = carved.steps[k], &b = measured.steps[k];
+    EXPECT_TRUE(b.interactions.recorded);
+    if (!a.measured) {
+      EXPECT_FALSE(a.interactions.recorded) << k;
+      ++warmup;
+      continue;
+    }
+    for (std::size_t p = 0; p < a.interactions.parts.size(); ++p) {
+      const core::Interaction &x = a.interactions.parts[p], &y = b.interactions.parts[p];
+      EXPECT_EQ(x.cut.removed_volume_mm3, y.cut.removed_volume_mm3) << k << " " << p;
+      EXPECT_EQ(x.cut.depth_mm, y.cut.depth_mm) << k << " " << p;
+      EXPECT_EQ(x.contact.area_mm2, y.contact.area_mm2) << k << " " << p;
+      EXPECT_EQ(x.contact.overlap_volume_mm3, y.contact.overlap_volume_mm3) << k << " " << p;
+      touching += y.contact.area_mm2 > 0;
+    }
+    EXPECT_EQ(a.loads.wob_N, b.loads.wob_N) << k;
+  }
+  EXPECT_GT(warmup, 0u);
+  EXPECT_GT(touching, 0u);
+}
 
 // The same case on both: the voxel engine's removed volume within 2 % of the exact engine's
 // (the accuracy the screening is held to), step by step summed over the measured revolution.
