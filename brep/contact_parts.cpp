@@ -46,12 +46,6 @@ core::Box box_of(const std::vector<core::Vec3>& points) {
   return box;
 }
 
-core::Box grown(core::Box box, double by_mm) {
-  box.min -= core::Vec3::Constant(by_mm);
-  box.max += core::Vec3::Constant(by_mm);
-  return box;
-}
-
 // The turn about B's z under which `mesh` has the box of least cross-section across z, and that
 // box: blades and gauge pads stand along radii at every azimuth, and B's own axes would box a
 // blade at 45 degrees in a square, holding several times the rock it can touch. To 1 degree.
@@ -71,7 +65,7 @@ std::pair<core::Pose, core::Box> turned_box(const core::TriangleMesh& mesh) {
 
 // The rock is cut down with this box grown by box_margin_mm.
 ExactSolid box_solid(const core::Box& box) {
-  const core::Box outer = grown(box, box_margin_mm);
+  const core::Box outer = box.grown(box_margin_mm);
   return ExactSolid::from_mesh(core::box_mesh(outer.min, outer.max), "contact box",
                                std::vector<int>(12, face_label::clip));
 }
@@ -145,13 +139,13 @@ struct ContactParts::Part {
   // Widens the focus to hold `overlap` (found with the part at `pose`) with a margin, or drops
   // it when it grows too large a share of the part's box. Returns whether the focus changed.
   bool refocus(const ExactSolid& overlap, const core::Pose& pose, const std::string& what) {
-    core::Box held = grown(box_of(placed_corners(overlap.bounding_box(), pose.inverse())), focus_margin_mm);
+    core::Box held = box_of(placed_corners(overlap.bounding_box(), pose.inverse())).grown(focus_margin_mm);
     if (focus) held.extend(focus->box);
     if (focus && held.min == focus->box.min && held.max == focus->box.max) return false;
     const bool had = focus.has_value();
     focus.reset();
     if (common_volume(held, box_in_b) > focus_share * common_volume(box_in_b, box_in_b)) return had;
-    const core::Box inner = grown(held, -focus_inset_mm);
+    const core::Box inner = held.grown(-focus_inset_mm);
     ExactSolid outside = solid;
     try {
       outside.remove(ExactSolid::from_mesh(core::box_mesh(inner.min, inner.max), what + ": its focus box"),

@@ -77,9 +77,7 @@ void register_bit_command(CLI::App& app) {
     const core::Bit bit = core::load_bit(config.bit);
     print_bit(bit, std::cout);
     if (!exported->empty()) {
-      std::vector<core::NamedMesh> parts;
-      parts.reserve(bit.parts.size());
-      for (const auto& part : bit.parts) parts.push_back({part.name, part.mesh});
+      const std::vector<core::NamedMesh> parts = core::part_meshes(bit);
       core::write_mesh_file(*exported, parts);
       std::cout << "\nwrote " << *exported << " (" << parts.size() << " parts)\n";
       if (!bit_file->empty()) {

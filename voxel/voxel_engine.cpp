@@ -217,13 +217,19 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
     m.work.cells_tested += carving.voxels_tested;
     m.work.distance_evaluations += carving.table_evaluations;
   }
-  for (const CutterState& c : m.cutters) {
-    const core::CutRecord cut = cutter_cut(carvings, c.first_piece, c.end_piece);
-    out.parts[c.part].cut = cut;
-    if (cut.removed_volume_mm3 > 0 && cut.depth_mm < 2 * m.frame.h) {
-      core::Box box;
-      for (std::size_t i = c.first_piece; i < c.end_piece; ++i) box.extend(carvings[i].box);
-      add_flag(out, c.part, "thin_chip", span, box, cut.depth_mm);
+  // A warm-up step only takes its rock out (voxel.warmup): it builds the hole the measured steps
+  // cut, and no result reads its records; neither its chips, its slivers nor the contact parts
+  // are measured.
+  const bool only_carve = !span.measured && !m.options.measure_warmup;
+  if (!only_carve) {
+    for (const CutterState& c : m.cutters) {
+      const core::CutRecord cut = cutter_cut(carvings, c.first_piece, c.end_piece);
+      out.parts[c.part].cut = cut;
+      if (cut.removed_volume_mm3 > 0 && cut.depth_mm < 2 * m.frame.h) {
+        core::Box box;
+        for (std::size_t i = c.first_piece; i < c.end_piece; ++i) box.extend(carvings[i].box);
+        add_flag(out, c.part, "thin_chip", span, box, cut.depth_mm);
+      }
     }
   }
   // Exact pruning (uniform nodes only), not pruneLevelSet: see fill_rock in rock_builder.cpp.
@@ -232,11 +238,7 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
     m.leaves.rebuild(*m.rock);
   }
   m.work.sweep_s += seconds_since(phase);
-  // A warm-up step only takes its rock out (voxel.warmup): it builds the hole the measured steps
-  // cut, and no result reads its records; the slivers and the contact parts are not measured.
-  if (!span.measured && !m.options.measure_warmup) {
-    out.parts.assign(m.bit->parts.size(), core::Interaction{});
-    out.flags.clear();
+  if (only_carve) {
     out.recorded = false;
     return out;
   }

@@ -76,6 +76,13 @@ int Bit::cutter_part(int cutter_index) const {
 // The outer bound is attained at a vertex (the radius is convex). The inner bound of a solid
 // polyhedron is attained on its surface, and the distance from the z axis to a triangle is the
 // planar distance from the origin to the triangle's projection on the xy plane.
+std::vector<NamedMesh> part_meshes(const Bit& bit) {
+  std::vector<NamedMesh> parts;
+  parts.reserve(bit.parts.size());
+  for (const Part& part : bit.parts) parts.push_back({part.name, part.mesh});
+  return parts;
+}
+
 std::pair<double, double> radial_extent(const TriangleMesh& mesh) {
   if (mesh.vertices.empty()) return {0.0, 0.0};
   double outer = 0;

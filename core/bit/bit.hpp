@@ -96,6 +96,10 @@ struct Bit {
   int cutter_part(int cutter_index) const;
 };
 
+/// Every part of `bit` as a named mesh (its name, its mesh in B), in the parts' order: what the
+/// mesh writers take.
+std::vector<NamedMesh> part_meshes(const Bit& bit);
+
 /// Smallest and largest distance from the z axis of a mesh's vertices (exact for the outer
 /// bound of a polyhedron; the inner bound is the distance to the polyhedron, see the .cpp).
 std::pair<double, double> radial_extent(const TriangleMesh& mesh);

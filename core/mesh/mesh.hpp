@@ -57,6 +57,8 @@ struct Box {
   bool empty() const { return (min.array() > max.array()).any(); }
   void extend(const Vec3& p) { min = min.cwiseMin(p); max = max.cwiseMax(p); }
   void extend(const Box& b) { if (!b.empty()) { extend(b.min); extend(b.max); } }
+  /// The box moved out by `by_mm` on every side (in, for a negative amount).
+  Box grown(double by_mm) const { return {min - Vec3::Constant(by_mm), max + Vec3::Constant(by_mm)}; }
   /// Whether the two boxes share a point (touching counts); an empty box meets nothing.
   bool meets(const Box& b) const {
     return !empty() && !b.empty() && (min.array() <= b.max.array()).all() && (b.min.array() <= max.array()).all();

@@ -11,13 +11,6 @@ namespace {
 
 constexpr double mJ_per_J = 1000;  // forces in N times distances in mm
 
-std::vector<NamedMesh> bit_meshes(const Bit& bit) {
-  std::vector<NamedMesh> parts;
-  parts.reserve(bit.parts.size());
-  for (const Part& part : bit.parts) parts.push_back({part.name, part.mesh});
-  return parts;
-}
-
 }  // namespace
 
 RubbingMap rubbing_map(const Case& c, const RunResult& run) {
@@ -106,7 +99,7 @@ std::vector<CellArray> rubbing_cell_arrays(const Bit& bit, const RubbingMap& map
 }
 
 void write_rubbing_files(const std::string& dir, const Bit& bit, const RubbingMap& map) {
-  const std::vector<NamedMesh> parts = bit_meshes(bit);
+  const std::vector<NamedMesh> parts = part_meshes(bit);
   const std::filesystem::path folder(dir);
   write_vtp_file((folder / rubbing_vtp_name).string(), parts, rubbing_cell_arrays(bit, map));
   MeshWriteOptions coloured;

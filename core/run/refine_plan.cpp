@@ -12,12 +12,6 @@
 namespace bitsim::core {
 namespace {
 
-Box grown(Box box, double by_mm) {
-  box.min -= Vec3::Constant(by_mm);
-  box.max += Vec3::Constant(by_mm);
-  return box;
-}
-
 // The torque (N m) of `force` at `point` about the bit axis of `pose` (W).
 double axial_torque_Nm(const Vec3& force, const Vec3& point, const Pose& pose) {
   const Vec3 axis = pose.rotation * Vec3::UnitZ();
@@ -39,11 +33,11 @@ std::vector<ExactRunPlan> region_runs(const std::vector<Flag>& flags, double mar
     ExactRunPlan* last = runs.empty() ? nullptr : &runs.back();
     if (last && last->parts.front() == flag.part && flag.t0_s <= last->t1_s) {
       last->t1_s = std::max(last->t1_s, flag.t1_s);
-      last->box.extend(grown(flag.box, margin_mm));
+      last->box.extend(flag.box.grown(margin_mm));
       last->flags.push_back(f);
       continue;
     }
-    runs.push_back({grown(flag.box, margin_mm), flag.t0_s, flag.t1_s, {flag.part}, {f}});
+    runs.push_back({flag.box.grown(margin_mm), flag.t0_s, flag.t1_s, {flag.part}, {f}});
   }
   std::sort(runs.begin(), runs.end(), [](const ExactRunPlan& a, const ExactRunPlan& b) {
     return *std::min_element(a.flags.begin(), a.flags.end()) < *std::min_element(b.flags.begin(), b.flags.end());

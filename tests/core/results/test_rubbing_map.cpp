@@ -11,7 +11,7 @@
 #include "core/base/error.hpp"
 #include "core/base/units.hpp"
 #include "tests/core/fake_rotary.hpp"
-#include "tests/core/mesh_shapes.hpp"
+#include "tests/core/box_bits.hpp"
 #include "tests/core/test_support.hpp"
 
 namespace bitsim::core {
@@ -23,26 +23,7 @@ const double spin = turning.spin;
 
 // Part 0 a cutter (no map), part 1 a gauge pad [50, 55] x [-5, 5] x [10, 40].
 Bit pad_bit() {
-  Bit bit;
-  bit.name = "pad";
-  bit.diameter_mm = 110;
-  bit.blade_count = 1;
-  Cutter c;
-  c.id = 1;
-  c.blade = 1;
-  bit.cutters.push_back(c);
-  Part table;
-  table.name = "cutter_1";
-  table.role = PartRole::cutter;
-  table.cutter = 0;
-  table.mesh = test::box_mesh({40, -2, -4}, {48, 2, 4});
-  bit.parts.push_back(table);
-  Part pad;
-  pad.name = "gauge_1";
-  pad.role = PartRole::gauge;
-  pad.mesh = test::box_mesh({50, -5, 10}, {55, 5, 40});
-  bit.parts.push_back(pad);
-  return bit;
+  return test::box_bit({{{44, 0, 0}, {0, 1, 0}, {40, -2, -4}, {48, 2, 4}}}, {{{50, -5, 10}, {55, 5, 40}}}, 110);
 }
 
 // The two triangles of the pad's underside (z = 10, facing -z).

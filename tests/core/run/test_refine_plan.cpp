@@ -9,7 +9,7 @@
 #include "core/base/units.hpp"
 #include "core/physics/forces.hpp"
 #include "tests/core/fake_rotary.hpp"
-#include "tests/core/mesh_shapes.hpp"
+#include "tests/core/box_bits.hpp"
 
 namespace bitsim::core {
 namespace {
@@ -62,26 +62,7 @@ struct Turning {
   RunResult run;
 
   static Bit bit() {
-    Bit b;
-    b.name = "two parts";
-    b.diameter_mm = 110;
-    b.blade_count = 1;
-    Cutter c;
-    c.id = 1;
-    c.blade = 1;
-    b.cutters.push_back(c);
-    Part table;
-    table.name = "cutter_1";
-    table.role = PartRole::cutter;
-    table.cutter = 0;
-    table.mesh = test::box_mesh({40, -2, -4}, {48, 2, 4});
-    b.parts.push_back(table);
-    Part pad;
-    pad.name = "gauge_1";
-    pad.role = PartRole::gauge;
-    pad.mesh = test::box_mesh({50, -5, 10}, {55, 5, 40});
-    b.parts.push_back(pad);
-    return b;
+    return test::box_bit({{{44, 0, 0}, {0, 1, 0}, {40, -2, -4}, {48, 2, 4}}}, {{{50, -5, 10}, {55, 5, 40}}}, 110);
   }
 
   static Config one_rock() {
