@@ -51,7 +51,7 @@ public:
       : surface_(surface), frame_(frame), air_(rock.air), leaves_(rock.leaves), memory_(memory),
         rock_phi_(rock.grid, frame), rotation_(pose.matrix()),
         translation_(pose.translation), h_(frame.h), bg_(frame.background), floor_mm_(resolution_floor * frame.h),
-        clamped_reach_(bg_ - 0.5 * std::sqrt(3.0) * h_ - floor_mm_) {}
+        clamped_reach_(bg_ - 0.5 * std::sqrt(3.0) * h_ - floor_mm_), edge_overread_mm_(std::sqrt(0.5) * h_) {}
 
   ContactMeasure run() {
     const std::size_t blocks = surface_.blocks.size();
@@ -135,8 +135,10 @@ private:
     const double phi = rock_phi_(x);
     if (phi > 0) {
       note_clearance(x, phi);
+      if (!doubt_) doubt_ = !clear_about(x, phi, sample);
       return;
     }
+    doubt_ = true;  // at or in the rock: a contact, or too shallow to tell from one
     // Interference = how deep the surface point is in the rock: zero for surfaces that merely
     // touch, as it must be. A part flush with the rock (a gauge pad on the wall it rides) reads
     // a few hundredths of a voxel either way from interpolation alone; below that floor the
@@ -151,7 +153,11 @@ private:
     }
     core::ContactRecord& rec = out_.record;
     rec.max_penetration_mm = std::max(rec.max_penetration_mm, interference);
-    if (interference <= floor_mm_) return;
+    if (interference <= floor_mm_) {  // too shallow to tell from touching: no clearance either
+      out_.gap_mm = 0;
+      out_.near_box.extend(x);
+      return;
+    }
     if (!clamped_inside(phi)) rock_outward = rock_normal(x);
     const double a = sample.area_mm2;
     // Overlap volume of part and rock, by the divergence theorem applied to the field -phi m (m
@@ -169,6 +175,48 @@ private:
     contact_cells_.emplace_back(static_cast<int>(std::floor(sample.point.x() / cell)),
                                 static_cast<int>(std::floor(sample.point.y() / cell)),
                                 static_cast<int>(std::floor(sample.point.z() / cell)));
+  }
+
+  // Whether the surface about a sample (at x, world) is clear of the rock. Trilinear
+  // interpolation reads the rock's distance right where the rock is smooth on the scale of a
+  // voxel, and over by up to half a cell's face diagonal at a sharp edge of it (an edge through
+  // the middle of a cell reads 0.71 voxel instead of 0; the ridges between kerfs are such
+  // edges). Between samples, a spacing apart, the surface nears the rock at the rate the
+  // distance falls along it, up to where the sample's triangle ends that way (a pad's side
+  // face nears the wall only as far as its edge). The surface is clear where what is left of the
+  // reading after both is positive. Where it is not, the reading counts as the part's clearance
+  // (the near miss's value and box), wherever in the band it lies.
+  bool clear_about(const core::Vec3& x, double phi, const SurfaceSample& sample) {
+    if (phi <= edge_overread_mm_) return noted_near(x, phi);
+    core::Vec3 gradient;
+    rock_phi_(x, gradient);
+    const core::Vec3 n = rotation_ * sample.normal;
+    const core::Vec3 along = gradient - gradient.dot(n) * n;
+    const double rate = along.norm();
+    if (rate <= 0) return true;
+    const core::Vec3 toward_b = rotation_.transpose() * (-along / rate);  // down the distance, frame B
+    const double run = std::min(surface_.spacing_mm, run_within(surface_.triangles[sample.facet], sample, toward_b));
+    return phi - rate * run > edge_overread_mm_ || noted_near(x, phi);
+  }
+
+  bool noted_near(const core::Vec3& x, double phi) {
+    out_.gap_mm = std::min(out_.gap_mm, phi);
+    out_.near_box.extend(x);
+    return false;
+  }
+
+  // How far from `sample` along the in-plane direction `u` its triangle goes on (B).
+  static double run_within(const std::array<core::Vec3, 3>& t, const SurfaceSample& sample, const core::Vec3& u) {
+    double run = std::numeric_limits<double>::infinity();
+    for (int e = 0; e < 3; ++e) {
+      const core::Vec3 a = t[e], edge = t[(e + 1) % 3] - a;
+      // s + r u = a + q edge, in the triangle's plane: r from the components along its normal.
+      const double across = u.cross(edge).dot(sample.normal);
+      if (across == 0) continue;
+      const double r = (a - sample.point).cross(edge).dot(sample.normal) / across;
+      if (r > 0) run = std::min(run, r);
+    }
+    return run;
   }
 
   void note_clearance(const core::Vec3& x, double phi) {
@@ -213,20 +261,29 @@ private:
   void finish() {
     core::ContactRecord& rec = out_.record;
     if (rec.area_mm2 <= 0) {
-      // Not in contact: the clearance matters (a near miss). The groups cleared within the band
-      // are read in the order of their bounds until no bound is below the least clearance seen.
+      // Not in contact: whether a contact is possible (a near miss), and the clearance. The
+      // groups cleared within the band are read in the order of their bounds: each sample's
+      // patch until one cannot be cleared, then only while a bound is below the least clearance
+      // seen.
       std::sort(near_groups_.begin(), near_groups_.end(),
                 [](const NearGroup& a, const NearGroup& b) { return a.lower_bound < b.lower_bound; });
       for (const NearGroup& group : near_groups_) {
-        if (group.lower_bound >= out_.gap_mm) break;
+        // Samples this clear are clear about them too: the distance falls along the surface no
+        // faster than its own rate, 1.
+        const double clear_from = doubt_ ? out_.gap_mm : edge_overread_mm_ + surface_.spacing_mm;
+        if (group.lower_bound >= clear_from && group.lower_bound >= out_.gap_mm) break;
         for (std::uint32_t b = group.first_sub; b < group.last_sub; ++b)
           for (std::uint32_t i = surface_.sub_blocks[b].begin; i < surface_.sub_blocks[b].end; ++i) {
-            const core::Vec3 x = world(surface_.samples[i].point);
-            note_clearance(x, rock_phi_(x));
+            const SurfaceSample& sample = surface_.samples[i];
+            const core::Vec3 x = world(sample.point);
+            const double phi = rock_phi_(x);
+            note_clearance(x, phi);
+            if (!doubt_) doubt_ = phi <= 0 || !clear_about(x, phi, sample);
           }
       }
       rec = core::ContactRecord{};
       out_.deeper_than_band = false;
+      out_.contact_possible = doubt_;
       return;
     }
     rec.overlap_volume_mm3 = std::max(0.0, rec.overlap_volume_mm3);  // back faces can outweigh on a curved rock
@@ -257,6 +314,8 @@ private:
   std::vector<Coord> contact_cells_;
   std::vector<FacetSample> facet_samples_;  ///< the samples in contact
   std::vector<NearGroup> near_groups_;
+  bool doubt_ = false;  ///< some sample read lies in or at the rock, or the surface about it may
+  const double edge_overread_mm_;  ///< what interpolation can overstate the distance to a sharp rock edge by
 };
 
 }  // namespace

@@ -21,6 +21,9 @@ struct ContactMeasure {
   double gap_mm = 1e300;     ///< smallest clearance to the rock seen in the band (when not in contact)
   core::Box near_box;        ///< world box of the part surface within the band of the rock
   bool deeper_than_band = false;  ///< some surface point lies deeper in the rock than the band reads
+  /// Not in contact, yet the voxels cannot rule a contact out (a near miss): some sample reads
+  /// the rock too near for what interpolation and the surface between samples may hide.
+  bool contact_possible = false;
   std::size_t samples_evaluated = 0;  ///< surface samples the block culling did not settle
 };
 

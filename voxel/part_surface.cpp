@@ -86,6 +86,9 @@ PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_m
   }
   PartSurface surface;
   surface.spacing_mm = spacing_mm;
+  surface.triangles.reserve(mesh_b.triangles.size());
+  for (const auto& tri : mesh_b.triangles)
+    surface.triangles.push_back({mesh_b.vertices[tri[0]], mesh_b.vertices[tri[1]], mesh_b.vertices[tri[2]]});
   if (total == 0) return surface;
 
   // Samples are ordered by block cell and sub-block cell: one integer key, the block's index in

@@ -8,6 +8,7 @@
 /// The points lie on each triangle about `spacing` apart, each weighted by the area it stands
 /// for, so the weights sum to the mesh's area exactly.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -35,6 +36,9 @@ struct PartSurface {
   std::vector<SampleBlock> sub_blocks; ///< ordered block by block
   std::vector<SampleBlock> blocks;
   double spacing_mm = 0;               ///< neighbouring samples are about this close
+  /// The mesh's triangles (B), by SurfaceSample::facet: how far the surface runs on from a
+  /// sample toward the rock (the near-miss test in contact.cpp).
+  std::vector<std::array<core::Vec3, 3>> triangles;
 };
 
 /// Samples `mesh_b` about `spacing_mm` apart, in cubic sub-blocks of side `sub_block_mm`, and

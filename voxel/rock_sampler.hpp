@@ -19,23 +19,69 @@ namespace bitsim::voxel {
 class RockSampler {
 public:
   RockSampler(const Grid& rock, const VoxelFrame& frame)
-      : accessor_(rock.getConstAccessor()), inverse_h_(1.0 / frame.h) {}
+      : accessor_(rock.getConstAccessor()), h_(frame.h), inverse_h_(1.0 / frame.h) {}
 
   double operator()(const core::Vec3& world) {
+    Corners c;
+    read(world, c);
+    return interpolate(c.value, c.u, c.v, c.w);
+  }
+
+  /// The value at `world` and its gradient there (per mm), of the same trilinear interpolation.
+  double operator()(const core::Vec3& world, core::Vec3& gradient) {
+    Corners c;
+    read(world, c);
+    const auto& k = c.value;
+    const auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
+    const double c00 = lerp(k[0], k[1], c.w), c01 = lerp(k[2], k[3], c.w);
+    const double c10 = lerp(k[4], k[5], c.w), c11 = lerp(k[6], k[7], c.w);
+    const double c0 = lerp(c00, c01, c.v), c1 = lerp(c10, c11, c.v);
+    const double dw = lerp(lerp(k[1] - k[0], k[3] - k[2], c.v), lerp(k[5] - k[4], k[7] - k[6], c.v), c.u);
+    gradient = core::Vec3(c1 - c0, lerp(c01 - c00, c11 - c10, c.u), dw) * inverse_h_;
+    return lerp(c0, c1, c.u);
+  }
+
+  /// Calls visit(centre, value) for each of the eight voxels around `world` (centres in the
+  /// world frame, mm).
+  template <class Visit>
+  void for_each_corner(const core::Vec3& world, Visit&& visit) {
+    Corners c;
+    read(world, c);
+    for (int n = 0; n < 8; ++n)
+      visit(core::Vec3(c.i + (n >> 2), c.j + ((n >> 1) & 1), c.k + (n & 1)) * h_, c.value[n]);
+  }
+
+  const Grid::ConstAccessor& accessor() const { return accessor_; }
+
+private:
+  // The eight voxels around a point: their values, ordered (x, y, z) = (n >> 2, (n >> 1) & 1,
+  // n & 1), the first one's index and the point's place among them (each of u, v, w in [0, 1)).
+  struct Corners {
+    std::array<double, 8> value;
+    int i, j, k;
+    double u, v, w;
+  };
+
+  void read(const core::Vec3& world, Corners& out) {
     const double x = world.x() * inverse_h_, y = world.y() * inverse_h_, z = world.z() * inverse_h_;
     const double fx = std::floor(x), fy = std::floor(y), fz = std::floor(z);
     const int i = static_cast<int>(fx), j = static_cast<int>(fy), k = static_cast<int>(fz);
-    const double u = x - fx, v = y - fy, w = z - fz;
+    out.i = i, out.j = j, out.k = k;
+    out.u = x - fx, out.v = y - fy, out.w = z - fz;
     constexpr int last = static_cast<int>(Leaf::DIM) - 1;
     constexpr int log2 = static_cast<int>(Leaf::LOG2DIM);
     const int li = i & last, lj = j & last, lk = k & last;
     if (li != last && lj != last && lk != last) {
       // All eight corners in one leaf-sized cell (the common case, written out).
       const Cell& cell = cell_at(i, j, k);
-      if (!cell.data) return cell.tile;  // within one tile: one value throughout
+      if (!cell.data) {  // within one tile: one value throughout
+        out.value.fill(cell.tile);
+        return;
+      }
       constexpr int dy = 1 << log2, dx = 1 << (2 * log2);
       const float* d = cell.data + (li << (2 * log2)) + (lj << log2) + lk;
-      return interpolate({d[0], d[1], d[dy], d[dy + 1], d[dx], d[dx + 1], d[dx + dy], d[dx + dy + 1]}, u, v, w);
+      out.value = {d[0], d[1], d[dy], d[dy + 1], d[dx], d[dx + 1], d[dx + dy], d[dx + dy + 1]};
+      return;
     }
     // Otherwise, along an axis where the first corner is on the cell's last voxel, the second
     // lies in the next cell: up to 2 x 2 x 2 cells, each a leaf or one tile value.
@@ -49,20 +95,15 @@ public:
           data[a][b][c] = cell.data;
           tile[a][b][c] = cell.tile;
         }
-    std::array<double, 8> corner;
     for (int n = 0; n < 8; ++n) {
       const int di = n >> 2, dj = (n >> 1) & 1, dk = n & 1;
       // Which cell the corner is in, and its place in that cell's buffer (x-major).
       const int a = di & (ni - 1), b = dj & (nj - 1), c = dk & (nk - 1);
       const int offset = (((li + di) & last) << (2 * log2)) + (((lj + dj) & last) << log2) + ((lk + dk) & last);
-      corner[n] = data[a][b][c] ? data[a][b][c][offset] : tile[a][b][c];
+      out.value[n] = data[a][b][c] ? data[a][b][c][offset] : tile[a][b][c];
     }
-    return interpolate(corner, u, v, w);
   }
 
-  const Grid::ConstAccessor& accessor() const { return accessor_; }
-
-private:
   // A leaf-sized cell: its leaf's values, or the value of the tile covering it.
   struct Cell {
     Coord origin = Coord::max();
@@ -101,7 +142,7 @@ private:
   }
 
   Grid::ConstAccessor accessor_;
-  double inverse_h_;
+  double h_, inverse_h_;
   std::array<Cell, cache_size> cache_{};
 };
 

@@ -279,7 +279,7 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
         add_flag(out, part, "thin_contact", span, c.box, c.record.max_penetration_mm);
       if (c.deeper_than_band)
         add_flag(out, part, "deep_contact", span, c.box, c.record.max_penetration_mm);
-    } else if (c.gap_mm < m.frame.background) {
+    } else if (c.contact_possible) {
       add_flag(out, part, "near_miss", span, c.near_box, c.gap_mm);
     }
   }

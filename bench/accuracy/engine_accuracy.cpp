@@ -15,7 +15,9 @@
 // Usage: bitsim_engine_accuracy [--csv FILE] [--sizes 0.5,0.25,0.1] [CASE...]
 //   cases: cut0, cut20 (straight cuts, no rake and 20 deg), single (single-cutter helix),
 //          helix, build, motor, whirl (the default bit on examples/<case>.json, a tenth of a
-//          revolution from a steady hole, the exact engine at brep.tolerance 0.05). Default: all.
+//          revolution from a steady hole, the exact engine at brep.tolerance 0.05), and
+//          helix-rev, build-rev, motor-rev, whirl-rev (the same on 1 warm-up + 1 measured
+//          revolution at 3 deg steps, by name only). Default: all the others.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -45,6 +47,7 @@ struct Case {
   std::string config;  ///< an example config (examples/), or "" for the default case
   std::vector<std::string> overrides;
   double exact_tolerance_mm = 0.01;  ///< brep.tolerance of the exact run
+  bool by_name_only = false;         ///< left out of the default list (its exact run takes minutes)
 };
 
 std::string example(const char* name) { return std::string(BITSIM_SOURCE_DIR) + "/examples/" + name; }
@@ -59,6 +62,7 @@ std::vector<Case> all_cases() {
     return base;
   };
   const std::vector<std::string> tenth = {"run.warmup_revolutions=0", "run.revolutions=0.1", "run.step_deg=6"};
+  const std::vector<std::string> whole = {"run.warmup_revolutions=1", "run.revolutions=1", "run.step_deg=3"};
   return {
       {"cut0", "", with(cut, {"bit.cutter.back_rake=0"})},
       {"cut20", "", with(cut, {"bit.cutter.back_rake=20"})},
@@ -69,6 +73,12 @@ std::vector<Case> all_cases() {
       {"build", example("build.json"), tenth, 0.05},
       {"motor", example("case1-motor-deep-cone.json"), with(tenth, {"bit.template=pdc-8.5in-6blade"}), 0.05},
       {"whirl", example("whirl.json"), tenth, 0.05},
+      // The same on whole revolutions after a warm-up, where each engine cuts the rock it left
+      // itself: what a screening run reads (3 deg steps keep the exact runs to a few minutes).
+      {"helix-rev", example("helix.json"), whole, 0.05, true},
+      {"build-rev", example("build.json"), whole, 0.05, true},
+      {"motor-rev", example("case1-motor-deep-cone.json"), with(whole, {"bit.template=pdc-8.5in-6blade"}), 0.05, true},
+      {"whirl-rev", example("whirl.json"), whole, 0.05, true},
   };
 }
 
@@ -207,7 +217,8 @@ int main(int argc, char** argv) {
   }
   std::vector<Case> cases;
   for (const Case& c : all_cases())
-    if (names.empty() || std::find(names.begin(), names.end(), c.name) != names.end()) cases.push_back(c);
+    if (names.empty() ? !c.by_name_only : std::find(names.begin(), names.end(), c.name) != names.end())
+      cases.push_back(c);
   if (cases.empty() || sizes.empty()) {
     std::fprintf(stderr, "usage: bitsim_engine_accuracy [--csv FILE] [--sizes 0.5,0.25,0.1] [CASE...]\n");
     return 2;
