@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
   } catch (const bitsim::core::InputError& e) {
     std::cerr << "bitsim: " << e.what() << "\n";
     return 2;
+  } catch (const bitsim::core::Cancelled& e) {
+    std::cerr << "bitsim: " << e.what() << "\n";
+    return 130;
   } catch (const bitsim::core::RunError& e) {
     std::cerr << "bitsim: " << e.what() << "\n";
     return 1;

@@ -295,7 +295,7 @@ void run_sweep(const SweepArguments& arguments) {
               << "  " << (folder / sweep_table_name).string() << ": one row per set\n";
   }
   if (not_run > 0)
-    throw core::RunError("sweep: cancelled; " + std::to_string(not_run) + " sets not run (rerun the same command to " +
+    throw core::Cancelled("sweep: cancelled; " + std::to_string(not_run) + " sets not run (rerun the same command to " +
                          "run them; complete sets are kept)");
   if (!failed.empty()) {
     std::string message = "sweep: " + std::to_string(failed.size()) + " of " + std::to_string(tasks.size()) +

@@ -7,6 +7,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "core/base/error.hpp"
 
 namespace bitsim::core {
@@ -18,6 +22,18 @@ void write_file(const std::string& path, const std::function<void(std::ostream&)
   fill(out);
   out.close();
   if (!out) throw RunError(path + ": cannot write file" + (errno ? std::string(": ") + std::strerror(errno) : ""));
+  sync_to_disk(path);
+}
+
+void sync_to_disk(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  struct stat status {};
+  // Only a regular file has a disk copy to wait for (not /dev/null, a pipe, a terminal); the
+  // open does not wait for a pipe to have a writer.
+  const bool synced = fd >= 0 && ::fstat(fd, &status) == 0 && (!S_ISREG(status.st_mode) || ::fsync(fd) == 0);
+  const int error = errno;
+  if (fd >= 0) ::close(fd);
+  if (!synced) throw RunError(path + ": cannot write file to disk: " + std::strerror(error));
 }
 
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& fill) {

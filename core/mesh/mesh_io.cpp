@@ -126,6 +126,12 @@ void write_mesh_file(const std::string& path, const std::vector<NamedMesh>& part
     fs::remove(partial, error);
     throw RunError(path + ": writing '" + partial + "' failed: " + reason);
   }
+  try {
+    core::sync_to_disk(partial);
+  } catch (...) {
+    fs::remove(partial, error);
+    throw;
+  }
   fs::rename(partial, path, error);
   if (error) {
     const std::string reason = error.message();

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/base/error.hpp"
+#include "core/base/text.hpp"
 #include "core/base/wall_clock.hpp"
 
 namespace bitsim::core {
@@ -110,7 +111,9 @@ RunResult run_simulation(const Case& c, Engine& engine, ProgressHook* progress, 
   std::vector<StepSpan> window = window_from(0);
   times.kinematics_s += seconds_since(phase);
   for (std::size_t first = 0; first < total; first += window_steps) {
-    if (progress && progress->cancelled()) throw RunError("cancelled at step " + std::to_string(first));
+    if (progress && progress->cancelled())
+      throw Cancelled("cancelled at step " + std::to_string(first) + " of " + std::to_string(total) + " (t = " +
+                      format_number(result.schedule.times_s[first]) + " s); nothing written");
     const std::size_t end = std::min(total, first + window_steps);
     phase = Clock::now();
     std::vector<StepSpan> next = window_from(end);

@@ -69,12 +69,12 @@ expect_exit 2 "unknown mesh format '.vdb'" -- "$BITSIM" simulate "${helix[@]}" -
 touch "$WORK/file"
 expect_exit 2 "exists and is not a folder" -- "$BITSIM" simulate "${helix[@]}" --out "$WORK/file"
 
-# Ctrl-C: the run stops before its next step, exit 1, one line (--quiet: no progress lines, which
-# a run whose stderr is no terminal prints every 5 %), and no summary.json. One SIGINT,
-# as a terminal sends: without --foreground, timeout signals the command and then its whole
-# process group, a second SIGINT that ends the program as a second Ctrl-C does (exit 130) when
-# the first has been handled already (1 run in 4 here).
-expect_exit 1 "cancelled at step [0-9]+" -- timeout --foreground -s INT --preserve-status 2 env --default-signal=INT \
+# Ctrl-C: the run stops before its next step, exit 130 (the shell's code for SIGINT), one line
+# saying where (--quiet: no progress lines, which a run whose stderr is no terminal prints every
+# 5 %), and no summary.json. One SIGINT, as a terminal sends: without --foreground, timeout
+# signals the command and then its whole process group, a second SIGINT that ends the program
+# as a second Ctrl-C does when the first has been handled already (1 run in 4 here).
+expect_exit 130 "cancelled at step [0-9]+ of [0-9]+ \(t = [^)]+ s\); nothing written" -- timeout --foreground -s INT --preserve-status 2 env --default-signal=INT \
   "$BITSIM" simulate "$SOURCE_DIR/examples/single-cutter-helix.json" "${coarse[@]}" --set run.revolutions=20 \
   --set run.step_deg=0.25 --quiet --out "$WORK/cancelled"
 [ ! -e "$WORK/cancelled/summary.json" ] || fail "a cancelled run wrote summary.json"

@@ -59,5 +59,19 @@ TEST(FileOutput, AFileThatCannotBeCreatedIsARunErrorNamingIt) {
   EXPECT_THROW(write_file_atomically(path, [](std::ostream& out) { out << "x"; }), RunError);
 }
 
+TEST(FileOutput, WrittenFilesAreSyncedAndSpecialFilesNeedNot) {
+  // A regular file is synced (fsync) before write_file returns; /dev/null has nothing to sync
+  // and is written all the same; a file that is not there cannot be synced, and says so.
+  EXPECT_NO_THROW(write_file("/dev/null", [](std::ostream& out) { out << "x"; }));
+  const test::TempDir dir;
+  const std::string missing = (dir.path() / "missing.txt").string();
+  try {
+    sync_to_disk(missing);
+    FAIL();
+  } catch (const RunError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(missing + ": cannot write file to disk", 0), 0u) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace bitsim::core
