@@ -18,6 +18,7 @@
 #include "core/base/error.hpp"
 #include "core/base/units.hpp"
 #include "core/base/wall_clock.hpp"
+#include "core/run/run_reach.hpp"
 
 namespace bitsim::brep {
 namespace {
@@ -42,6 +43,15 @@ BrepEngine::BrepEngine(const core::BrepOptions& options, const RegionOfInterest&
 BrepEngine::~BrepEngine() = default;
 
 double BrepEngine::sagitta_tolerance_mm() const { return impl_->options.tolerance_mm; }
+
+// Rough, from above: the rock surface in facets whose sagitta on the reach radius is the
+// tolerance (an edge of sqrt(8 R tolerance)), each with its exact-number vertices and halfedges.
+double BrepEngine::estimated_memory_bytes(const core::Bit& bit, const core::RunReach& reach) const {
+  (void)bit;
+  constexpr double bytes_per_facet = 2048;
+  const double edge = std::sqrt(8 * reach.max_radius_mm * impl_->options.tolerance_mm);
+  return core::rock_surface_estimate_mm2(reach) / (0.5 * edge * edge) * bytes_per_facet;
+}
 
 void BrepEngine::start(const core::Bit& bit, const core::RockOptions& rock, const core::Motion& motion,
                        const core::RunReach& reach) {

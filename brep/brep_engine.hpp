@@ -74,6 +74,7 @@ public:
   std::string name() const override { return "brep"; }
   /// brep.tolerance: the largest sagitta of a rotating sweep's facets.
   double sagitta_tolerance_mm() const override;
+  double estimated_memory_bytes(const core::Bit& bit, const core::RunReach& reach) const override;
   /// @throw InputError for a rock mesh that does not bound a solid, a part that does not, or a
   ///        cutting part that is neither convex nor a union of convex pieces.
   void start(const core::Bit& bit, const core::RockOptions& rock, const core::Motion& motion,

@@ -275,16 +275,28 @@ void refine(const RefineArguments& arguments) {
             folder_column = table.column("folder");
   if (set_column < 0 || status_column < 0 || folder_column < 0)
     throw core::InputError((result / sweep_table_name).string() + ": not a sweep table");
+  // A set that cannot be refined (its folder lost its summary, say) does not stop the others:
+  // it is listed with why, and the command fails at the end, naming the first.
   OrderedJson sets = OrderedJson::array();
+  std::vector<std::string> failures;
   for (const std::vector<std::string>& row : table.rows) {
     if (row[static_cast<std::size_t>(status_column)] != "ok") continue;
+    const std::string& set = row[static_cast<std::size_t>(set_column)];
     const std::string& folder = row[static_cast<std::size_t>(folder_column)];
-    if (!arguments.options.quiet) std::cout << "set " << row[static_cast<std::size_t>(set_column)] << " (" << folder << ")\n";
-    const auto [flag_count, real_count] = refine_result(result / folder, out / folder, arguments.options);
-    sets.push_back({{"set", std::stoul(row[static_cast<std::size_t>(set_column)])},
-                    {"refined", (fs::path(folder) / "refined.json").string()},
-                    {"flags", flag_count},
-                    {"real_flags", real_count}});
+    if (!arguments.options.quiet) std::cout << "set " << set << " (" << folder << ")\n";
+    OrderedJson entry = {{"set", std::stoul(set)}};
+    try {
+      const auto [flag_count, real_count] = refine_result(result / folder, out / folder, arguments.options);
+      entry["refined"] = (fs::path(folder) / "refined.json").string();
+      entry["flags"] = flag_count;
+      entry["real_flags"] = real_count;
+    } catch (const core::Cancelled&) {
+      throw;
+    } catch (const std::runtime_error& e) {  // InputError or RunError: this set's own
+      entry["error"] = e.what();
+      failures.push_back("set " + set + ": " + e.what());
+    }
+    sets.push_back(entry);
   }
   OrderedJson content;
   content["bitsim_version"] = BITSIM_VERSION;
@@ -292,6 +304,9 @@ void refine(const RefineArguments& arguments) {
   content["sets"] = sets;
   core::write_file_atomically((out / "refined.json").string(),
                               [&content](std::ostream& stream) { stream << content.dump(2) << "\n"; });
+  if (!failures.empty())
+    throw core::RunError("refine: " + std::to_string(failures.size()) + " of " + std::to_string(sets.size()) +
+                         " sets could not be refined (the others are): " + failures.front());
 }
 
 }  // namespace

@@ -177,26 +177,33 @@ private:
                                 static_cast<int>(std::floor(sample.point.z() / cell)));
   }
 
-  // Whether the surface about a sample (at x, world) is clear of the rock. Trilinear
-  // interpolation reads the rock's distance right where the rock is smooth on the scale of a
-  // voxel, and over by up to half a cell's face diagonal at a sharp edge of it (an edge through
-  // the middle of a cell reads 0.71 voxel instead of 0; the ridges between kerfs are such
-  // edges). Between samples, a spacing apart, the surface nears the rock at the rate the
-  // distance falls along it, up to where the sample's triangle ends that way (a pad's side
-  // face nears the wall only as far as its edge). The surface is clear where what is left of the
-  // reading after both is positive. Where it is not, the reading counts as the part's clearance
-  // (the near miss's value and box), wherever in the band it lies.
+  // Whether the surface about a sample (at x, world; the rock's distance read there phi) is
+  // clear of the rock. Two things can bring it nearer the rock than phi says:
+  // - the interpolation itself, exact where the rock is plane on the scale of a few voxels and
+  //   over by up to half a cell's face diagonal at a sharp edge of it through the middle of a
+  //   cell (the ridges left between kerfs are such edges). The voxels about x bound it: it is
+  //   at most how far they stray from their best plane (RockSampler::misfit_from_plane), which
+  //   is only read where the worst case leaves the answer open;
+  // - the surface between samples, a spacing apart, which nears the rock at the rate the
+  //   distance falls along it, up to where the sample's triangle ends that way (a pad's side
+  //   face nears the wall only as far as its edge).
+  // The surface is clear where phi less both is positive. Where it is not, the reading counts as
+  // the part's clearance (the near miss's value and box), wherever in the band it lies.
   bool clear_about(const core::Vec3& x, double phi, const SurfaceSample& sample) {
-    if (phi <= edge_overread_mm_) return noted_near(x, phi);
+    if (phi <= 0) return noted_near(x, phi);
     core::Vec3 gradient;
     rock_phi_(x, gradient);
     const core::Vec3 n = rotation_ * sample.normal;
     const core::Vec3 along = gradient - gradient.dot(n) * n;
     const double rate = along.norm();
-    if (rate <= 0) return true;
-    const core::Vec3 toward_b = rotation_.transpose() * (-along / rate);  // down the distance, frame B
-    const double run = std::min(surface_.spacing_mm, run_within(surface_.triangles[sample.facet], sample, toward_b));
-    return phi - rate * run > edge_overread_mm_ || noted_near(x, phi);
+    double fall = 0;
+    if (rate > 0) {
+      const core::Vec3 toward_b = rotation_.transpose() * (-along / rate);  // down the distance, frame B
+      fall = rate * std::min(surface_.spacing_mm, run_within(surface_.triangles[sample.facet], sample, toward_b));
+    }
+    if (phi - fall > edge_overread_mm_) return true;
+    if (phi - fall > std::min(edge_overread_mm_, rock_phi_.misfit_from_plane(x))) return true;
+    return noted_near(x, phi);
   }
 
   bool noted_near(const core::Vec3& x, double phi) {
@@ -315,7 +322,7 @@ private:
   std::vector<FacetSample> facet_samples_;  ///< the samples in contact
   std::vector<NearGroup> near_groups_;
   bool doubt_ = false;  ///< some sample read lies in or at the rock, or the surface about it may
-  const double edge_overread_mm_;  ///< what interpolation can overstate the distance to a sharp rock edge by
+  const double edge_overread_mm_;  ///< the most interpolation can overstate the distance to a sharp rock edge by
 };
 
 }  // namespace

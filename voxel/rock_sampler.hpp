@@ -41,14 +41,33 @@ public:
     return lerp(c0, c1, c.u);
   }
 
-  /// Calls visit(centre, value) for each of the eight voxels around `world` (centres in the
-  /// world frame, mm).
-  template <class Visit>
-  void for_each_corner(const core::Vec3& world, Visit&& visit) {
-    Corners c;
-    read(world, c);
-    for (int n = 0; n < 8; ++n)
-      visit(core::Vec3(c.i + (n >> 2), c.j + ((n >> 1) & 1), c.k + (n & 1)) * h_, c.value[n]);
+  /// How far the 4 x 4 x 4 voxels about `world` (the cell holding it and one more each way)
+  /// stray from the plane that fits them best by least squares: the largest |value - plane|,
+  /// mm. Zero where the rock's distance is linear over them (plane rock); at least what
+  /// interpolation over-reads the distance to a sharp edge of the rock through the cell by
+  /// (docs/voxel-engine.md, "Flags").
+  double misfit_from_plane(const core::Vec3& world) {
+    const int i = static_cast<int>(std::floor(world.x() * inverse_h_)) - 1;
+    const int j = static_cast<int>(std::floor(world.y() * inverse_h_)) - 1;
+    const int k = static_cast<int>(std::floor(world.z() * inverse_h_)) - 1;
+    std::array<double, 64> value;
+    double mean = 0;
+    core::Vec3 slope = core::Vec3::Zero();
+    for (int n = 0; n < 64; ++n) {
+      const int a = n >> 4, b = (n >> 2) & 3, c = n & 3;
+      value[n] = voxel(i + a, j + b, k + c);
+      mean += value[n];
+      slope += value[n] * core::Vec3(a - 1.5, b - 1.5, c - 1.5);
+    }
+    // Offsets -1.5 .. 1.5 each way: the normal equations are diagonal, each sum of squares 80.
+    mean /= 64;
+    slope /= 80;
+    double misfit = 0;
+    for (int n = 0; n < 64; ++n) {
+      const core::Vec3 offset((n >> 4) - 1.5, ((n >> 2) & 3) - 1.5, (n & 3) - 1.5);
+      misfit = std::max(misfit, std::abs(value[n] - mean - slope.dot(offset)));
+    }
+    return misfit;
   }
 
   const Grid::ConstAccessor& accessor() const { return accessor_; }
@@ -102,6 +121,14 @@ private:
       const int offset = (((li + di) & last) << (2 * log2)) + (((lj + dj) & last) << log2) + ((lk + dk) & last);
       out.value[n] = data[a][b][c] ? data[a][b][c][offset] : tile[a][b][c];
     }
+  }
+
+  // The value of voxel (i, j, k).
+  double voxel(int i, int j, int k) {
+    constexpr int last = static_cast<int>(Leaf::DIM) - 1;
+    constexpr int log2 = static_cast<int>(Leaf::LOG2DIM);
+    const Cell& cell = cell_at(i, j, k);
+    return cell.data ? cell.data[((i & last) << (2 * log2)) + ((j & last) << log2) + (k & last)] : cell.tile;
   }
 
   // A leaf-sized cell: its leaf's values, or the value of the tile covering it.

@@ -1,5 +1,6 @@
 #include "voxel/voxel_engine.hpp"
 
+#include <limits>
 #include <mutex>
 
 #include <openvdb/tools/Prune.h>
@@ -10,7 +11,10 @@
 #include "core/mesh/convex_pieces.hpp"
 #include "core/bit/cutter_geometry.hpp"
 #include "core/base/error.hpp"
+#include "core/base/text.hpp"
 #include "core/base/wall_clock.hpp"
+#include "core/mesh/mesh.hpp"
+#include "core/run/run_reach.hpp"
 #include "voxel/carve.hpp"
 #include "voxel/contact.hpp"
 #include "voxel/cylinder_sdf.hpp"
@@ -99,6 +103,9 @@ struct ContactState {
 // those in 3^3 sub-blocks, small enough that a distance read beyond the band clears them.
 // Measured on the default case: smaller blocks cost more in tests than they save in samples.
 constexpr double sample_spacing_voxels = 1.5;
+// A voxel coarser than this fraction of the smallest cutter's diameter is refused: the removed
+// volume of the default case falls 0.5 % short at 1/16, 3 % at 1/13 and 14 % at 1/8.
+constexpr double coarsest_voxels_per_cutter = 16;
 constexpr double sample_sub_block_voxels = 8.0 / 3;
 constexpr int sub_blocks_per_side = 3;
 
@@ -143,6 +150,34 @@ VoxelEngine::VoxelEngine(const core::VoxelOptions& options) : impl_(std::make_un
 VoxelEngine::~VoxelEngine() = default;
 
 double VoxelEngine::sagitta_tolerance_mm() const { return 0.1 * impl_->frame.h; }
+
+// The rock's band, a leaf at a time (about 60 % of a band leaf's voxels are band), and the
+// contact parts' samples. With the results and the process itself (run_guard.cpp), it comes
+// within 16 % below the default case's peak memory at 0.1 mm voxels and 8 % at 0.25 mm
+// (bench/README.md); the carving's buffers, which grow with the voxels a step changes, are left out.
+double VoxelEngine::estimated_memory_bytes(const core::Bit& bit, const core::RunReach& reach) const {
+  const double h = impl_->frame.h;
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const core::Part& part : bit.parts) {
+    if (!core::removes_rock(part.role)) continue;
+    const core::Cutter& c = bit.cutters.at(part.cutter);
+    const core::Box box = core::bounding_box(part.mesh);
+    smallest = std::min(smallest, c.cylindrical ? c.design.diameter_mm : (box.max - box.min).maxCoeff());
+  }
+  if (h > smallest / coarsest_voxels_per_cutter)
+    throw core::InputError("voxel.size = " + core::format_number(h) + " mm is coarser than 1/" +
+                           core::format_number(coarsest_voxels_per_cutter) + " of the smallest cutter (" +
+                           core::format_number(smallest) + " mm, so at most " +
+                           core::format_number(smallest / coarsest_voxels_per_cutter) +
+                           " mm): its chips would be read short");
+  constexpr double band_fill = 0.6;
+  const double band_voxels = core::rock_surface_estimate_mm2(reach) / (h * h) * 2 * impl_->options.band_voxels;
+  double contact_area = 0;
+  for (const core::Part& part : bit.parts)
+    if (!core::removes_rock(part.role)) contact_area += core::surface_area(part.mesh);
+  const double spacing = sample_spacing_voxels * h;
+  return band_voxels * sizeof(float) / band_fill + contact_area / (spacing * spacing) * sizeof(SurfaceSample);
+}
 
 void VoxelEngine::start(const core::Bit& bit, const core::RockOptions& rock, const core::Motion& motion,
                         const core::RunReach& reach) {

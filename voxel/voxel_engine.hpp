@@ -28,6 +28,7 @@ public:
   std::string name() const override { return "voxel"; }
   /// A tenth of a voxel: finer than the level set can tell apart.
   double sagitta_tolerance_mm() const override;
+  double estimated_memory_bytes(const core::Bit& bit, const core::RunReach& reach) const override;
   /// @throw InputError for a rock mesh that is not closed, or a cutting part the engine cannot
   ///        sweep (it sweeps the chamfered cylinders of generated cutters).
   void start(const core::Bit& bit, const core::RockOptions& rock, const core::Motion& motion,

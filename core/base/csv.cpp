@@ -84,7 +84,7 @@ bool read_record(std::istream& in, const std::string& source, int& line_number, 
       if (!quoted) break;
       // A line break inside quotes belongs to the field.
       if (!std::getline(in, line))
-        throw InputError(source + ": line " + std::to_string(first_line) + ": a quoted field is never closed");
+        throw InputError(source + ":" + std::to_string(first_line) + ": a quoted field is never closed");
       ++line_number;
       field += '\n';
       i = static_cast<std::size_t>(-1);
@@ -126,9 +126,9 @@ std::vector<std::string> read_header(std::istream& in, const std::string& source
   if (fields.empty() || blank(fields)) throw InputError(source + ": empty file (a header row was expected)");
   std::set<std::string> seen;
   for (const std::string& name : fields) {
-    if (name.empty()) throw InputError(source + ": line " + std::to_string(line_number) + ": an empty column name");
+    if (name.empty()) throw InputError(source + ":" + std::to_string(line_number) + ": an empty column name");
     if (!seen.insert(name).second)
-      throw InputError(source + ": line " + std::to_string(line_number) + ": column '" + name + "' appears twice");
+      throw InputError(source + ":" + std::to_string(line_number) + ": column '" + name + "' appears twice");
   }
   return fields;
 }
@@ -140,7 +140,7 @@ void read_rows(std::istream& in, const std::string& source, int& line_number, st
   while (read_record(in, source, line_number, fields)) {
     if (blank(fields)) continue;
     if (fields.size() != width)
-      throw InputError(source + ": line " + std::to_string(line_number) + ": " + std::to_string(fields.size()) +
+      throw InputError(source + ":" + std::to_string(line_number) + ": " + std::to_string(fields.size()) +
                        " fields, the header has " + std::to_string(width));
     take(fields);
   }

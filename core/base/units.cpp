@@ -54,6 +54,8 @@ const std::vector<UnitFactor>& units_of(Quantity q) {
       {"ft*lbf", 0.3048 * lbf_in_N}, {"lbf·ft", 0.3048 * lbf_in_N}, {"lbf.ft", 0.3048 * lbf_in_N}};
   static const std::vector<UnitFactor> time{
       {"s", 1.0}, {"ms", 1e-3}, {"min", 60.0}, {"h", 3600.0}};
+  static const std::vector<UnitFactor> memory{
+      {"GB", 1.0}, {"MB", 1e-3}, {"TB", 1e3}, {"GiB", 1.073741824}, {"MiB", 1.048576e-3}, {"TiB", 1099.511627776}};
   switch (q) {
     case Quantity::length: return length;
     case Quantity::area: return area;
@@ -66,6 +68,7 @@ const std::vector<UnitFactor>& units_of(Quantity q) {
     case Quantity::force: return force;
     case Quantity::moment: return moment;
     case Quantity::time: return time;
+    case Quantity::memory: return memory;
   }
   return length;  // unreachable: every enumerator is handled above
 }
@@ -91,7 +94,7 @@ const std::vector<Quantity>& all_quantities() {
   static const std::vector<Quantity> all{Quantity::length,        Quantity::area,  Quantity::speed,
                                          Quantity::rop,           Quantity::rotation_rate, Quantity::angle,
                                          Quantity::stress,        Quantity::curvature,     Quantity::force,
-                                         Quantity::moment,        Quantity::time};
+                                         Quantity::moment,        Quantity::time,          Quantity::memory};
   return all;
 }
 
@@ -108,6 +111,7 @@ const char* to_string(Quantity q) {
     case Quantity::force: return "force";
     case Quantity::moment: return "moment";
     case Quantity::time: return "time";
+    case Quantity::memory: return "memory";
   }
   return "?";
 }

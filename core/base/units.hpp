@@ -33,6 +33,7 @@ enum class Quantity {
   force,          ///< config N,       internal N
   moment,         ///< config N·m,     internal N·mm
   time,           ///< config s,       internal s
+  memory,         ///< config GB,      internal GB (10^9 bytes)
 };
 
 /// Every quantity, in the order of the enum.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <fstream>
 #include <map>
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/file_output.hpp"
+#include "core/base/json_text.hpp"
 #include "core/mesh/convex_pieces.hpp"
 #include "core/bit/cutter_fit.hpp"
 #include "core/bit/cutter_orientation.hpp"
@@ -56,15 +58,13 @@ public:
   explicit BitFileReader(std::string path) : path_(std::move(path)), folder_(folder_of(path_)) {}
 
   Bit read() {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path_, ec)) throw InputError(path_ + ": is a folder, not a bit file");
     std::ifstream in(path_);
     if (!in) throw InputError(path_ + ": cannot open bit file");
     std::stringstream text;
     text << in.rdbuf();
-    try {
-      doc_ = json::parse(text.str(), nullptr, true, /*ignore_comments=*/true);
-    } catch (const json::parse_error& e) {
-      throw InputError(path_ + ": invalid JSON: " + e.what());
-    }
+    doc_ = parse_json_text(text.str(), path_);
     if (!doc_.is_object()) fail("", "expected an object {...}");
     for (const auto& [key, value] : doc_.items()) {
       static const std::set<std::string> known{"name", "diameter", "units", "mesh", "parts", "blades"};

@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "core/config/config_keys.hpp"
 #include "core/config/config_schema.hpp"
 #include "core/base/error.hpp"
+#include "core/base/json_text.hpp"
 
 namespace bitsim::core {
 namespace {
@@ -127,6 +130,9 @@ struct Resolver {
       const std::string key = prefix.empty() ? name : prefix + "." + name;
       const std::string spath = schema_path(key);
       const KeySpec* spec = find_key(spath);
+      // null is "not given": the default stands (a resolved config writes it for keys nothing
+      // reads, as a bit file's for the template's keys).
+      if (spec && value.is_null()) continue;
       if (spec && spec->kind == ValueKind::list) {
         if (!value.is_array()) fail(key, "expected a list [...]");
         json list = json::array();
@@ -202,14 +208,6 @@ void check_across_keys(const Config& c, const config_fields::ConfigSource& sourc
                   "layers must be listed shallowest first (top deeper than the previous layer's)");
 }
 
-std::string line_and_column(const std::string& text, std::size_t byte) {
-  std::size_t line = 1, column = 1;
-  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') { ++line; column = 1; } else ++column;
-  }
-  return std::to_string(line) + ":" + std::to_string(column);
-}
-
 }  // namespace
 
 std::string closest_key(const std::string& key) {
@@ -240,19 +238,30 @@ std::string closest_key(const std::string& key) {
   return best;
 }
 
+bool is_config_key(const std::string& key) {
+  const std::string spath = schema_path(key);
+  return find_key(spath) != nullptr || is_section(spath);
+}
+
 void apply_override(json& config, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set " + assignment + ": expected KEY=VALUE, e.g. motion.rpm=150");
   const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
-  json value = json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (value.is_discarded()) value = text;
+  const std::optional<json> parsed = parse_json_value(text, "--set " + key);
+  const json value = parsed ? *parsed : json(text);
   json* node = &config;
   const auto parts = split(key, '.');
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const std::string& part = parts[i];
     if (part.empty()) throw InputError("--set " + assignment + ": empty component in key '" + key + "'");
     const bool last = i + 1 == parts.size();
+    if (node->is_null() && is_index(part)) {
+      // An entry of a list the config does not give: there is nothing to set a key of.
+      const std::string list = key.substr(0, key.find("." + part));
+      throw InputError("--set " + assignment + ": '" + list + "' has no entry " + part +
+                       " here (give the whole list, e.g. --set '" + list + "=[{...}]')");
+    }
     if (node->is_array()) {
       if (!is_index(part) || std::stoul(part) >= node->size())
         throw InputError("--set " + assignment + ": '" + part + "' is not an entry of the list (it has " +
@@ -304,20 +313,14 @@ Config resolve_config(const json& user_in, const std::string& source, const std:
 
 Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
   if (path.empty()) return resolve_config(json::object(), "<default case>", overrides, ".");
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a folder, not a config file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open config file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  json user;
-  try {
-    user = json::parse(text, nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    const auto pos = what.find("syntax error");
-    throw InputError(path + ":" + line_and_column(text, e.byte) + ": invalid JSON: " +
-                     (pos == std::string::npos ? what : what.substr(pos)));
-  }
+  if (in.bad()) throw InputError(path + ": cannot read config file");
+  const json user = parse_json_text(buffer.str(), path);
   const auto slash = path.find_last_of('/');
   const std::string base = slash == std::string::npos ? "." : path.substr(0, slash);
   return resolve_config(user, path, overrides, base);

@@ -53,4 +53,8 @@ void apply_override(nlohmann::json& config, const std::string& assignment);
 /// The valid key closest to `key` (edit distance), or "" when none is close.
 std::string closest_key(const std::string& key);
 
+/// Whether `key` (dotted, list entries by index: "rock.layers.1.top") names a config key or a
+/// section of them.
+bool is_config_key(const std::string& key);
+
 }  // namespace bitsim::core

@@ -164,8 +164,10 @@ Table<MotionOptions> motion_table() {
   using T = MotionOptions;
   return {
       alternative<T>("type", "prescribed bit motion"),
-      quantity<T>("rop", &Penetration::rop_mm_s, Q::rop, Range::non_negative(), "rate of penetration along the hole"),
-      quantity<T>("rpm", &BitSpeed::rotation_rate_rad_s, Q::rotation_rate, Range::positive(), "bit speed"),
+      // Bounded where no drilling goes (fast turbines turn at some 1,500 rpm; 300 m/h is a very
+      // fast rate), so that a value off by orders of magnitude is refused, not run.
+      quantity<T>("rop", &Penetration::rop_mm_s, Q::rop, Range::closed(0, 1000), "rate of penetration along the hole"),
+      quantity<T>("rpm", &BitSpeed::rotation_rate_rad_s, Q::rotation_rate, {0, 10000, true, false}, "bit speed"),
       quantity<T>("tilt", &BuildOptions::tilt_rad, Q::angle, Range::closed(0, 10),
                   "bit tilt from the hole axis toward the build direction"),
       quantity<T>("build_rate", &BuildOptions::build_rate_rad_per_mm, Q::curvature, Range::non_negative(),
@@ -300,6 +302,9 @@ Table<RunOptions> run_table() {
       number<T>("revolutions", &T::revolutions, Range::positive(), "measured revolutions"),
       quantity<T>("step_deg", &T::step_rad, Q::angle, {0, 30, true, false}, "bit rotation per step"),
       quantity<T>("step_mm", &T::step_mm, Q::length, Range::positive(), "travel per step of a linear pass"),
+      quantity<T>("max_memory", &T::max_memory_gb, Q::memory, Range::non_negative(),
+                  "a run estimated to need more memory is refused before it starts; 0: the memory available "
+                  "when it starts (free memory, or a lower cgroup or ulimit cap)"),
   };
 }
 

@@ -10,6 +10,8 @@
 
 #include "core/base/csv.hpp"
 #include "core/base/error.hpp"
+#include "core/base/text.hpp"
+#include "core/config/config.hpp"
 
 namespace bitsim::core {
 namespace {
@@ -137,6 +139,13 @@ std::vector<ParameterSet> grid_sets(const std::vector<ParameterAxis>& axes) {
 
 std::vector<ParameterSet> case_sets(const std::string& path) {
   const CsvTable table = read_csv_file(path);
+  for (std::size_t c = 0; c < table.header.size(); ++c) {
+    const std::string key = trimmed(table.header[c]);
+    if (is_config_key(key)) continue;
+    const std::string near = closest_key(key);
+    throw InputError(path + ": header column " + std::to_string(c + 1) + " '" + printable(key) + "' is not a config key" +
+                     (near.empty() ? " (the header row names the keys each set gives)" : " (did you mean '" + near + "'?)"));
+  }
   if (table.rows.empty()) throw InputError(path + ": no parameter sets (only a header row)");
   std::vector<ParameterSet> sets;
   for (const std::vector<std::string>& row : table.rows) {

@@ -117,6 +117,8 @@ std::string expected_header() {
   return header;
 }
 
+constexpr double quaternion_length_tolerance = 1e-3;
+
 /// Where in the file a message is about: "path:line".
 std::string location(const std::string& path, int line) { return path + ":" + std::to_string(line); }
 
@@ -138,7 +140,11 @@ PoseSample parse_row(const std::vector<std::string>& fields, const std::string& 
   double v[table_column_count];
   for (std::size_t c = 0; c < table_column_count; ++c) v[c] = parse_field(fields[c], where, c);
   Eigen::Quaterniond q(v[4], v[5], v[6], v[7]);
-  if (!(q.norm() > 1e-12)) throw InputError(where + ": the quaternion (qw,qx,qy,qz) is zero");
+  // Rounding in the file is normalised away; a length well off 1 is no rotation's quaternion
+  // (a column out of place, a scaled export) and is refused rather than guessed at.
+  if (std::abs(q.norm() - 1) > quaternion_length_tolerance)
+    throw InputError(where + ": the quaternion (qw,qx,qy,qz) has length " + format_number(q.norm()) +
+                     ", not 1 (a rotation's quaternion is of unit length)");
   PoseSample sample;
   sample.t_s = v[0];
   sample.pose = make_pose(q.normalized(), Vec3(v[1], v[2], v[3]));
@@ -173,6 +179,9 @@ std::vector<PoseSample> read_pose_table(const std::string& path) {
     }
 
     PoseSample sample = parse_row(fields, where);
+    if (samples.empty() && sample.t_s != 0)
+      throw InputError(where + ": the first row's time must be 0 s, where the run starts (got " +
+                       format_number(sample.t_s) + " s)");
     if (!samples.empty() && !(sample.t_s > samples.back().t_s)) {
       throw InputError(where + ": time " + format_number(sample.t_s) + " s is not after the previous row's " +
                        format_number(samples.back().t_s) + " s");

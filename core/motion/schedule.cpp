@@ -16,9 +16,8 @@ std::vector<double> uniform_times(double t_end, std::size_t steps) {
   return times;
 }
 
-std::size_t whole_steps(double amount, double per_step) {
-  return static_cast<std::size_t>(std::max(0.0, std::round(amount / per_step)));
-}
+// Whole steps, as a double: a count too large for memory is still counted, to be refused.
+double whole_steps(double amount, double per_step) { return std::max(0.0, std::round(amount / per_step)); }
 
 // Largest distance from the chord midpoint to the true midpoint, over points within `radius`
 // of the B origin: the origin's own deviation plus `radius` times the deviation of the
@@ -32,30 +31,30 @@ double midpoint_deviation(const Motion& motion, double t0, double t1, double rad
 
 }  // namespace
 
-Schedule make_schedule(const Motion& motion, const RunOptions& run) {
+StepPlan plan_steps(const Motion& motion, const RunOptions& run) {
   assert(run.step_rad > 0 && run.step_mm > 0);
-  Schedule s;
   const double spin = motion.spin_rate_rad_s();
   if (motion.type() == MotionType::linear || (motion.type() == MotionType::table && spin <= 0)) {
     // Stepped by distance: the speed is the mean speed of the B origin over the motion.
     const double duration = motion.duration_s();
     const double travel = (motion.pose(duration).translation - motion.pose(0).translation).norm();
-    const std::size_t steps = std::max<std::size_t>(1, whole_steps(travel, run.step_mm));
-    s.times_s = uniform_times(duration, steps);
-    s.first_measured_step = 0;
-    return s;
+    return {std::max(1.0, whole_steps(travel, run.step_mm)), duration, 0};
   }
-  const std::size_t warm = whole_steps(two_pi * run.warmup_revolutions, run.step_rad);
-  std::size_t measured = std::max<std::size_t>(1, whole_steps(two_pi * run.revolutions, run.step_rad));
+  const double warm = whole_steps(two_pi * run.warmup_revolutions, run.step_rad);
+  const double measured = std::max(1.0, whole_steps(two_pi * run.revolutions, run.step_rad));
   const double dt = run.step_rad / spin;
   if (motion.type() == MotionType::table) {
-    const std::size_t total = std::max<std::size_t>(1, static_cast<std::size_t>(std::floor(motion.duration_s() / dt)));
-    s.times_s = uniform_times(static_cast<double>(total) * dt, total);
-    s.first_measured_step = std::min(warm, total - 1);
-    return s;
+    const double total = std::max(1.0, std::floor(motion.duration_s() / dt));
+    return {total, total * dt, std::min(warm, total - 1)};
   }
-  s.times_s = uniform_times(static_cast<double>(warm + measured) * dt, warm + measured);
-  s.first_measured_step = warm;
+  return {warm + measured, (warm + measured) * dt, warm};
+}
+
+Schedule make_schedule(const Motion& motion, const RunOptions& run) {
+  const StepPlan plan = plan_steps(motion, run);
+  Schedule s;
+  s.times_s = uniform_times(plan.end_time_s, static_cast<std::size_t>(plan.steps));
+  s.first_measured_step = static_cast<std::size_t>(plan.warmup_steps);
   return s;
 }
 

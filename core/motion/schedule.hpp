@@ -14,6 +14,7 @@ struct RunOptions {
   double revolutions = 1;          ///< measured revolutions (rotating motions)
   double step_rad = deg;           ///< bit rotation per step (run.step_deg)
   double step_mm = 0.25;           ///< travel per step of a non-rotating motion (linear)
+  double max_memory_gb = 0;        ///< largest run to start (core/run/run_guard.hpp); 0: the memory available
 };
 
 /// Step k spans [times_s[k], times_s[k+1]].
@@ -31,6 +32,15 @@ struct Schedule {
 /// step_mm / table speed when it does not turn) over its whole duration, measured after the
 /// warm-up revolutions.
 Schedule make_schedule(const Motion& motion, const RunOptions& run);
+
+/// The number of steps make_schedule gives, and the time they end at, worked out without making
+/// them (a run of 10^14 steps is refused from these, not run out of memory).
+struct StepPlan {
+  double steps = 0;
+  double end_time_s = 0;
+  double warmup_steps = 0;  ///< the first measured step
+};
+StepPlan plan_steps(const Motion& motion, const RunOptions& run);
 
 /// Number of equal substeps of [t0, t1] such that no point of the bit within `radius_mm` of the
 /// B origin strays more than `tolerance_mm` from the straight chord between consecutive

@@ -80,6 +80,16 @@ public:
   /// while the current window runs (the exact engine builds its sweeps on the cores its
   /// removals leave idle). advance_window() must not depend on it. The default does nothing.
   virtual void look_ahead(const std::vector<StepSpan>& next_window) { (void)next_window; }
+  /// What the engine's rock and per-part data would take for this run, bytes, estimated from
+  /// the bit and where it goes before anything is built (core/run/run_guard.hpp refuses a run
+  /// that would not fit); 0 for an engine that does not estimate it.
+  /// @throw InputError for engine options the bit makes meaningless (a voxel larger than a
+  ///        fraction of the cutter), naming the key.
+  virtual double estimated_memory_bytes(const Bit& bit, const RunReach& reach) const {
+    (void)bit;
+    (void)reach;
+    return 0;
+  }
   /// The account of the work done so far; zeros for an engine that keeps none.
   virtual EngineWork work() const { return {}; }
   /// The rock's surface now (the hole), world frame, mm.

@@ -48,6 +48,12 @@ RunReach run_reach(const Bit& bit, const Motion& motion, double end_time_s) {
   return reach;
 }
 
+double rock_surface_estimate_mm2(const RunReach& reach) {
+  const Vec3 size = reach.box.max - reach.box.min;
+  const double wall = std::max(0.0, reach.wall_top_z - reach.box.min.z());
+  return 2 * size.x() * size.y() + 2 * pi * reach.max_radius_mm * wall;
+}
+
 Box flat_rock_block(const Bit& bit, const Motion& motion, const RunReach& reach) {
   Box block = reach.box;
   if (motion.type() != MotionType::linear) {

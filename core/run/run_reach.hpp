@@ -19,6 +19,11 @@ struct RunReach {
 /// The reach of `bit` moving by `motion` from t = 0 to `end_time_s`.
 RunReach run_reach(const Bit& bit, const Motion& motion, double end_time_s);
 
+/// An estimate from above of the area of rock surface within `reach` (mm²), which an engine's
+/// rock grows with: the bottom of the hole twice over its plan area (for its profile and the
+/// kerfs' walls), and a wall around the reach radius up to where the parts near it reach.
+double rock_surface_estimate_mm2(const RunReach& reach);
+
 /// The block of `flat` rock (docs/motions.md, "The initial rock") within the reach: its top where
 /// the bit's lowest cutting point is at t = 0, so that the bit starts just touching it; for a
 /// linear pass below Z = 0, from X = 0 to X = length, so that the cutter enters and leaves it at

@@ -6,6 +6,7 @@
 
 #include "core/base/error.hpp"
 #include "core/base/text.hpp"
+#include "core/run/run_guard.hpp"
 #include "core/base/wall_clock.hpp"
 
 namespace bitsim::core {
@@ -87,8 +88,10 @@ RunResult run_simulation(const Case& c, Engine& engine, ProgressHook* progress, 
   result.engine = engine.name();
   RunTimes& times = result.times;
   Clock::time_point phase = Clock::now();
+  const StepPlan plan = plan_steps(motion, c.run());
+  const RunReach reach = run_reach(bit, motion, plan.end_time_s);
+  check_run_fits(c, engine, plan, reach);
   result.schedule = make_schedule(motion, c.run());
-  const RunReach reach = run_reach(bit, motion, result.schedule.times_s.back());
   times.kinematics_s += seconds_since(phase);
   phase = Clock::now();
   engine.start(bit, c.rock(), motion, reach);

@@ -60,4 +60,12 @@ expect_exit 2 "bit.cutters \(from --set\): edits a template's cutters and cannot
   "$BITSIM" bit --set bit.file="$WORK/bit.json" --set 'bit.cutters=[{"id": 1, "back_rake": 10}]'
 
 expect_exit 2 "bit.cutter.diameter.*cannot be used with bit.file" -- "$BITSIM" bit --set bit.file="$WORK/bit.json" --set bit.cutter.diameter=13
+
+# A CAD bit's resolved config, whose template keys are null, reads back; so refine can read the
+# result's summary and re-run one flag.
+"$BITSIM" config --set bit.file="$WORK/bit.json" > "$WORK/resolved.json"
+"$BITSIM" simulate "$WORK/resolved.json" "${quick[@]}" --out "$WORK/from-resolved" > /dev/null || fail "a CAD bit's resolved config does not run"
+cmp <(volume "$WORK/imported") <(volume "$WORK/from-resolved") || fail "the resolved config removes other rock than the bit file"
+"$BITSIM" refine "$WORK/from-resolved" --top 1 --out "$WORK/refined" > /dev/null || fail "refine of a CAD bit's result"
+[ -f "$WORK/refined/refined.json" ] || fail "refine of a CAD bit's result wrote no refined.json"
 echo "1 passed, 0 failed"

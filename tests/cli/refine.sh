@@ -94,6 +94,14 @@ for set in 001 002; do
 done
 [ "$(grep -c '"set":' "$WORK/sweep-refined/refined.json")" -eq 2 ] || fail "top refined.json: $(cat "$WORK/sweep-refined/refined.json")"
 expect_exit 2 "the refinement of a sweep: report its sets' folders" -- "$BITSIM" report "$WORK/sweep-refined" --out "$WORK/r-sweep"
+# A set whose folder lost its summary: the other set is still refined, the lost one listed with
+# why, and the command fails naming it.
+cp -r "$WORK/sweep" "$WORK/sweep-lost"
+rm "$WORK/sweep-lost/sets/001/summary.json"
+expect_exit 1 "refine: 1 of 2 sets could not be refined \(the others are\): set 1: .*sets/001.*summary.json" -- \
+  "$BITSIM" refine "$WORK/sweep-lost" --out "$WORK/lost-refined" --quiet
+[ -s "$WORK/lost-refined/sets/002/refined.json" ] || fail "a set lacking its summary stopped the refinement of the others"
+grep -q '"error":' "$WORK/lost-refined/refined.json" || fail "the lost set is not listed with its error"
 
 # Only voxel results are refined; a folder that is no result is named.
 expect_exit 2 "a voxel\+brep result; refine re-runs the flags of voxel results" -- \

@@ -92,7 +92,7 @@ expect_exit 2 "holds another sweep than" -- "$BITSIM" sweep --merge "$WORK/share
 # Bad input: exit 2 before any set runs, naming the set and the key or value.
 expect_exit 2 "set 1 \(motion.rmp=60\): .*motion.rmp .*unknown key \(did you mean 'motion.rpm'\?\)" -- \
   "$BITSIM" sweep "${base[@]}" --grid motion.rmp=60,120 --out "$WORK/bad"
-expect_exit 2 "set 2 \(motion.rpm=-5\): .*motion.rpm.*must be > 0" -- \
+expect_exit 2 "set 2 \(motion.rpm=-5\): .*motion.rpm.*must be \(0, 10000\]" -- \
   "$BITSIM" sweep "${base[@]}" --grid motion.rpm=60,-5 --out "$WORK/bad"
 [ ! -e "$WORK/bad" ] || fail "a refused sweep left a folder"
 expect_exit 2 "--grid motion.rpm=60:120: expected three fields" -- "$BITSIM" sweep "${base[@]}" --grid motion.rpm=60:120

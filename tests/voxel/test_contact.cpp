@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <openvdb/tools/Interpolation.h>
@@ -134,22 +135,24 @@ TEST(VoxelContact, TwoPunchesInOnePartAreTwoPatches) {
   EXPECT_NEAR(m.record.overlap_volume_mm3, 2 * side * side * 0.3, 0.02 * side * side * 0.3);
 }
 
-TEST(VoxelContact, PunchHeldClearIsNoContactAndNoNearMissWhereTheVoxelsCanTell) {
-  // 1.2 voxels clear: within the band, but beyond what the bound on the rock's distance can
-  // leave in doubt (at most ~0.71 voxel on flat rock: a point at the middle of a cell face).
-  const double gap = 0.3;
-  const ContactMeasure m = measure(punch(gap));
-  EXPECT_EQ(m.record.area_mm2, 0);
-  EXPECT_EQ(m.record.overlap_volume_mm3, 0);
-  EXPECT_NEAR(m.gap_mm, gap, 0.05 * h);
-  EXPECT_FALSE(m.contact_possible);
+TEST(VoxelContact, PunchHeldClearOfPlaneRockIsNoContactAndNoNearMiss) {
+  // Within the band, but over rock that is plane on the scale of the voxels, where the
+  // interpolation reads the distance exactly: 1.2 voxels clear and a fifth of a voxel clear alike.
+  for (const double gap : {0.3, 0.2 * h}) {
+    const ContactMeasure m = measure(punch(gap));
+    EXPECT_EQ(m.record.area_mm2, 0) << gap;
+    EXPECT_EQ(m.record.overlap_volume_mm3, 0) << gap;
+    EXPECT_NEAR(m.gap_mm, gap, 0.05 * h) << gap;
+    EXPECT_FALSE(m.contact_possible) << gap;
+  }
 }
 
 TEST(VoxelContact, PunchTooNearToTellIsANearMiss) {
-  // A fifth of a voxel clear, and a fiftieth of a voxel into the rock (below what the voxels
-  // measure as contact): neither is a contact, and neither can be ruled one out.
-  for (const double bottom : {0.2 * h, -0.02 * h}) {
-    const ContactMeasure m = measure(punch(bottom));
+  // A fiftieth of a voxel into the rock (below what the voxels measure as contact), and a fifth
+  // of a voxel above the rock's sharp edge (x = 30), which the interpolation rounds off: neither
+  // is a contact, and neither can be ruled one out.
+  for (const auto& [bottom, offset_x] : {std::pair{-0.02 * h, 0.0}, std::pair{0.2 * h, 30.0}}) {
+    const ContactMeasure m = measure(punch(bottom, offset_x));
     EXPECT_EQ(m.record.area_mm2, 0) << bottom;
     EXPECT_TRUE(m.contact_possible) << bottom;
     EXPECT_LE(m.gap_mm, std::max(0.0, bottom) + 0.05 * h) << bottom;
@@ -157,21 +160,20 @@ TEST(VoxelContact, PunchTooNearToTellIsANearMiss) {
 }
 
 TEST(VoxelContact, PadSideFacesNearTheRockOnlyAsFarAsTheirEdge) {
-  // A punch tilted 30 deg about y, its lowest edge 0.9 voxel above the rock: its bottom face
-  // nears the rock along itself at sin 30 deg per mm, and its side faces at nearly 1 per mm, up
-  // to that edge. Clear of the rock by more than interpolation can misread at a sharp edge
-  // (0.71 voxel), so no near miss; lowered to 0.4 voxel, one.
+  // A punch tilted 30 deg about y, its lowest edge a tenth of a voxel above plane rock: its
+  // bottom face nears the rock along itself at sin 30 deg per mm and its side face at cos 30
+  // deg, each only up to that edge. Read so, it is clear; read as nearing the rock over a whole
+  // sample spacing, the side face would not be.
   const PartSurface tilted = make_part_surface(test::box_mesh({0, -side / 2, 0}, {side, side / 2, 4}), 1.5 * h, 8 * h / 3, 3);
-  for (const double lowest : {0.9 * h, 0.4 * h}) {
-    const core::Mat3 turn = Eigen::AngleAxisd(-30 * core::deg, core::Vec3::UnitY()).toRotationMatrix();
-    ClearanceMemory memory;
-    const ContactMeasure m = measure_contact(indexed_rock(), tilted,
-                                             core::Pose::from(turn, core::Vec3(-2, 0, lowest)), frame(), memory);
-    EXPECT_EQ(m.record.area_mm2, 0) << lowest;
-    EXPECT_GT(m.gap_mm, lowest - 0.05 * h) << lowest;  // at the samples, a little above the edge
-    EXPECT_LT(m.gap_mm, lowest + 0.5 * h) << lowest;
-    EXPECT_EQ(m.contact_possible, lowest < std::sqrt(0.5) * h) << lowest;
-  }
+  const double lowest = 0.1 * h;
+  const core::Mat3 turn = Eigen::AngleAxisd(-30 * core::deg, core::Vec3::UnitY()).toRotationMatrix();
+  ClearanceMemory memory;
+  const ContactMeasure m =
+      measure_contact(indexed_rock(), tilted, core::Pose::from(turn, core::Vec3(-2, 0, lowest)), frame(), memory);
+  EXPECT_EQ(m.record.area_mm2, 0);
+  EXPECT_GT(m.gap_mm, lowest - 0.05 * h);  // at the samples, a little above the edge
+  EXPECT_LT(m.gap_mm, lowest + 0.5 * h);
+  EXPECT_FALSE(m.contact_possible);
 }
 
 TEST(VoxelContact, RockSamplerGradientIsTheInterpolationsOwn) {

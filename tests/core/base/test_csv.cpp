@@ -90,10 +90,10 @@ void expect_input_error(const std::string& text, const std::string& message) {
 }
 
 TEST(Csv, MalformedFilesNameTheLine) {
-  expect_input_error("a,b\n1,2\n3\n", "bad.csv: line 3: 1 fields, the header has 2");
-  expect_input_error("a,b\n\"1,2\n", "bad.csv: line 2: a quoted field is never closed");
-  expect_input_error("a,a\n", "bad.csv: line 1: column 'a' appears twice");
-  expect_input_error("a,,b\n", "bad.csv: line 1: an empty column name");
+  expect_input_error("a,b\n1,2\n3\n", "bad.csv:3: 1 fields, the header has 2");
+  expect_input_error("a,b\n\"1,2\n", "bad.csv:2: a quoted field is never closed");
+  expect_input_error("a,a\n", "bad.csv:1: column 'a' appears twice");
+  expect_input_error("a,,b\n", "bad.csv:1: an empty column name");
   expect_input_error("\n\n", "bad.csv: empty file (a header row was expected)");
 }
 

@@ -129,7 +129,7 @@ TEST(BitFile, ABrokenFileIsRefusedNamingTheFileAndTheEntry) {
   EXPECT_NE(error_of(R"({"diameter": 100, "parts": [{"name": "p", "role": "body", "mesh": "missing.stl"}]})")
                 .find("missing.stl"),
             std::string::npos);
-  EXPECT_NE(error_of("{ not json").find(path + ": invalid JSON"), std::string::npos);
+  EXPECT_EQ(error_of("{ not json").rfind(path + ":1:4: invalid JSON", 0), 0u) << error_of("{ not json");
 }
 
 }  // namespace

@@ -81,7 +81,7 @@ TEST(Config, UnknownKeySuggestsTheClosest) {
 }
 
 TEST(Config, RangesAreChecked) {
-  EXPECT_NE(error_of(json{{"motion", {{"rpm", -5}}}}).find("motion.rpm: must be > 0 (got -5)"), std::string::npos);
+  EXPECT_NE(error_of(json{{"motion", {{"rpm", -5}}}}).find("motion.rpm: must be (0, 10000] (got -5)"), std::string::npos);
   EXPECT_NE(error_of(json{{"voxel", {{"size", 0}}}}).find("voxel.size: must be > 0"), std::string::npos);
   EXPECT_NE(error_of(json{{"motion", {{"depth", 0}}}}).find("motion.depth: must be > 0"), std::string::npos);
   EXPECT_NE(error_of(json{{"voxel", {{"band", 2.5}}}}).find("whole number"), std::string::npos);
@@ -104,7 +104,7 @@ TEST(Config, EveryMotionKeysRangeIsCheckedWhereItIsRead) {
     EXPECT_EQ(m.rfind("case.json: " + key + " (from --set): must be ", 0), 0u) << key << "=" << value << ": " << m;
     EXPECT_NE(m.find("(got " + value + ")"), std::string::npos) << m;
   }
-  EXPECT_NE(error_of(json::object(), {"motion.rpm=\"-5 rpm\""}).find("must be > 0 (got -5)"), std::string::npos);
+  EXPECT_NE(error_of(json::object(), {"motion.rpm=\"-5 rpm\""}).find("must be (0, 10000] (got -5)"), std::string::npos);
   EXPECT_NE(error_of(json::object(), {"motion.type=motor", "motion.string_rpm=0", "motion.motor_rpm=0"})
                 .find("motion.motor_rpm (from --set): motor motion needs motion.string_rpm or motion.motor_rpm > 0"),
             std::string::npos);
@@ -153,7 +153,7 @@ TEST(Config, OverridesByDottedPath) {
 
 TEST(Config, OverrideErrorsNameTheOverride) {
   const std::string m = error_of(json::object(), {"motion.rpm=-3"});
-  EXPECT_NE(m.find("motion.rpm (from --set): must be > 0"), std::string::npos) << m;
+  EXPECT_NE(m.find("motion.rpm (from --set): must be (0, 10000]"), std::string::npos) << m;
   EXPECT_NE(error_of(json::object(), {"motion.rmp=3"}).find("did you mean 'motion.rpm'"), std::string::npos);
   EXPECT_NE(error_of(json::object(), {"motion.rpm"}).find("expected KEY=VALUE"), std::string::npos);
   EXPECT_NE(error_of(json::object(), {"motion.rpm.x=3"}).find("not a section"), std::string::npos);

@@ -503,22 +503,22 @@ std::string write_file(const std::string& name, const std::string& text) {
   return path;
 }
 
-TEST(ReadPoseTable, ParsesCommentsWhitespaceAndUnnormalisedQuaternions) {
+TEST(ReadPoseTable, ParsesCommentsWhitespaceAndRoundedQuaternions) {
   const std::string path = write_file("good",
                                       "# exported by a string model\r\n"
                                       " t , x, y, z, qw, qx, qy, qz \r\n"
                                       "\n"
-                                      "0, 0, 0, 0, 2, 0, 0, 0\r\n"
+                                      "0, 0, 0, 0, 1.0004, 0, 0, 0\r\n"
                                       "  # mid-file comment\n"
-                                      "0.25,1.5,-2,-3e-1, 0, 0, 0, -3\n");
+                                      "0.25,1.5,-2,-3e-1, 0, 0, 0, -0.9995\n");
   const std::vector<PoseSample> s = read_pose_table(path);
   ASSERT_EQ(s.size(), 2u);
   EXPECT_EQ(s[0].t_s, 0);
-  EXPECT_EQ(s[0].pose.rotation.w(), 1);
+  EXPECT_DOUBLE_EQ(s[0].pose.rotation.w(), 1);
   EXPECT_EQ(s[1].t_s, 0.25);
   EXPECT_EQ(s[1].pose.translation, Vec3(1.5, -2, -0.3));
-  EXPECT_EQ(s[1].pose.rotation.z(), -1);
-  EXPECT_EQ(s[1].pose.rotation.norm(), 1);
+  EXPECT_DOUBLE_EQ(s[1].pose.rotation.z(), -1);
+  EXPECT_DOUBLE_EQ(s[1].pose.rotation.norm(), 1);
   std::remove(path.c_str());
 }
 
@@ -532,6 +532,9 @@ TEST(ReadPoseTable, NamesFileAndLineOfBadRows) {
       {"columns", header + "0,0,0,0,1,0,0\n", ":2:", "expected 8 values"},
       {"number", header + "0,0,0,0,1,0,0,0\n0.1,0,abc,0,1,0,0,0\n", ":3:", "'y'"},
       {"zero_q", header + "0,0,0,0,0,0,0,0\n", ":2:", "quaternion"},
+      {"long_q", header + "0,0,0,0,2,0,0,0\n", ":2:", "has length 2, not 1"},
+      {"late_start", header + "100,0,0,0,1,0,0,0\n101,0,0,-1,1,0,0,0\n", ":2:", "first row's time must be 0 s"},
+      {"early_start", header + "-0.5,0,0,0,1,0,0,0\n1,0,0,-1,1,0,0,0\n", ":2:", "got -0.5 s"},
       {"time", header + "0,0,0,0,1,0,0,0\n\n0,0,0,1,1,0,0,0\n", ":4:", "not after"},
       {"empty", "# nothing\n", "", "header"},
       {"no_rows", header, "", "no rows"},
