@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "core/base/csv.hpp"
+#include "core/bit/bit.hpp"
 #include "core/config/config.hpp"
 #include "core/run/case.hpp"
 #include "core/run/simulation.hpp"
@@ -111,6 +112,7 @@ struct Row {
   double contact_volume_error = NAN, contact_area_error = NAN;
   std::size_t exact_contacts = 0, recalled = 0;
   std::size_t flags = 0, false_flags = 0;
+  std::map<std::string, std::pair<std::size_t, std::size_t>> by_kind;  ///< "reason on role": flags, false ones
   double voxel_s = 0, exact_s = 0;
 };
 
@@ -161,6 +163,9 @@ Row compare(const std::string& name, double size, const Run& voxel, const Run& e
         const bool confirmed = contact_reason(reason) ? e.contact.max_penetration_mm >= threshold_mm
                                                       : e.cut.removed_volume_mm3 > 0;
         row.false_flags += !confirmed;
+        auto& kind = row.by_kind[reason + " on " + core::to_string(voxel.bit.parts[p].role)];
+        ++kind.first;
+        kind.second += !confirmed;
       }
     }
   }
@@ -246,6 +251,10 @@ int main(int argc, char** argv) {
                   percent(row.contact_area_error).c_str(), ratio(row.recalled, row.exact_contacts).c_str(),
                   ratio(row.false_flags, row.flags).c_str(), row.voxel_s, row.exact_s, row.exact_s / row.voxel_s);
       std::fflush(stdout);
+      // Which flags the exact engine does not confirm, on stderr beside the table.
+      std::fprintf(stderr, "%s at %.2f mm, flags false / all:", row.name.c_str(), size);
+      for (const auto& [kind, counts] : row.by_kind) std::fprintf(stderr, " %s %zu/%zu;", kind.c_str(), counts.second, counts.first);
+      std::fprintf(stderr, "\n");
       rows.push_back(row);
     }
   }
