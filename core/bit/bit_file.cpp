@@ -33,6 +33,9 @@ constexpr double table_fit_tolerance_mm = 0.005;
 // be taken as meaning it (a file's rounding); beyond, the table was moved without them.
 constexpr double rounding_of_face_mm = 0.05;
 constexpr double rounding_of_axis_rad = 0.5 * deg;
+// How far the face centre of a table that is no cylinder may lie from its mesh: a file's
+// rounding and the faceting of a curved face.
+constexpr double face_centre_off_mesh_mm = 0.5;
 
 using nlohmann::json;
 
@@ -242,6 +245,16 @@ private:
       c.design.chamfer_size_mm = shape->chamfer_size_mm;
       c.design.chamfer_angle_rad = shape->chamfer_angle_rad;
     } else {
+      // The face centre places the cutter (its radius, rakes, exposure): it must be on the
+      // table, not wherever a file says.
+      const Vec3 nearest = nearest_surface_point(part.mesh, c.face_centre);
+      if ((nearest - c.face_centre).norm() > face_centre_off_mesh_mm) {
+        std::ostringstream s;
+        s << "lies " << (nearest - c.face_centre).norm() / scale_ << " from the table's mesh (its nearest point is ("
+          << nearest.x() / scale_ << ", " << nearest.y() / scale_ << ", " << nearest.z() / scale_
+          << ")): give the centre of the table's cutting face";
+        fail(where + ".face_centre", s.str());
+      }
       double radius = 0, front = -1e300, back = 1e300;
       for (const Vec3& v : part.mesh.vertices) {
         const Vec3 d = v - c.face_centre;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <tuple>
 
@@ -33,6 +34,47 @@ double surface_area(const TriangleMesh& mesh) {
   double twice = 0.0;
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) twice += triangle_normal(mesh, t).norm();
   return twice / 2.0;
+}
+
+namespace {
+
+// The point of triangle (a, b, c) nearest p, by the Voronoi regions of its corners, edges and
+// face (C. Ericson, Real-Time Collision Detection, 2005, section 5.1.5).
+Vec3 nearest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double denominator = va + vb + vc;
+  if (!(denominator > 0)) return a;  // a degenerate triangle: its corner will do
+  return a + ab * (vb / denominator) + ac * (vc / denominator);
+}
+
+}  // namespace
+
+Vec3 nearest_surface_point(const TriangleMesh& mesh, const Vec3& point) {
+  Vec3 best = Vec3::Constant(std::numeric_limits<double>::infinity());
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (const auto& t : mesh.triangles) {
+    const Vec3 q = nearest_on_triangle(point, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+    const double d = (q - point).squaredNorm();
+    if (d < best_distance) {
+      best_distance = d;
+      best = q;
+    }
+  }
+  return best;
 }
 
 Vec3 volume_centroid(const TriangleMesh& mesh) {

@@ -72,6 +72,9 @@ double surface_area(const TriangleMesh& mesh);
 /// Volume centroid (mm) of a closed mesh.
 Vec3 volume_centroid(const TriangleMesh& mesh);
 Box bounding_box(const TriangleMesh& mesh);
+/// The point of the mesh's surface nearest `point` (infinity each way for a mesh without
+/// triangles).
+Vec3 nearest_surface_point(const TriangleMesh& mesh, const Vec3& point);
 /// Unnormalised normal (b - a) x (c - a) of triangle `t`; its norm is twice the area.
 Vec3 triangle_normal(const TriangleMesh& mesh, std::size_t t);
 

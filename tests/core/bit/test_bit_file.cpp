@@ -111,6 +111,31 @@ TEST(BitFile, ACutterTurnedAboutAnyPointReadsBackItsNewBackRake) {
   EXPECT_NEAR(a.profile_angle_rad, c.profile_angle_rad, 1e-12);
 }
 
+// A table that is no cylinder (cutter 14's, stretched 30 % across its axis about its face
+// centre) reads back about the face centre given; the same file with the face centre 40 mm off
+// the table is refused, naming it, not read with the wrong radius.
+TEST(BitFile, AFaceCentreOffItsTableIsRefused) {
+  const test::TempDir dir;
+  Bit bit = generate_bit(template_design("pdc-8.5in-6blade"));
+  Cutter& c = bit.cutters[13];
+  const Vec3 across = c.axis.unitOrthogonal();
+  for (Part& part : bit.parts)
+    if (part.cutter == 13 && removes_rock(part.role))
+      for (Vec3& v : part.mesh.vertices) v += 0.3 * (v - c.face_centre).dot(across) * across;
+  const Bit read = read_bit_file(exported(bit, dir));
+  EXPECT_FALSE(read.cutters[13].cylindrical);
+  EXPECT_NEAR(read.cutters[13].radius_mm, c.radius_mm, 1e-9);
+  c.face_centre += 40 * across;
+  try {
+    read_bit_file(exported(bit, dir));
+    ADD_FAILURE() << "a face centre 40 mm off its table was accepted";
+  } catch (const InputError& e) {
+    // 40 mm off the face centre is some 30 mm off the stretched table's nearest point.
+    EXPECT_NE(std::string(e.what()).find(".face_centre: lies 29.6"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("from the table's mesh"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BitFile, ABrokenFileIsRefusedNamingTheFileAndTheEntry) {
   const test::TempDir dir;
   const std::string path = (dir.path() / "broken.json").string();
