@@ -43,7 +43,7 @@ expect_exit 2 "voxel.size = 20 mm is coarser than 1/16 of the smallest cutter \(
 expect_exit 2 "--jobs: must be a whole number >= 1 \(got 0\)" -- "$BITSIM" sweep --jobs 0 --grid motion.rpm=60,120 --out "$WORK/never"
 head -c 300 /dev/urandom > "$WORK/random.csv"
 printf '\n' >> "$WORK/random.csv"
-expect_exit 2 "random.csv: (header column 1 '.*' is not a config key|empty file|[0-9]+: )" -- \
+expect_exit 2 "random.csv(: header column 1 '.*' is not a config key|: empty file|:[0-9]+: )" -- \
   "$BITSIM" sweep --cases "$WORK/random.csv" --out "$WORK/never"
 printf 'motion.rmp\n60\n' > "$WORK/typo.csv"
 expect_exit 2 "typo.csv: header column 1 'motion.rmp' is not a config key \(did you mean 'motion.rpm'\?\)" -- \
