@@ -285,7 +285,7 @@ private:
             const core::Vec3 x = world(sample.point);
             const double phi = rock_phi_(x);
             note_clearance(x, phi);
-            if (!doubt_) doubt_ = phi <= 0 || !clear_about(x, phi, sample);
+            if (!doubt_) doubt_ = !clear_about(x, phi, sample);
           }
       }
       rec = core::ContactRecord{};
