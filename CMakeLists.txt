@@ -25,6 +25,14 @@ if(BITSIM_ASSERTS)
   add_compile_options(-UNDEBUG)
 endif()
 
+# AddressSanitizer and UndefinedBehaviorSanitizer for every target (the `sanitize` preset):
+# memory errors and undefined behaviour stop the program with a report.
+option(BITSIM_SANITIZE "Build with ASan and UBSan" OFF)
+if(BITSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 option(BITSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BITSIM_BUILD_BENCH "Build the benchmarks" ON)
 
