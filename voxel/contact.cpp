@@ -132,10 +132,12 @@ private:
 
   void measure(const SurfaceSample& sample) {
     const core::Vec3 x = world(sample.point);
-    const double phi = rock_phi_(x);
+    // The gradient only while the near-miss test still needs it (clear_about).
+    core::Vec3 gradient;
+    const double phi = doubt_ ? rock_phi_(x) : rock_phi_(x, gradient);
     if (phi > 0) {
       note_clearance(x, phi);
-      if (!doubt_) doubt_ = !clear_about(x, phi, sample);
+      if (!doubt_) doubt_ = !clear_about(x, phi, gradient, sample);
       return;
     }
     doubt_ = true;  // at or in the rock: a contact, or too shallow to tell from one
@@ -154,8 +156,7 @@ private:
     core::ContactRecord& rec = out_.record;
     rec.max_penetration_mm = std::max(rec.max_penetration_mm, interference);
     if (interference <= floor_mm_) {  // too shallow to tell from touching: no clearance either
-      out_.gap_mm = 0;
-      out_.near_box.extend(x);
+      noted_near(x, 0);
       return;
     }
     if (!clamped_inside(phi)) rock_outward = rock_normal(x);
@@ -189,10 +190,9 @@ private:
   //   face nears the wall only as far as its edge).
   // The surface is clear where phi less both is positive. Where it is not, the reading counts as
   // the part's clearance (the near miss's value and box), wherever in the band it lies.
-  bool clear_about(const core::Vec3& x, double phi, const SurfaceSample& sample) {
+  // `gradient` is the distance's, read with phi.
+  bool clear_about(const core::Vec3& x, double phi, const core::Vec3& gradient, const SurfaceSample& sample) {
     if (phi <= 0) return noted_near(x, phi);
-    core::Vec3 gradient;
-    rock_phi_(x, gradient);
     const core::Vec3 n = rotation_ * sample.normal;
     const core::Vec3 along = gradient - gradient.dot(n) * n;
     const double rate = along.norm();
@@ -226,10 +226,9 @@ private:
     return run;
   }
 
+  // A clearance read within the band.
   void note_clearance(const core::Vec3& x, double phi) {
-    if (phi <= 0 || phi >= bg_) return;
-    out_.gap_mm = std::min(out_.gap_mm, phi);
-    out_.near_box.extend(x);
+    if (phi > 0 && phi < bg_) noted_near(x, phi);
   }
 
   // Depth in the rock of a surface point the band reads as clamped, and the direction toward
@@ -283,9 +282,10 @@ private:
           for (std::uint32_t i = surface_.sub_blocks[b].begin; i < surface_.sub_blocks[b].end; ++i) {
             const SurfaceSample& sample = surface_.samples[i];
             const core::Vec3 x = world(sample.point);
-            const double phi = rock_phi_(x);
+            core::Vec3 gradient;
+            const double phi = doubt_ ? rock_phi_(x) : rock_phi_(x, gradient);
             note_clearance(x, phi);
-            if (!doubt_) doubt_ = !clear_about(x, phi, sample);
+            if (!doubt_) doubt_ = !clear_about(x, phi, gradient, sample);
           }
       }
       rec = core::ContactRecord{};

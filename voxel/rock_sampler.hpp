@@ -31,14 +31,9 @@ public:
   double operator()(const core::Vec3& world, core::Vec3& gradient) {
     Corners c;
     read(world, c);
-    const auto& k = c.value;
-    const auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
-    const double c00 = lerp(k[0], k[1], c.w), c01 = lerp(k[2], k[3], c.w);
-    const double c10 = lerp(k[4], k[5], c.w), c11 = lerp(k[6], k[7], c.w);
-    const double c0 = lerp(c00, c01, c.v), c1 = lerp(c10, c11, c.v);
-    const double dw = lerp(lerp(k[1] - k[0], k[3] - k[2], c.v), lerp(k[5] - k[4], k[7] - k[6], c.v), c.u);
-    gradient = core::Vec3(c1 - c0, lerp(c01 - c00, c11 - c10, c.u), dw) * inverse_h_;
-    return lerp(c0, c1, c.u);
+    const double value = interpolate(c.value, c.u, c.v, c.w, &gradient);
+    gradient *= inverse_h_;
+    return value;
   }
 
   /// How far the 4 x 4 x 4 voxels about `world` (the cell holding it and one more each way)
@@ -160,11 +155,18 @@ private:
 
   static constexpr unsigned cache_size = 16;
 
-  // Trilinear interpolation of corners ordered (x, y, z) = (n >> 2, (n >> 1) & 1, n & 1).
-  static double interpolate(const std::array<double, 8>& c, double u, double v, double w) {
+  // Trilinear interpolation of corners ordered (x, y, z) = (n >> 2, (n >> 1) & 1, n & 1), and
+  // where asked its gradient in (u, v, w), per cell.
+  static double interpolate(const std::array<double, 8>& c, double u, double v, double w,
+                            core::Vec3* gradient = nullptr) {
     const double c00 = c[0] + w * (c[1] - c[0]), c01 = c[2] + w * (c[3] - c[2]);
     const double c10 = c[4] + w * (c[5] - c[4]), c11 = c[6] + w * (c[7] - c[6]);
     const double c0 = c00 + v * (c01 - c00), c1 = c10 + v * (c11 - c10);
+    if (gradient) {
+      const double w0 = (c[1] - c[0]) + v * ((c[3] - c[2]) - (c[1] - c[0]));
+      const double w1 = (c[5] - c[4]) + v * ((c[7] - c[6]) - (c[5] - c[4]));
+      *gradient = core::Vec3(c1 - c0, (c01 - c00) + u * ((c11 - c10) - (c01 - c00)), w0 + u * (w1 - w0));
+    }
     return c0 + u * (c1 - c0);
   }
 

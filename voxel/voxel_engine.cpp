@@ -157,13 +157,8 @@ double VoxelEngine::sagitta_tolerance_mm() const { return 0.1 * impl_->frame.h; 
 // (bench/README.md); the carving's buffers, which grow with the voxels a step changes, are left out.
 double VoxelEngine::estimated_memory_bytes(const core::Bit& bit, const core::RunReach& reach) const {
   const double h = impl_->frame.h;
-  double smallest = std::numeric_limits<double>::infinity();
-  for (const core::Part& part : bit.parts) {
-    if (!core::removes_rock(part.role)) continue;
-    const core::Cutter& c = bit.cutters.at(part.cutter);
-    const core::Box box = core::bounding_box(part.mesh);
-    smallest = std::min(smallest, c.cylindrical ? c.design.diameter_mm : (box.max - box.min).maxCoeff());
-  }
+  double smallest = std::numeric_limits<double>::infinity();  // a CAD table's is its width about its axis
+  for (const core::Cutter& c : bit.cutters) smallest = std::min(smallest, c.design.diameter_mm);
   if (h > smallest / coarsest_voxels_per_cutter)
     throw core::InputError("voxel.size = " + core::format_number(h) + " mm is coarser than 1/" +
                            core::format_number(coarsest_voxels_per_cutter) + " of the smallest cutter (" +

@@ -6,8 +6,8 @@
 
 #include "core/base/error.hpp"
 #include "core/base/text.hpp"
-#include "core/run/run_guard.hpp"
 #include "core/base/wall_clock.hpp"
+#include "core/run/run_guard.hpp"
 
 namespace bitsim::core {
 namespace {
