@@ -1,3 +1,6 @@
+#include <exception>
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 #include "tools/commands.hpp"
@@ -14,6 +17,21 @@ void add_case_arguments(CLI::App& command, CaseArguments& arguments, bool config
       ->type_name("KEY=VALUE")
       ->take_all()
       ->allow_extra_args(false);
+}
+
+CLI::Validator whole_number_check() {
+  return CLI::Validator(
+      [](const std::string& text) {
+        std::size_t used = 0;
+        long long number = 0;
+        try {
+          number = std::stoll(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        return used == text.size() && number >= 1 ? std::string() : "must be a whole number >= 1 (got " + text + ")";
+      },
+      "N >= 1");
 }
 
 }  // namespace bitsim::tools

@@ -332,7 +332,7 @@ void register_refine_command(CLI::App& app) {
                       "refine only the K flags that could move the loads most (refined.json gives each flag's "
                       "estimate and its basis)")
       ->type_name("K")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number_check());
   command->add_flag("-q,--quiet", arguments->options.quiet, "no progress bars and no summary on stdout");
   command->callback([arguments]() {
     if (!fs::is_directory(arguments->result))

@@ -196,7 +196,7 @@ void register_simulate_command(CLI::App& app) {
                       "<out>/series/, indexed by series/series.pvd (ParaView plays it; the exact engine exports at "
                       "the end of its windows)")
       ->type_name("N")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number_check());
   command->add_flag("-q,--quiet", arguments->quiet, "no progress bar and no summary on stdout (errors still on stderr)");
   command->callback([arguments]() { simulate(*arguments); });
 }

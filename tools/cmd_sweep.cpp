@@ -31,18 +31,7 @@ void register_sweep_command(CLI::App& app) {
                       "(SLURM_ARRAY_TASK_ID of SLURM_ARRAY_TASK_COUNT); join them with --merge")
       ->type_name("I/N|auto");
   command->add_option("--jobs", arguments->jobs, "sets run at once (default: one per core)")
-      ->check(CLI::Validator(
-          [](const std::string& text) {
-            std::size_t used = 0;
-            long long jobs = 0;
-            try {
-              jobs = std::stoll(text, &used);
-            } catch (const std::exception&) {
-              used = 0;
-            }
-            return used == text.size() && jobs >= 1 ? std::string() : "must be a whole number >= 1 (got " + text + ")";
-          },
-          "N >= 1"));
+      ->check(whole_number_check());
   command->add_option("--out", arguments->out,
                       "sweep folder (default: results/<config name>-sweep, with -shard-I-of-N for a share); "
                       "rerun into it to resume")

@@ -32,6 +32,11 @@ void register_report_command(CLI::App& app);    ///< called by register_run_comm
 /// Adds the CONFIG positional and --set to `command`.
 void add_case_arguments(CLI::App& command, CaseArguments& arguments, bool config_required);
 
+/// The check of an option that counts something (sets at once, flags, steps): a whole number
+/// >= 1, else "must be a whole number >= 1 (got X)" (CLI11's own PositiveNumber names no such
+/// rule, only the range of a double).
+CLI::Validator whole_number_check();
+
 /// The files an export option takes.
 enum class ExportFormats {
   mesh,         ///< the mesh formats of core/mesh/mesh_io.hpp (mesh_file_extensions)

@@ -27,5 +27,5 @@ final="$(sed -n 's/^POLYGONS \([0-9]*\) .*/\1/p' "$WORK/final.vtk")"
 # The touching parts are in the contacts frames.
 [ "$(sed -n 's/.*Name="part_names" NumberOfTuples="\([0-9]*\)".*/\1/p' "$series/contacts_000009.vtp")" -ge 1 ] \
   || fail "contacts frame names no part"
-expect_exit 2 "export-series" -- "$BITSIM" simulate --export-series 0 --out "$WORK/zero"
+expect_exit 2 "--export-series: must be a whole number >= 1 \(got 0\)" -- "$BITSIM" simulate --export-series 0 --out "$WORK/zero"
 echo "1 passed, 0 failed"
