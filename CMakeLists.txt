@@ -33,11 +33,26 @@ if(BITSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.9 REQUIRED)
+
+# libFuzzer targets for every reader of user files (clang only; the `fuzz` preset). Such a build
+# holds the core library and the fuzz targets alone, instrumented with ASan and UBSan.
+option(BITSIM_FUZZ "Build only the libFuzzer targets (clang)" OFF)
+if(BITSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BITSIM_FUZZ needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(core)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 option(BITSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BITSIM_BUILD_BENCH "Build the benchmarks" ON)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3.9 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(core)

@@ -48,3 +48,6 @@ add_executable(bitsim_report_tests ${BITSIM_REPORT_TESTS})
 target_link_libraries(bitsim_report_tests PRIVATE bitsim_report bitsim_engines bitsim_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(bitsim_report_tests PRIVATE BITSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(bitsim_report_tests DISCOVERY_TIMEOUT 60)
+
+# Each fuzz target replayed over its corpus (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)

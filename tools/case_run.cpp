@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/base/error.hpp"
+#include "engines/solid_parts.hpp"
 
 namespace bitsim::tools {
 
@@ -21,10 +22,10 @@ void check_results_folder(const std::string& folder) {
     throw core::InputError(folder + ": exists and is not a folder; choose another --out");
 }
 
-void check_case(const core::Config& config) { (void)core::Case(config); }
+void check_case(const core::Config& config) { (void)engines::checked_case(config); }
 
 CaseRun::CaseRun(core::Config config, engines::EngineKind engine, Clock::time_point started)
-    : started_(started), case_(std::move(config)), engine_(engines::make_engine(engine, case_.config())) {
+    : started_(started), case_(engines::checked_case(std::move(config))), engine_(engines::make_engine(engine, case_.config())) {
   phases_.emplace_back("setup", seconds_since(started_));
 }
 

@@ -10,6 +10,7 @@
 #include "core/config/config.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "core/base/units.hpp"
+#include "engines/solid_parts.hpp"
 #include "tools/commands.hpp"
 
 namespace bitsim::tools {
@@ -75,6 +76,7 @@ void register_bit_command(CLI::App& app) {
   command->callback([arguments, exported, bit_file]() {
     const core::Config config = core::load_config(arguments->config, arguments->overrides);
     const core::Bit bit = core::load_bit(config.bit);
+    engines::require_solid_parts(bit, config.bit);
     print_bit(bit, std::cout);
     if (!exported->empty()) {
       const std::vector<core::NamedMesh> parts = core::part_meshes(bit);

@@ -14,6 +14,7 @@
 #include "core/base/error.hpp"
 #include "core/base/file_output.hpp"
 #include "core/base/wall_clock.hpp"
+#include "engines/solid_parts.hpp"
 #include "tools/case_run.hpp"
 #include "tools/commands.hpp"
 #include "tools/progress.hpp"
@@ -151,7 +152,7 @@ Json run_engine(const core::Config& config, engines::EngineKind engine, const fs
 
 void compare(const CompareArguments& arguments) {
   const core::Config config = core::load_config(arguments.case_arguments.config, arguments.case_arguments.overrides);
-  const core::Case checked(config);
+  const core::Case checked = engines::checked_case(config);
   const fs::path folder = arguments.out.empty()
                               ? default_results_folder(arguments.case_arguments.config, "-compare")
                               : arguments.out;

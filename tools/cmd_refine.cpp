@@ -19,6 +19,7 @@
 #include "core/base/csv.hpp"
 #include "core/base/error.hpp"
 #include "core/base/file_output.hpp"
+#include "engines/solid_parts.hpp"
 #include "core/results/results.hpp"
 #include "core/base/wall_clock.hpp"
 #include "core/run/refine_plan.hpp"
@@ -119,7 +120,7 @@ std::pair<std::size_t, std::size_t> refine_result(const fs::path& result, const 
 
   // The voxel run again, for every part's records at every step (the files keep fewer).
   const core::WallClock::time_point started = core::WallClock::now();
-  const core::Case refined_case(config);
+  const core::Case refined_case = engines::checked_case(config);
   core::RunResult voxel;
   {
     TerminalProgress progress(ProgressOptions::of("refine: voxel", quiet));

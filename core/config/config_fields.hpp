@@ -195,8 +195,8 @@ Field<T> choice(std::string path, V Owner::*member, std::vector<std::pair<std::s
   f.fill = [member, names](T& target, nlohmann::json& value, const std::string&, const ConfigSource&) {
     if (value.is_null()) return;  // defaulted elsewhere, and resolved there
     const std::string name = value.get<std::string>();
-    for (const auto& [n, v] : names)
-      if (n == name) with_owner<Owner>(target, [&](Owner& o) { o.*member = v; });
+    for (const auto& name_value : names)
+      if (name_value.first == name) with_owner<Owner>(target, [&](Owner& o) { o.*member = name_value.second; });
   };
   return f;
 }

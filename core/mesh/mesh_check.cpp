@@ -33,13 +33,6 @@ struct Tally {
   }
 };
 
-std::string point_text(const Vec3& p) {
-  std::ostringstream out;
-  out.imbue(std::locale::classic());
-  out << '(' << p.x() << ", " << p.y() << ", " << p.z() << ')';
-  return out.str();
-}
-
 std::string count_text(std::size_t count, const char* singular, const char* plural) {
   return std::to_string(count) + " " + (count == 1 ? singular : plural);
 }
@@ -89,6 +82,13 @@ std::string MeshReport::describe() const {
   std::string line = items.front();
   for (std::size_t i = 1; i < items.size(); ++i) line += "; " + items[i];
   return line;
+}
+
+std::string point_text(const Vec3& p) {
+  std::ostringstream out;
+  out.imbue(std::locale::classic());
+  out << '(' << p.x() << ", " << p.y() << ", " << p.z() << ')';
+  return out.str();
 }
 
 MeshReport check_mesh(const TriangleMesh& mesh, const MeshCheckOptions& options) {

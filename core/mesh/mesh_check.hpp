@@ -35,6 +35,9 @@ struct MeshCheckOptions {
 
 MeshReport check_mesh(const TriangleMesh& mesh, const MeshCheckOptions& options = {});
 
+/// A place as the checks name it: "(x, y, z)" in mm, in the C locale.
+std::string point_text(const Vec3& p);
+
 /// Throws InputError "<what>: <defects>" unless the mesh is a closed, consistently and
 /// outward oriented surface without degenerate or non-finite triangles. `what` names the
 /// file and part, e.g. "bits/my.stl: part 'gauge_1'".
