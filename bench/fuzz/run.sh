@@ -19,7 +19,9 @@ if [ ${#targets[@]} -eq 0 ]; then
 fi
 out="${BITSIM_FUZZ_OUT:-/tmp/bitsim-fuzz}"
 
-command -v clang++ >/dev/null || { echo "run.sh: clang++ is missing (apt-get install clang)" >&2; exit 2; }
+if ! command -v clang++ >/dev/null; then  # Debian's clang brings libFuzzer
+  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends clang
+fi
 cmake --preset fuzz -S "$root" >/dev/null
 cmake --build "$root/build-fuzz" -j "${BITSIM_JOBS:-2}" >/dev/null
 
