@@ -6,6 +6,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   # Geometry code is unusably slow without optimisation; Release is the default.
@@ -28,8 +29,13 @@ endif()
 # AddressSanitizer and UndefinedBehaviorSanitizer for every target (the `sanitize` preset):
 # memory errors and undefined behaviour stop the program with a report.
 option(BITSIM_SANITIZE "Build with ASan and UBSan" OFF)
+# CI's sanitizer job (the `sanitize-ci` preset) leaves the exact engine's CGAL units as the release
+# build compiles them, so ccache gives them back instead of compiling them for minutes each
+# again; everything else, the command line's code included, is instrumented.
+option(BITSIM_SANITIZE_EXACT_ENGINE "With BITSIM_SANITIZE, instrument brep/ too" ON)
+set(BITSIM_SANITIZER_OPTIONS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 if(BITSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(${BITSIM_SANITIZER_OPTIONS})
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -61,6 +67,7 @@ add_subdirectory(brep)
 add_subdirectory(engines)
 add_subdirectory(report)
 add_subdirectory(tools)
+include(cmake/install.cmake)
 if(BITSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

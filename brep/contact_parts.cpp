@@ -242,7 +242,7 @@ void ContactParts::measure(const ExactSolid& rock, const std::vector<core::StepS
                            std::vector<core::StepInteractions>& out, tbb::task_group& tasks,
                            const std::function<void(double)>& spent) {
   for (const Region& region : regions_)
-    tasks.run([&rock, &window, &steps, &out, matters, spent, this, region = &region] {
+    tasks.run([&rock, &window, steps, &out, matters, spent, this, region = &region] {
       const core::WallClock::time_point start = core::WallClock::now();
       std::vector<std::pair<Part*, core::Box>> members;  // with their boxes over the window
       core::Box box;

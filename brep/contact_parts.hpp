@@ -37,7 +37,7 @@ public:
   /// out[k].parts[part].contact; `rock` must stay as it is until the tasks are done. Parts
   /// that `matters` rejects (given the part's index in the bit and its box over the window)
   /// are left out. Each task adds its seconds through `spent` (the tasks keep copies of
-  /// `matters` and `spent`; `rock`, `window`, `steps` and `out` they read where they are). `steps` names the window in errors (core::RunError,
+  /// `steps`, `matters` and `spent`; `rock`, `window` and `out` they read where they are). `steps` names the window in errors (core::RunError,
   /// from the tasks). Each part keeps where it last overlapped the rock for the windows after.
   void measure(const ExactSolid& rock, const std::vector<core::StepSpan>& window, const std::string& steps,
                const std::function<bool(int, const core::Box&)>& matters, std::vector<core::StepInteractions>& out,

@@ -12,6 +12,7 @@ packages=(
   libjs-three             # three.js, the same, for the page's 3D view of where the bit rubbed
   chromium                # the tests open the report page in it, headless
   slurm-wlm munge         # the test cli.slurm runs the sweep recipe on a one-node Slurm it starts
+  python3-jsonschema      # the test cli.schema checks the examples against `config --json-schema`
 )
 
 missing=()

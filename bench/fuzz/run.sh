@@ -14,9 +14,6 @@ root="$(cd "$(dirname "$0")/../.." && pwd)"
 seconds="${1:-400}"
 shift || true
 targets=("$@")
-if [ ${#targets[@]} -eq 0 ]; then
-  targets=(config cases_csv pose_table bit_file mesh_stl mesh_obj mesh_ply mesh_vtk mesh_vtp)
-fi
 out="${BITSIM_FUZZ_OUT:-/tmp/bitsim-fuzz}"
 
 if ! command -v clang++ >/dev/null; then  # Debian's clang brings libFuzzer
@@ -24,6 +21,9 @@ if ! command -v clang++ >/dev/null; then  # Debian's clang brings libFuzzer
 fi
 cmake --preset fuzz -S "$root" >/dev/null
 cmake --build "$root/build-fuzz" -j "${BITSIM_JOBS:-2}" >/dev/null
+if [ ${#targets[@]} -eq 0 ]; then  # every target tests/fuzz/CMakeLists.txt makes
+  for binary in "$root"/build-fuzz/tests/fuzz/fuzz_*; do targets+=("${binary##*/fuzz_}"); done
+fi
 
 defects=0
 printf '%-11s %7s %11s %8s %6s %7s %7s\n' target seconds inputs per_s cov corpus defects

@@ -75,7 +75,7 @@ public:
       (void)value;
     }
     Bit bit;
-    bit.name = doc_.value("name", stem_of(path_));
+    bit.name = doc_.contains("name") ? text_field(doc_, "name", "name") : stem_of(path_);
     bit.diameter_mm = quantity(doc_, "diameter", "diameter", true);
     if (bit.diameter_mm <= 0) fail("diameter", "must be > 0");
     scale_ = unit_scale();
@@ -98,7 +98,7 @@ public:
       const auto parsed = part_role_from_string(role);
       if (!parsed) fail(where + ".role", "unknown role '" + role + "' (known: cutter, substrate, blade, gauge, body)");
       part.role = *parsed;
-      part.blade = entry.value("blade", -1);
+      part.blade = whole_number(entry, "blade", where + ".blade", -1);
       max_blade = std::max(max_blade, part.blade);
       part.mesh = part_mesh(entry, where, part.name);
       if (part.role == PartRole::cutter) {
@@ -117,7 +117,10 @@ public:
         fail("parts[" + std::to_string(index) + "].cutter", "no cutter part named '" + name + "'");
       bit.parts[index].cutter = it->second;
     }
-    bit.blade_count = doc_.value("blades", max_blade);
+    bit.blade_count = whole_number(doc_, "blades", "blades", max_blade);
+    if (bit.blade_count < max_blade)
+      fail("blades", std::to_string(bit.blade_count) + ", fewer than the largest blade number of a part, " +
+                         std::to_string(max_blade));
     complete_cutters(bit);
     return bit;
   }
@@ -125,6 +128,16 @@ public:
 private:
   [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
     throw InputError(path_ + (field.empty() ? "" : ": " + field) + ": " + problem);
+  }
+
+  // A count or number (blade, blades, row) at `key`: a whole number from 1 to 10,000, or
+  // `absent` when the key is not given.
+  int whole_number(const json& object, const char* key, const std::string& where, int absent) const {
+    if (!object.contains(key)) return absent;
+    const json& v = object[key];
+    if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > 10000)
+      fail(where, "expected a whole number from 1 to 10000");
+    return static_cast<int>(v.get<long long>());
   }
 
   std::string text_field(const json& object, const char* key, const std::string& where) const {
@@ -231,13 +244,7 @@ private:
     c.design.side_rake_rad = o.side_rake_rad;
     c.design.substrate_length_mm = 0;
     c.design.exposure_mm = std::numeric_limits<double>::quiet_NaN();  // read off its blade, once all parts are in
-    c.row = 0;  // ranked once all parts are in, unless the file gives it
-    if (entry.contains("row")) {
-      const json& row = entry["row"];
-      if (!row.is_number_integer() || row.get<long long>() < 1 || row.get<long long>() > 10000)
-        fail(where + ".row", "expected a whole number >= 1");
-      c.row = static_cast<int>(row.get<long long>());
-    }
+    c.row = whole_number(entry, "row", where + ".row", 0);  // 0: ranked once all parts are in
     if (shape) {
       c.cylindrical = true;
       c.design.diameter_mm = shape->diameter_mm;

@@ -35,7 +35,70 @@ std::string format_default(const KeySpec& k) {
   return out.str();
 }
 
+using ordered_json = nlohmann::ordered_json;
+
+ordered_json object_schema(const std::string& description) {
+  return {{"type", {"object", "null"}}, {"description", description}, {"additionalProperties", false},
+          {"properties", ordered_json::object()}};
+}
+
+ordered_json value_schema(const KeySpec& k) {
+  ordered_json s;
+  std::string description = k.doc;
+  switch (k.kind) {
+    case ValueKind::quantity: {
+      s["type"] = {"number", "string", "null"};
+      const std::vector<std::string> units = known_units(k.quantity);
+      std::string others;
+      for (std::size_t i = 1; i < units.size(); ++i) others += (i > 1 ? ", " : "") + units[i];
+      description += " (" + units.front() + "; or a string with a unit: " + others + ")";
+      break;
+    }
+    case ValueKind::number: s["type"] = {"number", "null"}; break;
+    case ValueKind::integer: s["type"] = {"integer", "null"}; break;
+    case ValueKind::text: s["type"] = {"string", "null"}; break;
+    case ValueKind::choice: {
+      ordered_json choices = k.choices;
+      choices.push_back(nullptr);
+      s["enum"] = choices;
+      break;
+    }
+    case ValueKind::list:
+      s["type"] = {"array", "null"};
+      s["items"] = object_schema("an entry of " + k.path);
+      s["items"]["type"] = "object";
+      break;
+  }
+  if (k.kind == ValueKind::quantity || k.kind == ValueKind::number || k.kind == ValueKind::integer) {
+    if (std::isfinite(k.range.lo)) s[k.range.lo_open ? "exclusiveMinimum" : "minimum"] = k.range.lo;
+    if (std::isfinite(k.range.hi)) s[k.range.hi_open ? "exclusiveMaximum" : "maximum"] = k.range.hi;
+  }
+  if (!k.default_value.is_null()) s["default"] = k.default_value;
+  s["description"] = description;
+  return s;
+}
+
 }  // namespace
+
+ordered_json config_json_schema() {
+  ordered_json root = {{"$schema", "http://json-schema.org/draft-07/schema#"}, {"title", "bitsim config"}};
+  root.update(object_schema("A bitsim case (docs/config-reference.md); every key is optional."));
+  root["type"] = "object";
+  for (const KeySpec& k : config_schema()) {
+    ordered_json* node = &root;
+    std::string rest = k.path;
+    for (std::size_t dot; (dot = rest.find('.')) != std::string::npos; rest = rest.substr(dot + 1)) {
+      const std::string segment = rest.substr(0, dot);
+      const bool entry = segment.size() > 2 && segment.compare(segment.size() - 2, 2, "[]") == 0;
+      const std::string name = entry ? segment.substr(0, segment.size() - 2) : segment;
+      ordered_json& properties = (*node)["properties"];
+      if (!properties.contains(name)) properties[name] = object_schema("the " + name + " section");
+      node = entry ? &properties[name]["items"] : &properties[name];
+    }
+    (*node)["properties"][rest] = value_schema(k);
+  }
+  return root;
+}
 
 std::string Range::describe() const {
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);

@@ -60,6 +60,12 @@ const KeySpec* find_key(const std::string& path);
 /// The reference table (Markdown) of every key: key, default, unit, range, meaning.
 std::string config_reference_markdown();
 
+/// A JSON Schema (draft-07) of a config file, made from the same table: every section and key
+/// (an unknown one is refused), each value's type, its choices, its range (a bare number is in
+/// the key's config unit; a string with a unit is left to bitsim to check), its default and
+/// meaning. `null` is allowed wherever bitsim takes it as the key not given.
+nlohmann::ordered_json config_json_schema();
+
 /// The table (Markdown) of every quantity's config unit and the other units a config string may
 /// give it in.
 std::string units_reference_markdown();

@@ -307,6 +307,9 @@ std::vector<NamedMesh> read_ply(const Source& source) {
   for (const Element& element : header.elements) {
     const bool is_vertex = &element == vertex_element;
     const bool is_face = &element == face_element;
+    // A record of no property holds no value (the reader takes values, not lines): nothing but
+    // the header bounds their count, so they are not visited.
+    if (element.properties.empty()) continue;
     for (std::uint64_t i = 0; i < element.count; ++i) {
       data.locate(element, i);
       Vec3 p = Vec3::Zero();

@@ -4,6 +4,13 @@
 source "$(dirname "$0")/lib.bash"
 
 catalogue="$SOURCE_DIR/tests/bad_inputs"
+# AddressSanitizer reserves terabytes of address space up front, which an address-space cap
+# forbids; a sanitized bitsim is capped by its resident memory instead (the run guard's rows give
+# run.max_memory or ask for more than any machine has, so neither cap decides a row).
+memory_cap=(prlimit --as=4000000000)
+if ldd "$BITSIM" | grep -q libasan; then
+  memory_cap=(env "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}hard_rss_limit_mb=4000")
+fi
 failures=0 count=0
 while IFS=$'\t' read -r name code pattern arguments; do
   [[ -z "$name" || "$name" == \#* ]] && continue
@@ -12,7 +19,7 @@ while IFS=$'\t' read -r name code pattern arguments; do
   arguments="${arguments//\{work\}/$WORK/$name}"
   eval "set -- $arguments"
   status=0
-  prlimit --as=4000000000 timeout 60 "$BITSIM" "$@" > "$WORK/stdout" 2> "$WORK/stderr" < /dev/null || status=$?
+  "${memory_cap[@]}" timeout 60 "$BITSIM" "$@" > "$WORK/stdout" 2> "$WORK/stderr" < /dev/null || status=$?
   problem=""
   if [ "$status" -ne "$code" ]; then
     problem="exited $status, expected $code"

@@ -5,6 +5,9 @@
 add_library(bitsim_fuzz_input STATIC fuzz_input.cpp)
 target_link_libraries(bitsim_fuzz_input PUBLIC bitsim_core)
 
+# Every replay at once, for a build of only what the fuzz.* tests need (scripts/test-sanitize.sh).
+add_custom_target(bitsim_fuzz_replays)
+
 function(bitsim_fuzz_target name source)
   if(BITSIM_FUZZ)
     add_executable(fuzz_${name} ${source})
@@ -12,6 +15,8 @@ function(bitsim_fuzz_target name source)
   else()
     add_executable(fuzz_${name} ${source} replay_main.cpp)
     add_test(NAME fuzz.${name} COMMAND fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+    set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz)
+    add_dependencies(bitsim_fuzz_replays fuzz_${name})
   endif()
   target_link_libraries(fuzz_${name} PRIVATE bitsim_fuzz_input)
 endfunction()
@@ -25,3 +30,4 @@ foreach(format stl obj ply vtk vtp)
   bitsim_fuzz_target(mesh_${format} fuzz_mesh.cpp)
   target_compile_definitions(fuzz_mesh_${format} PRIVATE BITSIM_FUZZ_MESH_EXTENSION=".${format}")
 endforeach()
+

@@ -343,6 +343,20 @@ TEST_F(MeshIo, ReadsHandWrittenAsciiPlyWithPartsExtraPropertiesAndPolygons) {
   EXPECT_DOUBLE_EQ(report.volume_mm3, 4.0);
 }
 
+TEST_F(MeshIo, PlyElementsOfNoPropertyAreReadPastHoweverManyTheHeaderSays) {
+  // Records of no property hold no value: 10^17 of them must not be visited one by one (the
+  // fuzzer's time-out, in either encoding).
+  const std::string vertices = "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string faces = "element face 4\nproperty list uchar int vertex_indices\n";
+  const std::string empty = "element nothing 100000000000000000\n";
+  const std::string ascii = "ply\nformat ascii 1.0\n" + vertices + empty + faces +
+                            "end_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  const auto read = read_mesh_file(write_bytes("empty_element.ply", ascii));
+  ASSERT_EQ(read.size(), 1u);
+  EXPECT_EQ(read[0].mesh.triangles.size(), 4u);
+  EXPECT_DOUBLE_EQ(check_mesh(read[0].mesh).volume_mm3, 1.0 / 6.0);
+}
+
 TEST_F(MeshIo, ReadsBigEndianBinaryPly) {
   std::string bytes =
       "ply\nformat binary_big_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
