@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -79,7 +80,8 @@ std::string base64_decoded(const std::string& text) {
     return -1;
   };
   std::string out;
-  int bits = 0, buffer = 0;
+  int bits = 0;
+  std::uint32_t buffer = 0;  // unsigned: the bits shifted out past 32 are dropped, as they are used
   for (char c : text) {
     const int v = value(c);
     if (v < 0) continue;  // padding, line breaks

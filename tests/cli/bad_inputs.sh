@@ -8,7 +8,7 @@ catalogue="$SOURCE_DIR/tests/bad_inputs"
 # forbids; a sanitized bitsim is capped by its resident memory instead (the run guard's rows give
 # run.max_memory or ask for more than any machine has, so neither cap decides a row).
 memory_cap=(prlimit --as=4000000000)
-if ldd "$BITSIM" | grep -q libasan; then
+if [[ "$(ldd "$BITSIM")" == *libasan* ]]; then  # not `| grep -q`: its early exit fails the pipe
   memory_cap=(env "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}hard_rss_limit_mb=4000")
 fi
 failures=0 count=0
