@@ -28,6 +28,6 @@ chroot "$root" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-in
   > "$root/tmp/install.log" 2>&1 || { tail -30 "$root/tmp/install.log" >&2; exit 1; }
 echo "check-deb: installed; its dependencies:" >&2
 chroot "$root" dpkg-query -W -f='${Depends}\n' bitsim >&2
-chroot "$root" sh -c 'cd /tmp && bitsim simulate --quiet && man -w bitsim >/dev/null 2>&1 || test -e /usr/share/man/man1/bitsim.1.gz'
-chroot "$root" sh -c 'cd /tmp && head -c 600 results/default/summary.json && echo' >&2
+test -e "$root/usr/share/man/man1/bitsim.1" || { echo "check-deb: no man page installed" >&2; exit 1; }
+chroot "$root" sh -c 'cd /tmp && bitsim simulate' >&2
 echo "check-deb: bitsim simulate ran the default case on a clean Debian 12" >&2
