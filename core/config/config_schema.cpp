@@ -35,6 +35,15 @@ std::string format_default(const KeySpec& k) {
   return out.str();
 }
 
+// The units a string may give `q` in besides its config unit (known_units' first), joined by ", ",
+// each between `quote`s.
+std::string other_units(Quantity q, const std::string& quote) {
+  const std::vector<std::string> units = known_units(q);
+  std::string others;
+  for (std::size_t i = 1; i < units.size(); ++i) others += (i > 1 ? ", " : "") + quote + units[i] + quote;
+  return others;
+}
+
 using ordered_json = nlohmann::ordered_json;
 
 ordered_json object_schema(const std::string& description) {
@@ -48,10 +57,8 @@ ordered_json value_schema(const KeySpec& k) {
   switch (k.kind) {
     case ValueKind::quantity: {
       s["type"] = {"number", "string", "null"};
-      const std::vector<std::string> units = known_units(k.quantity);
-      std::string others;
-      for (std::size_t i = 1; i < units.size(); ++i) others += (i > 1 ? ", " : "") + units[i];
-      description += " (" + units.front() + "; or a string with a unit: " + others + ")";
+      description += std::string(" (") + config_unit(k.quantity) + "; or a string with a unit: " +
+                     other_units(k.quantity, "") + ")";
       break;
     }
     case ValueKind::number: s["type"] = {"number", "null"}; break;
@@ -140,10 +147,7 @@ std::string units_reference_markdown() {
   std::ostringstream out;
   out << "| quantity | unit of a bare number (configs and results) | also accepted in a string |\n|---|---|---|\n";
   for (const Quantity q : all_quantities()) {
-    const std::vector<std::string> units = known_units(q);
-    std::string others;
-    for (std::size_t i = 1; i < units.size(); ++i) others += (i > 1 ? ", " : "") + std::string("`") + units[i] + "`";
-    out << "| " << to_string(q) << " | `" << units.front() << "` | " << others << " |\n";
+    out << "| " << to_string(q) << " | `" << config_unit(q) << "` | " << other_units(q, "`") << " |\n";
   }
   return out.str();
 }
