@@ -29,21 +29,9 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/bitsimConfigVersion.cmake
 install(FILES ${PROJECT_BINARY_DIR}/bitsimConfig.cmake ${PROJECT_BINARY_DIR}/bitsimConfigVersion.cmake
         DESTINATION ${BITSIM_INSTALL_CMAKEDIR})
 
-# The man page, from `bitsim --help` and each subcommand's (help2man), where help2man is present
-# (scripts/package-deb.sh installs it).
-find_program(BITSIM_HELP2MAN help2man)
+# The man page tools/CMakeLists.txt writes with the binary, where help2man is present.
 if(BITSIM_HELP2MAN)
-  set(man_page ${PROJECT_BINARY_DIR}/bitsim.1)
-  add_custom_command(
-    OUTPUT ${man_page}
-    COMMAND ${BITSIM_HELP2MAN} --no-info --section=1 --version-string=${PROJECT_VERSION}
-            "--name=3D PDC drill-bit simulator" --include=${PROJECT_SOURCE_DIR}/cmake/bitsim.h2m
-            --output=${man_page} $<TARGET_FILE:bitsim>
-    DEPENDS bitsim ${PROJECT_SOURCE_DIR}/cmake/bitsim.h2m
-    COMMENT "Writing the man page bitsim.1 from bitsim --help"
-    VERBATIM)
-  add_custom_target(bitsim_man_page ALL DEPENDS ${man_page})
-  install(FILES ${man_page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  install(FILES ${PROJECT_BINARY_DIR}/bitsim.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 endif()
 
 # A Debian package of all of the above (scripts/package-deb.sh): `cpack -G DEB` in the build.
