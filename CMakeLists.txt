@@ -13,6 +13,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Every library links into the Python module (python/), a shared object, too. Without semantic
+# interposition the compiler still inlines and specialises their functions as it does for the
+# executable.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
+
 # Same input, same bytes out: no fused multiply-add contraction.
 add_compile_options(-ffp-contract=off -Wall -Wextra -Wpedantic)
 
@@ -67,6 +73,7 @@ add_subdirectory(brep)
 add_subdirectory(engines)
 add_subdirectory(report)
 add_subdirectory(tools)
+add_subdirectory(python)
 include(cmake/install.cmake)
 if(BITSIM_BUILD_TESTS)
   enable_testing()

@@ -31,3 +31,11 @@ chroot "$root" dpkg-query -W -f='${Depends}\n' bitsim >&2
 test -e "$root/usr/share/man/man1/bitsim.1" || { echo "check-deb: no man page installed" >&2; exit 1; }
 chroot "$root" sh -c 'cd /tmp && bitsim simulate' >&2
 echo "check-deb: bitsim simulate ran the default case on a clean Debian 12" >&2
+# The Python module, with the packages the .deb recommends for it.
+chroot "$root" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq python3-numpy > "$root/tmp/python.log" 2>&1 ||
+  { tail -30 "$root/tmp/python.log" >&2; exit 1; }
+chroot "$root" sh -c 'cd /tmp && python3 -c "
+import bitsim
+r = bitsim.simulate(overrides=[\"voxel.size=0.5\", \"run.step_deg=2\"])
+print(\"import bitsim:\", bitsim.__file__, r.summary[\"removed_volume_per_rev_mm3\"], \"mm3/rev\", len(r.steps[\"wob_N\"]), \"steps\")
+"' >&2

@@ -13,6 +13,8 @@ packages=(
   chromium                # the tests open the report page in it, headless
   slurm-wlm munge         # the test cli.slurm runs the sweep recipe on a one-node Slurm it starts
   python3-jsonschema      # the test cli.schema checks the examples against `config --json-schema`
+  pybind11-dev python3-dev python3-numpy  # `import bitsim` (python/): its tables are NumPy arrays
+  python3-matplotlib      # the README's Python example plots a cutter graph (test python.example)
 )
 
 missing=()

@@ -23,6 +23,19 @@ foreach(script ${BITSIM_CLI_TESTS})
   set_tests_properties(cli.${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
 endforeach()
 
+# `import bitsim` against the command line (python/), one test per group of test_bitsim.py, and
+# the Python example of the README.
+if(TARGET bitsim_python)
+  foreach(group Simulate Errors Bit Sweep Schema)
+    add_test(NAME python.${group}
+             COMMAND ${BITSIM_PYTHON_INTERPRETER} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_bitsim.py $<TARGET_FILE:bitsim> ${group})
+  endforeach()
+  add_test(NAME python.example COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/example.sh ${BITSIM_PYTHON_INTERPRETER}
+                                       ${PROJECT_SOURCE_DIR}/examples/python/cutter_graph.py ${PROJECT_SOURCE_DIR}/README.md)
+  set_tests_properties(python.Simulate python.Errors python.Bit python.Sweep python.Schema python.example PROPERTIES
+                       ENVIRONMENT PYTHONPATH=$<TARGET_FILE_DIR:bitsim_python> LABELS python)
+endif()
+
 # The voxel engine against the closed forms of docs/validation.md (coarse voxels: fast).
 file(GLOB BITSIM_VOXEL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/voxel/test_*.cpp)
 add_executable(bitsim_voxel_tests ${BITSIM_VOXEL_TESTS})

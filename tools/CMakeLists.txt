@@ -3,12 +3,15 @@
 add_library(bitsim_process STATIC huge_pages.cpp)
 target_include_directories(bitsim_process PUBLIC ${PROJECT_SOURCE_DIR})
 
-# The `bitsim` command line (CLI11): one file per subcommand group.
+# The `bitsim` command line (CLI11): one file per subcommand group, in a library that the Python
+# module (python/) runs its cases and sweeps through too, and main.cpp.
 file(GLOB BITSIM_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM BITSIM_TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/huge_pages.cpp)
-add_executable(bitsim ${BITSIM_TOOL_SOURCES})
+list(REMOVE_ITEM BITSIM_TOOL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/huge_pages.cpp ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(bitsim_commands STATIC ${BITSIM_TOOL_SOURCES})
 find_package(TBB REQUIRED)
-target_link_libraries(bitsim PRIVATE bitsim_core bitsim_engines bitsim_report bitsim_process CLI11::CLI11 TBB::tbb)
+target_link_libraries(bitsim_commands PUBLIC bitsim_core bitsim_engines bitsim_report CLI11::CLI11 TBB::tbb)
+add_executable(bitsim main.cpp)
+target_link_libraries(bitsim PRIVATE bitsim_commands bitsim_process)
 
 # The man page, from `bitsim --help` and each subcommand's (help2man), where help2man is present
 # (scripts/package-deb.sh installs it); cmake/install.cmake installs it. It is written each time

@@ -1,3 +1,4 @@
+// The options every case-running subcommand shares (commands.hpp).
 #include <exception>
 #include <string>
 
@@ -6,6 +7,13 @@
 #include "tools/commands.hpp"
 
 namespace bitsim::tools {
+
+core::Config CaseArguments::load(const std::vector<std::string>& extra) const {
+  std::vector<std::string> all = overrides;
+  all.insert(all.end(), extra.begin(), extra.end());
+  if (inline_config.is_null()) return core::load_config(config, all);
+  return core::resolve_config(inline_config, config, all, ".");
+}
 
 void add_case_arguments(CLI::App& command, CaseArguments& arguments, bool config_required) {
   auto* config = command.add_option("config", arguments.config,

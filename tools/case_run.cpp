@@ -35,7 +35,11 @@ void CaseRun::run(core::ProgressHook* progress, core::RockObserver* observer) {
 }
 
 nlohmann::ordered_json CaseRun::write_results(const std::string& folder, bool with_rubbing_map) const {
-  return core::write_results(folder, case_, result_, {seconds_since(started_), phases_}, with_rubbing_map);
+  return core::write_results(folder, case_, result_, timing(), with_rubbing_map);
 }
+
+nlohmann::ordered_json CaseRun::summary() const { return core::summary_json(case_, result_, timing()); }
+
+core::RunTiming CaseRun::timing() const { return {seconds_since(started_), phases_}; }
 
 }  // namespace bitsim::tools

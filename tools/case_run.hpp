@@ -52,12 +52,16 @@ public:
   /// Writes the results folder (core::write_results, the rubbing map with it unless told not)
   /// and returns the summary written.
   nlohmann::ordered_json write_results(const std::string& folder, bool with_rubbing_map = true) const;
+  /// The summary write_results would write, without writing anything.
+  nlohmann::ordered_json summary() const;
 
   const core::Case& run_case() const { return case_; }
   const core::Engine& engine() const { return *engine_; }
   const core::RunResult& result() const { return result_; }
 
 private:
+  core::RunTiming timing() const;
+
   core::WallClock::time_point started_;
   core::Case case_;
   std::unique_ptr<core::Engine> engine_;

@@ -12,6 +12,7 @@
 #include "core/base/units.hpp"
 #include "engines/solid_parts.hpp"
 #include "tools/commands.hpp"
+#include "tools/cutter_table.hpp"
 
 namespace bitsim::tools {
 namespace {
@@ -19,16 +20,6 @@ namespace {
 
 // Rounding residue such as -1e-17 would print as "-0.0".
 double tidy(double v) { return std::abs(v) < 5e-7 ? 0.0 : v; }
-
-// How the voxel engine takes a cutter's diamond table: the analytic chamfered cylinder, the
-// convex pieces of its mesh, or neither ("unsweepable": the engine refuses the bit, saying why).
-std::string table_shape(const core::Bit& bit, std::size_t cutter) {
-  if (bit.cutters[cutter].cylindrical) return "cylinder";
-  const int part = bit.cutter_part(static_cast<int>(cutter));
-  const std::size_t pieces = part < 0 ? 0 : bit.parts[part].convex_pieces.size();
-  if (pieces == 0) return "unsweepable";
-  return "mesh, " + std::to_string(pieces) + (pieces == 1 ? " piece" : " pieces");
-}
 
 void print_bit(const core::Bit& bit, std::ostream& out) {
   std::map<std::string, int> roles;
@@ -74,7 +65,7 @@ void register_bit_command(CLI::App& app) {
                       "also write a bit file (JSON) naming the exported groups, to edit and re-import as bit.file")
       ->needs(command->get_option("--export"));
   command->callback([arguments, exported, bit_file]() {
-    const core::Config config = core::load_config(arguments->config, arguments->overrides);
+    const core::Config config = arguments->load();
     const core::Bit bit = core::load_bit(config.bit);
     engines::require_solid_parts(bit, config.bit);
     print_bit(bit, std::cout);

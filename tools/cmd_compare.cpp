@@ -151,7 +151,7 @@ Json run_engine(const core::Config& config, engines::EngineKind engine, const fs
 }
 
 void compare(const CompareArguments& arguments) {
-  const core::Config config = core::load_config(arguments.case_arguments.config, arguments.case_arguments.overrides);
+  const core::Config config = arguments.case_arguments.load();
   const core::Case checked = engines::checked_case(config);
   const fs::path folder = arguments.out.empty()
                               ? default_results_folder(arguments.case_arguments.config, "-compare")

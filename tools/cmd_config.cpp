@@ -27,7 +27,7 @@ void register_config_command(CLI::App& app) {
       std::cout << core::config_reference_markdown() << "\n" << core::units_reference_markdown();
       return;
     }
-    const core::Config config = core::load_config(arguments->config, arguments->overrides);
+    const core::Config config = arguments->load();
     std::cout << config.resolved.dump(2) << "\n";
   });
 }

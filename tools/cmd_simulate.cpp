@@ -134,7 +134,7 @@ void simulate(const SimulateArguments& arguments) {
   // ending the process: the loop notices it before its next step.
   auto progress = std::make_unique<TerminalProgress>(ProgressOptions::of("simulate", arguments.quiet));
 
-  core::Config config = core::load_config(arguments.case_arguments.config, arguments.case_arguments.overrides);
+  core::Config config = arguments.case_arguments.load();
   const std::string folder = arguments.out.empty()
                                  ? default_results_folder(arguments.case_arguments.config)
                                  : arguments.out;

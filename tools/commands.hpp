@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "core/config/config.hpp"
+
 namespace CLI {
 class App;
 class Validator;
@@ -18,6 +22,13 @@ namespace bitsim::tools {
 struct CaseArguments {
   std::string config;                 ///< config file; empty = the embedded default case
   std::vector<std::string> overrides; ///< --set KEY=VALUE, in order
+  /// A config given as JSON instead of a file (the Python module's dict), named `config` in
+  /// messages; null = none. Its relative file paths are taken from the working folder.
+  nlohmann::json inline_config;
+
+  /// The resolved config these arguments name, with `extra` overrides after their own.
+  /// @throw InputError as core::load_config.
+  core::Config load(const std::vector<std::string>& extra = {}) const;
 };
 
 void register_bit_command(CLI::App& app);

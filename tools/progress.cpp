@@ -1,4 +1,4 @@
-// The progress bar and the SIGINT flag behind TerminalProgress (progress.hpp).
+// The progress bar of TerminalProgress (progress.hpp).
 #include "tools/progress.hpp"
 
 #include <algorithm>
@@ -9,13 +9,6 @@
 
 namespace bitsim::tools {
 namespace {
-
-// Written by the signal handler, read by the stepping loop: a lock-free atomic is the one
-// kind of shared object a handler may touch.
-std::atomic<bool> interrupted{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "the SIGINT flag must be lock-free");
-
-extern "C" void on_interrupt(int) { interrupted.store(true, std::memory_order_relaxed); }
 
 constexpr int bar_cells = 24;
 
@@ -42,29 +35,16 @@ TerminalProgress::TerminalProgress(ProgressOptions options)
       next_log_pct_(std::max(1, options_.log_every_pct)),
       created_(Clock::now()),
       first_poll_(created_),
-      last_draw_(created_ - std::chrono::hours(1)) {
-  interrupted.store(false, std::memory_order_relaxed);
-  // A process started with SIGINT ignored (a background job of a script) keeps ignoring it, as
-  // the shell intended: Ctrl-C at the terminal is not meant for it.
-  if (::sigaction(SIGINT, nullptr, &previous_) != 0 || previous_.sa_handler == SIG_IGN) return;
-  struct sigaction action {};
-  action.sa_handler = on_interrupt;
-  sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESETHAND;  // one-shot: the second Ctrl-C terminates as usual
-  handler_installed_ = ::sigaction(SIGINT, &action, nullptr) == 0;
-}
+      last_draw_(created_ - std::chrono::hours(1)) {}
 
-TerminalProgress::~TerminalProgress() {
-  finish();
-  if (handler_installed_) ::sigaction(SIGINT, &previous_, nullptr);
-}
+TerminalProgress::~TerminalProgress() { finish(); }
 
 bool TerminalProgress::cancelled() const {
   if (!polled_) {
     polled_ = true;
     first_poll_ = Clock::now();
   }
-  return interrupted.load(std::memory_order_relaxed);
+  return interrupt_.requested();
 }
 
 void TerminalProgress::on_step(std::size_t done, std::size_t total) {

@@ -3,14 +3,13 @@
 /// @brief The command line's core::ProgressHook: a one-line progress bar on stderr, and Ctrl-C
 /// (SIGINT) as a request to stop the run.
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstddef>
 #include <string>
 #include <utility>
 
 #include "core/run/simulation.hpp"
+#include "tools/interrupt.hpp"
 
 namespace bitsim::tools {
 
@@ -41,16 +40,13 @@ struct ProgressOptions {
 /// nothing at all with show false. The last step's bar ends its line. The ETA extrapolates the time per step since the
 /// first step began, so the engine's set-up before it does not distort it.
 ///
-/// Cancellation: from construction to destruction, SIGINT sets a process-wide flag instead of
-/// ending the process, and cancelled() returns true once it is set; run_simulation then stops
-/// before its next step with RunError("cancelled at step N"). The handler is one-shot: a second
-/// Ctrl-C ends the process the usual way, should a single step take too long. The previous
-/// handler is restored on destruction. A process that started with SIGINT ignored (a background
-/// job of a script) is left ignoring it. Only one TerminalProgress may exist at a time.
+/// Cancellation: from construction to destruction, Ctrl-C is a request to stop (InterruptRequest),
+/// and cancelled() returns true once it came; run_simulation then stops before its next step
+/// with Cancelled("cancelled at step N"). Only one TerminalProgress may exist at a time.
 class TerminalProgress final : public core::ProgressHook {
 public:
   explicit TerminalProgress(ProgressOptions options);
-  /// Ends the bar's line (finish) and restores the previous SIGINT handler.
+  /// Ends the bar's line (finish); Ctrl-C acts as before again.
   ~TerminalProgress() override;
   TerminalProgress(const TerminalProgress&) = delete;
   TerminalProgress& operator=(const TerminalProgress&) = delete;
@@ -59,7 +55,7 @@ public:
   /// The same with a fractional count (a sweep: whole sets done plus the running sets' parts);
   /// the count shown is its whole part. Not thread-safe: callers from several threads must
   /// serialise their calls, and their cancelled() polls.
-  void on_progress(double done, std::size_t total);
+  void on_progress(double done, std::size_t total) override;
   bool cancelled() const override;
 
   /// Ends the bar's line, if one was drawn, so that later output starts on a fresh line.
@@ -83,8 +79,7 @@ private:
   Clock::time_point last_draw_;
   bool line_open_ = false;                // a bar is on the current line
   std::size_t last_width_ = 0;            // characters of the bar last drawn
-  struct sigaction previous_ {};
-  bool handler_installed_ = false;
+  InterruptRequest interrupt_;
 };
 
 }  // namespace bitsim::tools

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/config/parameter_sets.hpp"
+#include "core/run/simulation.hpp"
 #include "tools/commands.hpp"
 
 namespace bitsim::tools {
@@ -36,9 +37,12 @@ struct SweepArguments {
 /// holds a summary.json of the same resolved config), `jobs` at a time, then writes sweep.csv.
 /// Every set's config is resolved, and its bit and motion built, before any set runs, so a
 /// typo in a key or a value out of range costs nothing.
+/// `progress` is told the sets done (a fraction while sets run, from the sets' threads, one call
+/// at a time) and asked whether to stop; by default a TerminalProgress of "sets".
 /// @throw InputError naming the set and what is wrong; RunError after the last set when a set
-///        failed or the sweep was cancelled (Ctrl-C), naming them; a rerun retries those.
-void run_sweep(const SweepArguments& arguments);
+///        failed, Cancelled when the sweep was cancelled (Ctrl-C), naming them; a rerun retries
+///        those.
+void run_sweep(const SweepArguments& arguments, core::ProgressHook* progress = nullptr);
 
 /// Joins the sweep.csv of shares of one sweep into `out`/sweep.csv (set folders are named
 /// relative to `out`) with a sweep.json.

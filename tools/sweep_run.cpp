@@ -41,8 +41,12 @@ struct SweepPlan {
 SweepPlan plan_sweep(const SweepArguments& arguments) {
   SweepPlan plan;
   OrderedJson& definition = plan.definition;
-  const std::string& config = arguments.case_arguments.config;
-  definition["config"] = config.empty() ? "<default case>" : config;
+  const CaseArguments& base = arguments.case_arguments;
+  // An inline config is itself what was swept: another dict is another sweep.
+  if (!base.inline_config.is_null())
+    definition["config"] = base.inline_config;
+  else
+    definition["config"] = base.config.empty() ? "<default case>" : base.config;
   definition["overrides"] = arguments.case_arguments.overrides;
   if (!arguments.cases.empty()) {
     plan.sets = core::case_sets(arguments.cases);
@@ -104,7 +108,7 @@ Json earlier_summary(const fs::path& folder, const core::Config& config) {
 // their own threads; the bar is drawn under a lock.
 class SweepProgress {
 public:
-  SweepProgress(TerminalProgress& bar, std::size_t total, std::size_t done, std::size_t slots)
+  SweepProgress(core::ProgressHook& bar, std::size_t total, std::size_t done, std::size_t slots)
       : bar_(bar), total_(total), done_(static_cast<double>(done)), running_(slots, 0.0) {}
 
   class SetHook final : public core::ProgressHook {
@@ -143,7 +147,7 @@ private:
     bar_.on_progress(done, total_);
   }
 
-  TerminalProgress& bar_;
+  core::ProgressHook& bar_;
   std::size_t total_;
   double done_;
   std::vector<double> running_;
@@ -175,7 +179,7 @@ void run_set(SetTask& task, const fs::path& sweep_folder, SweepProgress& progres
 std::size_t available_cores() { return static_cast<std::size_t>(std::max(1, tbb::info::default_concurrency())); }
 
 // Runs the tasks not complete before, `jobs` at a time; stops taking new ones on Ctrl-C.
-void run_sets(std::vector<SetTask>& tasks, const fs::path& folder, std::size_t jobs, TerminalProgress& bar) {
+void run_sets(std::vector<SetTask>& tasks, const fs::path& folder, std::size_t jobs, core::ProgressHook& bar) {
   std::vector<SetTask*> pending;
   for (SetTask& task : tasks)
     if (task.status != SetStatus::complete_before) pending.push_back(&task);
@@ -230,10 +234,11 @@ void write_table(const fs::path& path, const std::vector<std::string>& keys, con
 
 }  // namespace
 
-void run_sweep(const SweepArguments& arguments) {
+void run_sweep(const SweepArguments& arguments, core::ProgressHook* progress) {
   const core::WallClock::time_point started = core::WallClock::now();
   // First, so Ctrl-C is a request to stop from here on.
-  TerminalProgress bar(ProgressOptions::of("sweep", arguments.quiet, "sets"));
+  std::optional<TerminalProgress> bar;
+  if (progress == nullptr) progress = &bar.emplace(ProgressOptions::of("sweep", arguments.quiet, "sets"));
 
   const SweepPlan plan = plan_sweep(arguments);
   const bool sharded = !arguments.shard.empty();
@@ -247,11 +252,8 @@ void run_sweep(const SweepArguments& arguments) {
     if (!shard.holds(set)) continue;
     SetTask task;
     task.set = &set;
-    std::vector<std::string> overrides = arguments.case_arguments.overrides;
-    const std::vector<std::string> own = set.overrides();
-    overrides.insert(overrides.end(), own.begin(), own.end());
     try {
-      task.config = core::load_config(arguments.case_arguments.config, overrides);
+      task.config = arguments.case_arguments.load(set.overrides());
       check_case(task.config);
     } catch (const core::InputError& e) {
       throw core::InputError("set " + std::to_string(set.number) + " (" + set.description() + "): " + e.what());
@@ -274,8 +276,8 @@ void run_sweep(const SweepArguments& arguments) {
       std::count_if(tasks.begin(), tasks.end(), [](const SetTask& t) { return t.status == SetStatus::complete_before; }));
   const std::size_t jobs =
       arguments.jobs > 0 ? static_cast<std::size_t>(arguments.jobs) : available_cores();
-  run_sets(tasks, folder, jobs, bar);
-  bar.finish();
+  run_sets(tasks, folder, jobs, *progress);
+  if (bar) bar->finish();
   write_table(folder / sweep_table_name, plan.keys, tasks);
 
   std::vector<std::string> failed;

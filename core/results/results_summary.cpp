@@ -251,7 +251,10 @@ nlohmann::ordered_json summary_json(const Case& c, const RunResult& run, const R
   s["engine"] = run.engine;
   s["config"] = Json(c.config().resolved);
   // Where the config's relative file paths lead, so the result can be rerun (refine) from anywhere.
-  s["config_folder"] = std::filesystem::absolute(c.config().base_dir).lexically_normal().string();
+  // Written without a trailing separator whether the folder was named so ("." gives "cwd/.").
+  std::filesystem::path config_folder = std::filesystem::absolute(c.config().base_dir).lexically_normal();
+  if (config_folder.has_relative_path() && config_folder.filename().empty()) config_folder = config_folder.parent_path();
+  s["config_folder"] = config_folder.string();
   s["steps"] = run.steps.size();
   s["measured_steps"] = measured.size();
   s["simulated_time_s"] = run.steps.empty() ? 0.0 : run.steps.back().t1_s - run.steps.front().t0_s;

@@ -42,3 +42,22 @@ PY
 
 "$prefix/bin/bitsim" config "$prefix/share/bitsim/examples/helix.json" > /dev/null || fail "the installed bitsim does not run"
 echo "install: consumer ran ($line)"
+
+# The Python module, where the build has one: installed where Debian's Python looks under the
+# prefix, it imports from there alone and gives the command line's numbers.
+if grep -q '^BITSIM_PYTHON:BOOL=ON$' "$build_dir/CMakeCache.txt"; then
+  python="$(sed -n 's/^BITSIM_PYTHON_INTERPRETER:INTERNAL=//p' "$build_dir/CMakeCache.txt")"
+  site="$prefix/lib/python3/dist-packages"
+  ls "$site"/bitsim.*.so > /dev/null || fail "cmake --install left no Python module in $site"
+  (cd "$WORK" && PYTHONPATH="$site" "$python" - "$WORK/cli/summary.json" "$site" <<'PY') || fail "the installed Python module"
+import json, sys
+import bitsim
+assert bitsim.__file__.startswith(sys.argv[2]), bitsim.__file__
+result = bitsim.simulate(overrides=["bit.template=single-cutter", "voxel.size=0.5", "run.warmup_revolutions=0",
+                                    "run.revolutions=0.05"])
+cli = json.load(open(sys.argv[1]))
+assert result.summary["removed_volume_mm3"] == cli["removed_volume_mm3"], (result.summary, cli)
+assert result.summary["loads"] == cli["loads"]
+print("install: the Python module ran from", bitsim.__file__)
+PY
+fi
