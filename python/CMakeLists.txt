@@ -27,10 +27,11 @@ target_link_libraries(bitsim_python PRIVATE bitsim_commands)
 set(BITSIM_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING "Where cmake --install puts the Python module, under the prefix")
 install(TARGETS bitsim_python LIBRARY DESTINATION ${BITSIM_PYTHON_INSTALL_DIR})
 
-# The interpreter the module is built for, for its tests (tests/CMakeLists.txt), and the Debian
-# packages it needs to run, for the .deb (cmake/install.cmake): that Python, whose ABI it has,
+# The interpreter the module is built for, for its tests (tests/CMakeLists.txt); where it is
+# installed and the Debian packages it needs to run, for the .deb (cmake/install.cmake): that Python, whose ABI it has,
 # and NumPy, whose arrays it hands out.
 set(BITSIM_PYTHON_INTERPRETER ${Python_EXECUTABLE} CACHE INTERNAL "")
+set(BITSIM_PYTHON_MODULE_FILE ${BITSIM_PYTHON_INSTALL_DIR}/bitsim${PYTHON_MODULE_EXTENSION} CACHE INTERNAL "")
 math(EXPR next_minor "${Python_VERSION_MINOR} + 1")
 set(BITSIM_PYTHON_PACKAGES
     "python3 (>= ${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}), python3 (<< ${Python_VERSION_MAJOR}.${next_minor}), python3-numpy"
