@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -20,29 +21,39 @@ namespace {
 
 enum class ColumnKind { whole, number, text };
 
-bool parses_whole(const std::string& cell, std::int64_t& value) {
+// Columns bitsim's files write as counts (CsvWriter::count) and as text, by name. A column takes
+// its type from its name, so that it has the same type in every run and in an empty table: read
+// from its values, a float column whose values happen to be whole (a contact area that stays 0)
+// would come as integers in one run and floats in the next.
+const std::set<std::string, std::less<>> count_columns = {"step", "measured", "cutter", "blade", "row", "id",
+                                                          "patches", "set", "flags", "steps"};
+const std::set<std::string, std::less<>> text_columns = {"part", "role", "status", "folder", "error", "table"};
+
+template <typename Number>
+bool parses(const std::string& cell, Number& value) {
   const char* end = cell.data() + cell.size();
   const auto [stop, error] = std::from_chars(cell.data(), end, value);
   return error == std::errc() && stop == end;
 }
 
-bool parses_number(const std::string& cell, double& value) {
-  const char* end = cell.data() + cell.size();
-  const auto [stop, error] = std::from_chars(cell.data(), end, value);
-  return error == std::errc() && stop == end;
-}
-
+// A count column is whole numbers unless a cell is empty (a set that failed); any other column
+// is numbers (NaN where empty) unless a cell is not one (a swept text key, bit.template).
 ColumnKind column_kind(const core::CsvTable& table, std::size_t column) {
-  ColumnKind kind = ColumnKind::whole;
+  const std::string& name = table.header[column];
+  if (text_columns.count(name) > 0) return ColumnKind::text;
+  const bool counts = count_columns.count(name) > 0;
+  ColumnKind kind = counts ? ColumnKind::whole : ColumnKind::number;
   for (const auto& row : table.rows) {
     const std::string& cell = row[column];
     std::int64_t whole = 0;
     double number = 0;
-    if (!cell.empty() && parses_whole(cell, whole)) continue;
-    if (cell.empty() || parses_number(cell, number))
+    if (cell.empty()) {
       kind = ColumnKind::number;
-    else
+    } else if (!parses(cell, number)) {
       return ColumnKind::text;
+    } else if (counts && !parses(cell, whole)) {
+      kind = ColumnKind::number;
+    }
   }
   return kind;
 }
@@ -58,7 +69,7 @@ py::dict table_columns(const core::CsvTable& table) {
       case ColumnKind::whole: {
         py::array_t<std::int64_t> values(static_cast<py::ssize_t>(rows));
         auto out = values.mutable_unchecked<1>();
-        for (std::size_t r = 0; r < rows; ++r) parses_whole(table.rows[r][c], out(static_cast<py::ssize_t>(r)));
+        for (std::size_t r = 0; r < rows; ++r) parses(table.rows[r][c], out(static_cast<py::ssize_t>(r)));
         columns[name] = std::move(values);
         break;
       }
@@ -67,7 +78,7 @@ py::dict table_columns(const core::CsvTable& table) {
         auto out = values.mutable_unchecked<1>();
         for (std::size_t r = 0; r < rows; ++r) {
           double& value = out(static_cast<py::ssize_t>(r));
-          if (!parses_number(table.rows[r][c], value)) value = std::numeric_limits<double>::quiet_NaN();
+          if (!parses(table.rows[r][c], value)) value = std::numeric_limits<double>::quiet_NaN();
         }
         columns[name] = std::move(values);
         break;

@@ -12,9 +12,11 @@
 
 namespace bitsim::python {
 
-/// {column name: values} in the header's order. A column whose every cell is a whole number is an
-/// int64 NumPy array; one whose cells are numbers or empty, a float64 array with NaN for the
-/// empty cells (a step the engine did not measure); any other column a list of str.
+/// {column name: values} in the header's order, each typed by what the column is, not by the
+/// values of this table: counts (step, cutter, blade, set, ...) an int64 NumPy array, text
+/// (part, role, status, ...) a list of str, any other a float64 array with NaN for empty cells
+/// (a step the engine did not measure), or a list of str where a cell is no number (a swept
+/// text key). A count column with an empty cell (a set that failed) is float64 too.
 pybind11::dict table_columns(const core::CsvTable& table);
 
 /// `text`, CSV with a header row, as table_columns; `source` names it in errors.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -14,7 +15,6 @@
 
 #include "core/base/csv.hpp"
 #include "core/base/error.hpp"
-#include "core/base/units.hpp"
 #include "core/bit/bit_source.hpp"
 #include "core/config/config_schema.hpp"
 #include "core/results/results.hpp"
@@ -50,6 +50,11 @@ std::string written(Write write) {
   return out.str();
 }
 
+// A path argument (str or os.PathLike) as text.
+std::string path_text(const py::handle& path) {
+  return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+}
+
 std::string file_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw core::InputError(path.string() + ": cannot open");
@@ -70,7 +75,7 @@ tools::CaseArguments case_arguments(const py::object& config, const std::vector<
     return arguments;
   }
   if (py::isinstance<py::str>(config) || py::hasattr(config, "__fspath__")) {
-    arguments.config = py::str(py::module_::import("os").attr("fspath")(config)).cast<std::string>();
+    arguments.config = path_text(config);
     return arguments;
   }
   throw core::InputError("config: expected None, a file path or a dict, got " +
@@ -96,7 +101,7 @@ Result simulate(const py::object& config, const std::string& engine, const std::
   const tools::CaseArguments arguments = case_arguments(config, overrides);
   std::string folder;
   if (!out.is_none()) {
-    folder = py::str(py::module_::import("os").attr("fspath")(out)).cast<std::string>();
+    folder = path_text(out);
     tools::check_results_folder(folder);
   }
   PythonProgress hook(progress);
@@ -107,15 +112,16 @@ Result simulate(const py::object& config, const std::string& engine, const std::
     run.emplace(arguments.load(), *kind, started);
     run->run(&hook);
     summary = folder.empty() ? run->summary() : run->write_results(folder);
-  } catch (const core::Cancelled&) {
+  } catch (...) {
     hook.rethrow();  // the callback's own exception, when it was what stopped the run
     throw;
   }
+  hook.rethrow();  // raised at the last step, after which nothing polls
   return run_result(*run, summary);
 }
 
 Result load(const py::object& folder_argument) {
-  const fs::path folder = py::str(py::module_::import("os").attr("fspath")(folder_argument)).cast<std::string>();
+  const fs::path folder = path_text(folder_argument);
   if (!fs::exists(folder / "summary.json"))
     throw core::InputError(folder.string() + ": not a complete results folder (no summary.json)");
   Result result;
@@ -139,16 +145,14 @@ py::dict bit(const py::object& config, const std::vector<std::string>& overrides
   const std::string table = written([&](std::ostream& out) {
     core::CsvWriter csv(out, {"id", "blade", "row", "radius_mm", "height_mm", "profile_angle_deg", "back_rake_deg",
                               "side_rake_deg", "diameter_mm", "exposure_mm", "reach_min_mm", "reach_max_mm", "table"});
-    for (std::size_t i = 0; i < b.cutters.size(); ++i) {
-      const core::Cutter& c = b.cutters[i];
-      csv.count(c.id).count(c.blade).count(c.row).number(c.radius_mm).number(c.height_mm);
-      csv.number(c.profile_angle_rad / core::deg).number(c.design.back_rake_rad / core::deg);
-      csv.number(c.design.side_rake_rad / core::deg).number(c.design.diameter_mm);
-      if (std::isnan(c.design.exposure_mm))  // a CAD cutter without its blade in the bit file
+    for (const tools::CutterRow& c : tools::cutter_table(b)) {
+      csv.count(c.id).count(c.blade).count(c.row).number(c.radius_mm).number(c.height_mm).number(c.profile_angle_deg);
+      csv.number(c.back_rake_deg).number(c.side_rake_deg).number(c.diameter_mm);
+      if (std::isnan(c.exposure_mm))
         csv.text("");
       else
-        csv.number(c.design.exposure_mm);
-      csv.number(c.reach_min_mm).number(c.reach_max_mm).text(tools::table_shape(b, i));
+        csv.number(c.exposure_mm);
+      csv.number(c.reach_min_mm).number(c.reach_max_mm).text(c.table);
       csv.end_row();
     }
   });
@@ -172,21 +176,33 @@ std::string grid_text(const std::string& key, const py::handle& values) {
   for (const py::handle value : values) {
     text += first ? "" : ",";
     first = false;
-    text += py::isinstance<py::str>(value) ? value.cast<std::string>() : json_value(value, "grid '" + key + "'").dump();
+    if (py::isinstance<py::str>(value)) {
+      text += value.cast<std::string>();
+    } else {
+      // A NumPy number (np.arange's) as the Python number it holds, which JSON takes.
+      const py::object plain = py::hasattr(value, "item") ? value.attr("item")() : py::reinterpret_borrow<py::object>(value);
+      text += json_value(plain, "grid '" + key + "'").dump();
+    }
   }
   return text;
 }
 
 struct Sweep {
-  std::string folder;
-  py::dict table;  ///< sweep.csv's columns
+  std::string folder;  ///< absolute
+  py::dict table;      ///< sweep.csv's columns
+  struct Set {
+    std::string status, folder, error;
+  };
+  std::map<std::size_t, Set> sets;  ///< by number
 
-  Result result(std::size_t set) const {
-    const py::list numbers = table["set"].attr("tolist")();
-    for (std::size_t row = 0; row < numbers.size(); ++row)
-      if (numbers[row].cast<std::size_t>() == set)
-        return load(py::str((fs::path(folder) / py::list(table["folder"])[row].cast<std::string>()).string()));
-    throw core::InputError(folder + ": no set " + std::to_string(set) + " in " + tools::sweep_table_name);
+  Result result(std::size_t number) const {
+    const auto it = sets.find(number);
+    if (it == sets.end()) throw core::InputError(folder + ": no set " + std::to_string(number) + " in " + tools::sweep_table_name);
+    const Set& set = it->second;
+    if (set.status != "ok")
+      throw core::InputError(folder + ": set " + std::to_string(number) + " is " + set.status +
+                             (set.error.empty() ? "" : ": " + set.error));
+    return load(py::str((fs::path(folder) / set.folder).string()));
   }
 };
 
@@ -199,9 +215,9 @@ Sweep sweep(const py::object& config, const py::object& grid, const py::object& 
     if (!py::isinstance<py::dict>(grid)) throw core::InputError("grid: expected a dict {key: values}");
     for (const auto& [key, values] : grid.cast<py::dict>()) arguments.grid.push_back(grid_text(py::str(key), values));
   } else {
-    arguments.cases = py::str(py::module_::import("os").attr("fspath")(cases)).cast<std::string>();
+    arguments.cases = path_text(cases);
   }
-  arguments.out = py::str(py::module_::import("os").attr("fspath")(out)).cast<std::string>();
+  arguments.out = path_text(out);
   arguments.shard = shard;
   if (jobs < 0) throw core::InputError("jobs: must be 0 (one set per core) or more (got " + std::to_string(jobs) + ")");
   arguments.jobs = jobs;
@@ -210,13 +226,20 @@ Sweep sweep(const py::object& config, const py::object& grid, const py::object& 
   try {
     py::gil_scoped_release released;
     tools::run_sweep(arguments, &hook);
-  } catch (const core::Cancelled&) {
+  } catch (...) {
     hook.rethrow();
     throw;
   }
+  hook.rethrow();
   Sweep result;
-  result.folder = arguments.out;
-  result.table = table_columns(core::read_csv_file((fs::path(arguments.out) / tools::sweep_table_name).string()));
+  result.folder = fs::absolute(arguments.out).lexically_normal().string();
+  const core::CsvTable table = core::read_csv_file((fs::path(arguments.out) / tools::sweep_table_name).string());
+  result.table = table_columns(table);
+  const int number = table.column("set"), status = table.column("status"), folder = table.column("folder"),
+            error = table.column("error");
+  for (const auto& row : table.rows)
+    result.sets[std::stoul(row[static_cast<std::size_t>(number)])] = {
+        row[static_cast<std::size_t>(status)], row[static_cast<std::size_t>(folder)], row[static_cast<std::size_t>(error)]};
   return result;
 }
 
@@ -237,17 +260,14 @@ PYBIND11_MODULE(bitsim, m) {
             "and bitsim.RunError (a run that failed); Ctrl-C stops a run with KeyboardInterrupt.";
   m.attr("__version__") = BITSIM_VERSION;
 
-  static py::exception<core::InputError> input_error(m, "InputError", PyExc_ValueError);
-  static py::exception<core::RunError> run_error(m, "RunError", PyExc_RuntimeError);
+  py::register_exception<core::InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<core::RunError>(m, "RunError", PyExc_RuntimeError);
+  // Registered last, so tried first: Cancelled is a kind of RunError.
   py::register_exception_translator([](std::exception_ptr thrown) {
     try {
       if (thrown) std::rethrow_exception(thrown);
-    } catch (const core::InputError& e) {
-      input_error(e.what());
-    } catch (const core::Cancelled& e) {  // before RunError, which it is a kind of
+    } catch (const core::Cancelled& e) {
       PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
-    } catch (const core::RunError& e) {
-      run_error(e.what());
     }
   });
 

@@ -7,15 +7,26 @@ namespace bitsim::python {
 
 namespace py = pybind11;
 
-PythonProgress::PythonProgress(py::object callback) : callback_(std::move(callback)) {}
+PythonProgress::PythonProgress(py::object callback) : callback_(std::move(callback)) {
+  const py::module_ threading = py::module_::import("threading");
+  if (threading.attr("current_thread")().is(threading.attr("main_thread")())) interrupt_.emplace();
+}
 
 PythonProgress::~PythonProgress() = default;
 
-void PythonProgress::on_step(std::size_t done, std::size_t total) { on_progress(static_cast<double>(done), total); }
+void PythonProgress::on_step(std::size_t done, std::size_t total) {
+  if (callback_.is_none() || failed_.load()) return;
+  py::gil_scoped_acquire gil;
+  call(py::int_(done), total);
+}
 
 void PythonProgress::on_progress(double done, std::size_t total) {
   if (callback_.is_none() || failed_.load()) return;
   py::gil_scoped_acquire gil;
+  call(py::float_(done), total);
+}
+
+void PythonProgress::call(const py::object& done, std::size_t total) {
   try {
     callback_(done, total);
   } catch (py::error_already_set& e) {
@@ -24,7 +35,7 @@ void PythonProgress::on_progress(double done, std::size_t total) {
   }
 }
 
-bool PythonProgress::cancelled() const { return failed_.load() || interrupt_.requested(); }
+bool PythonProgress::cancelled() const { return failed_.load() || (interrupt_ && interrupt_->requested()); }
 
 void PythonProgress::rethrow() {
   if (!error_) return;

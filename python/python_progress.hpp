@@ -15,9 +15,11 @@
 namespace bitsim::python {
 
 /// Made, and destroyed, with the GIL held; a run then goes on with the GIL released, and each
-/// report takes it to call `callback(done, total)`. Reports may come from the run's threads
-/// (a sweep's sets), one at a time. An exception the callback raises stops the run; rethrow()
-/// raises it again once the run has unwound.
+/// report takes it to call `callback(done, total)`: whole steps from on_step, fractions of sets
+/// from on_progress. Reports may come from the run's threads (a sweep's sets), one at a time.
+/// An exception the callback raises stops the run; rethrow() raises it again once the run has
+/// unwound or ended. Ctrl-C is taken over (InterruptRequest) only when made on Python's main
+/// thread, the one Python gives signals to: runs on other threads leave it to Python.
 class PythonProgress final : public core::ProgressHook {
 public:
   /// `callback` None: nothing is told, Ctrl-C still stops the run.
@@ -34,8 +36,10 @@ public:
   void rethrow();
 
 private:
+  void call(const pybind11::object& done, std::size_t total);
+
   pybind11::object callback_;
-  tools::InterruptRequest interrupt_;
+  std::optional<tools::InterruptRequest> interrupt_;
   std::atomic<bool> failed_{false};
   std::optional<pybind11::error_already_set> error_;
 };

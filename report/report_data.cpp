@@ -21,24 +21,46 @@ namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-// Every key of summary.json the report reads (beyond those field() lets be missing): checked
-// once, so that no read below meets a missing key.
-const char* const summary_keys[] = {
-    "/engine", "/bitsim_version", "/measured_steps", "/measured_revolutions", "/bit/name", "/bit/diameter_mm",
-    "/bit/cutters", "/bit/blades", "/config/motion/type", "/config/rock/layers", "/config/rock/initial",
-    "/config/models/cutting/epsilon", "/config/voxel/size", "/config/run/step_deg", "/config/run/warmup_revolutions",
-    "/cutters", "/contacts", "/flags", "/loads/wob_N/mean", "/loads/tob_Nm/mean", "/loads/tob_Nm/p2p",
-    "/loads/side_force_N/mean", "/loads/mse_MPa/mean", "/loads/aggressiveness/mean", "/loads/imbalance_pct/mean",
-    "/loads/rubbing_wob_pct"};
-const char* const cutter_keys[] = {"/section_mm2/mean", "/section_mm2/p2p", "/id", "/blade", "/radius_mm"};
-const char* const contact_keys[] = {"/part", "/role", "/max_area_mm2", "/steps_in_contact"};
+// Every key of summary.json the report reads (beyond those field() lets be missing) and what
+// it holds: checked once, so that no read below meets a missing key or a value of another kind
+// (a file changed by hand).
+enum class Kind { text, number, list };
+struct Key {
+  const char* pointer;
+  Kind kind;
+};
+constexpr Key summary_keys[] = {
+    {"/engine", Kind::text}, {"/bitsim_version", Kind::text}, {"/measured_steps", Kind::number},
+    {"/measured_revolutions", Kind::number}, {"/bit/name", Kind::text}, {"/bit/diameter_mm", Kind::number},
+    {"/bit/cutters", Kind::number}, {"/bit/blades", Kind::number}, {"/config/motion/type", Kind::text},
+    {"/config/rock/layers", Kind::list}, {"/config/rock/initial", Kind::text},
+    {"/config/models/cutting/epsilon", Kind::number}, {"/config/voxel/size", Kind::number},
+    {"/config/run/step_deg", Kind::number}, {"/config/run/warmup_revolutions", Kind::number},
+    {"/cutters", Kind::list}, {"/contacts", Kind::list}, {"/flags", Kind::list}, {"/loads/wob_N/mean", Kind::number},
+    {"/loads/tob_Nm/mean", Kind::number}, {"/loads/tob_Nm/p2p", Kind::number},
+    {"/loads/side_force_N/mean", Kind::number}, {"/loads/mse_MPa/mean", Kind::number},
+    {"/loads/aggressiveness/mean", Kind::number}, {"/loads/imbalance_pct/mean", Kind::number},
+    {"/loads/rubbing_wob_pct", Kind::number}};
+constexpr Key cutter_keys[] = {{"/section_mm2/mean", Kind::number}, {"/section_mm2/p2p", Kind::number},
+                               {"/id", Kind::number}, {"/blade", Kind::number}, {"/radius_mm", Kind::number}};
+constexpr Key contact_keys[] = {{"/part", Kind::text}, {"/role", Kind::text}, {"/max_area_mm2", Kind::number},
+                                {"/steps_in_contact", Kind::number}};
 
-void require(const Json& object, const char* const* keys, std::size_t count, const std::string& where,
-             const fs::path& path) {
-  for (std::size_t i = 0; i < count; ++i)
-    if (!object.contains(Json::json_pointer(keys[i])) || object[Json::json_pointer(keys[i])].is_null())
-      throw core::InputError(path.string() + ": has no " + where + std::string(keys[i] + 1) +
+template <std::size_t count>
+void require(const Json& object, const Key (&keys)[count], const std::string& where, const fs::path& path) {
+  for (const Key& key : keys) {
+    const Json::json_pointer pointer(key.pointer);
+    if (!object.is_object() || !object.contains(pointer) || object[pointer].is_null())
+      throw core::InputError(path.string() + ": has no " + where + std::string(key.pointer + 1) +
                              " (written by an older bitsim? run the case again)");
+    const Json& value = object[pointer];
+    const bool fits = key.kind == Kind::text ? value.is_string() : key.kind == Kind::number ? value.is_number()
+                                                                                          : value.is_array();
+    if (!fits)
+      throw core::InputError(path.string() + ": " + where + std::string(key.pointer + 1) + " is not " +
+                             (key.kind == Kind::text ? "a text" : key.kind == Kind::number ? "a number" : "a list") +
+                             " (not as bitsim writes it)");
+  }
 }
 
 Json read_summary(const fs::path& folder) {
@@ -48,9 +70,9 @@ Json read_summary(const fs::path& folder) {
   Json summary = Json::parse(in, nullptr, false);
   if (summary.is_discarded() || !summary.is_object())
     throw core::InputError(path.string() + ": does not read as a bitsim summary");
-  require(summary, summary_keys, std::size(summary_keys), "", path);
-  for (const Json& c : summary["cutters"]) require(c, cutter_keys, std::size(cutter_keys), "cutters[]", path);
-  for (const Json& c : summary["contacts"]) require(c, contact_keys, std::size(contact_keys), "contacts[]", path);
+  require(summary, summary_keys, "", path);
+  for (const Json& c : summary["cutters"]) require(c, cutter_keys, "cutters[]", path);
+  for (const Json& c : summary["contacts"]) require(c, contact_keys, "contacts[]", path);
   return summary;
 }
 
@@ -429,15 +451,22 @@ Json sweep_entry(const fs::path& folder) {
 nlohmann::ordered_json report_data(const std::vector<std::string>& folders) {
   Json results = Json::array(), sweeps = Json::array();
   for (const std::string& folder : folders) {
-    if (fs::exists(fs::path(folder) / "sweep.json")) {
-      sweeps.push_back(sweep_entry(folder));
-    } else if (is_refine_folder(folder)) {
-      // A refine folder: its refined result, with what refine made of each flag of the voxel one.
-      Json entry = result_entry(refined_results(folder));
-      entry["refinement"] = refinement(folder);
-      results.push_back(std::move(entry));
-    } else {
-      results.push_back(result_entry(folder));
+    // The keys read are checked to be there (require); a value of another type than bitsim
+    // writes (a file changed by hand) is told here rather than as the JSON library's error.
+    try {
+      if (fs::exists(fs::path(folder) / "sweep.json")) {
+        sweeps.push_back(sweep_entry(folder));
+      } else if (is_refine_folder(folder)) {
+        // A refine folder: its refined result, with what refine made of each flag of the voxel one.
+        Json entry = result_entry(refined_results(folder));
+        entry["refinement"] = refinement(folder);
+        results.push_back(std::move(entry));
+      } else {
+        results.push_back(result_entry(folder));
+      }
+    } catch (const nlohmann::json::type_error& e) {
+      throw core::InputError(folder + ": a results file holds a value of another type than bitsim writes (" +
+                             std::string(e.what()) + ")");
     }
   }
   return Json{{"report", "bitsim"}, {"results", results}, {"sweeps", sweeps}};

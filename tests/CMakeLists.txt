@@ -26,14 +26,18 @@ endforeach()
 # `import bitsim` against the command line (python/), one test per group of test_bitsim.py, and
 # the Python example of the README.
 if(TARGET bitsim_python)
-  foreach(group Simulate Errors Bit Sweep Schema)
+  set(python_groups Simulate Errors Bit Sweep Schema)  # the TestCase classes of test_bitsim.py
+  set(python_tests python.example)
+  foreach(group ${python_groups})
     add_test(NAME python.${group}
              COMMAND ${BITSIM_PYTHON_INTERPRETER} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_bitsim.py $<TARGET_FILE:bitsim> ${group})
+    list(APPEND python_tests python.${group})
   endforeach()
   add_test(NAME python.example COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/example.sh ${BITSIM_PYTHON_INTERPRETER}
                                        ${PROJECT_SOURCE_DIR}/examples/python/cutter_graph.py ${PROJECT_SOURCE_DIR}/README.md)
-  set_tests_properties(python.Simulate python.Errors python.Bit python.Sweep python.Schema python.example PROPERTIES
-                       ENVIRONMENT PYTHONPATH=$<TARGET_FILE_DIR:bitsim_python> LABELS python)
+  # Without NumPy (or matplotlib, for the example) a test reports itself skipped.
+  set_tests_properties(${python_tests} PROPERTIES ENVIRONMENT PYTHONPATH=$<TARGET_FILE_DIR:bitsim_python>
+                       LABELS python SKIP_RETURN_CODE 77)
 endif()
 
 # The voxel engine against the closed forms of docs/validation.md (coarse voxels: fast).

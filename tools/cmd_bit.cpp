@@ -9,7 +9,6 @@
 #include "core/bit/bit_file.hpp"
 #include "core/config/config.hpp"
 #include "core/mesh/mesh_io.hpp"
-#include "core/base/units.hpp"
 #include "engines/solid_parts.hpp"
 #include "tools/commands.hpp"
 #include "tools/cutter_table.hpp"
@@ -17,9 +16,6 @@
 namespace bitsim::tools {
 namespace {
 
-
-// Rounding residue such as -1e-17 would print as "-0.0".
-double tidy(double v) { return std::abs(v) < 5e-7 ? 0.0 : v; }
 
 void print_bit(const core::Bit& bit, std::ostream& out) {
   std::map<std::string, int> roles;
@@ -36,14 +32,12 @@ void print_bit(const core::Bit& bit, std::ostream& out) {
   std::snprintf(line, sizeof line, "%4s %5s %4s %9s %9s %8s %8s %8s %6s %8s %17s\n", "", "", "", "mm", "mm", "deg",
                 "deg", "deg", "mm", "mm", "mm");
   out << line;
-  for (std::size_t i = 0; i < bit.cutters.size(); ++i) {
-    const core::Cutter& c = bit.cutters[i];
+  for (const CutterRow& c : cutter_table(bit)) {
     char exposure[16] = "-";  // a CAD cutter without its blade in the bit file
-    if (!std::isnan(c.design.exposure_mm)) std::snprintf(exposure, sizeof exposure, "%.2f", c.design.exposure_mm);
+    if (!std::isnan(c.exposure_mm)) std::snprintf(exposure, sizeof exposure, "%.2f", c.exposure_mm);
     std::snprintf(line, sizeof line, "%4d %5d %4d %9.2f %9.2f %8.1f %8.1f %8.1f %6.2f %8s %8.2f-%8.2f  %s\n", c.id,
-                  c.blade, c.row, c.radius_mm, c.height_mm, tidy(c.profile_angle_rad / core::deg),
-                  tidy(c.design.back_rake_rad / core::deg), tidy(c.design.side_rake_rad / core::deg),
-                  c.design.diameter_mm, exposure, c.reach_min_mm, c.reach_max_mm, table_shape(bit, i).c_str());
+                  c.blade, c.row, c.radius_mm, c.height_mm, c.profile_angle_deg, c.back_rake_deg, c.side_rake_deg,
+                  c.diameter_mm, exposure, c.reach_min_mm, c.reach_max_mm, c.table.c_str());
     out << line;
   }
 }

@@ -88,15 +88,46 @@ std::size_t part_index(const core::Bit& bit, const std::string& name, const fs::
                          "', which the result's bit does not have");
 }
 
+// Every key refine reads, with the type it must have, so that a summary changed by hand is told
+// as such, not met as a JSON library's exception half-way.
+void check_summary_types(const Json& summary, const fs::path& path) {
+  const auto wrong = [&path](const std::string& key, const char* what) {
+    return core::InputError(path.string() + ": " + key + " is not " + what + " (not as bitsim writes it)");
+  };
+  if (!summary.at("engine").is_string()) throw wrong("engine", "a text");
+  if (!summary.at("config").is_object()) throw wrong("config", "an object");
+  if (summary.contains("config_folder") && !summary["config_folder"].is_string()) throw wrong("config_folder", "a text");
+  if (summary.contains("removed_volume_mm3") && !summary["removed_volume_mm3"].is_number())
+    throw wrong("removed_volume_mm3", "a number");
+  const Json& flags = summary.at("flags");
+  if (!flags.is_array()) throw wrong("flags", "a list");
+  for (std::size_t i = 0; i < flags.size(); ++i) {
+    const Json& flag = flags[i];
+    const std::string at = "flags[" + std::to_string(i) + "]";
+    if (!flag.is_object()) throw wrong(at, "an object");
+    if (!flag.contains("part") || !(flag["part"].is_string() || flag["part"].is_null())) throw wrong(at + ".part", "a part's name");
+    if (!flag.contains("reason") || !flag["reason"].is_string()) throw wrong(at + ".reason", "a text");
+    for (const char* key : {"t0_s", "t1_s"})
+      if (!flag.contains(key) || !flag[key].is_number()) throw wrong(at + "." + key, "a number");
+    if (flag.contains("value") && !flag["value"].is_number()) throw wrong(at + ".value", "a number");
+    const Json* box = flag.contains("box_mm") ? &flag["box_mm"] : nullptr;
+    if (box == nullptr || !box->is_array() || box->size() != 6 ||
+        !std::all_of(box->begin(), box->end(), [](const Json& v) { return v.is_number(); }))
+      throw wrong(at + ".box_mm", "a list of 6 numbers");
+  }
+}
+
 Json read_summary(const fs::path& folder) {
   const fs::path path = folder / "summary.json";
   std::ifstream in(path);
   if (!in) throw core::InputError(folder.string() + ": not a results folder (no summary.json, no sweep.json)");
   Json summary = Json::parse(in, nullptr, false);
-  if (summary.is_discarded() || !summary.is_object() || !summary.contains("config") || !summary.contains("flags"))
+  if (summary.is_discarded() || !summary.is_object() || !summary.contains("config") || !summary.contains("flags") ||
+      !summary.contains("engine"))
     throw core::InputError(path.string() + ": does not read as a results summary");
-  if (summary.value("engine", "") != "voxel")
-    throw core::InputError(path.string() + ": a " + summary.value("engine", std::string("?")) +
+  check_summary_types(summary, path);
+  if (summary["engine"] != "voxel")
+    throw core::InputError(path.string() + ": a " + summary["engine"].get<std::string>() +
                            " result; refine re-runs the flags of voxel results");
   return summary;
 }
@@ -138,7 +169,8 @@ std::pair<std::size_t, std::size_t> refine_result(const fs::path& result, const 
   std::vector<core::Flag> flags;
   for (const Json& flag : flag_list) {
     core::Flag f;
-    f.part = static_cast<int>(part_index(refined_case.bit(), flag.at("part").get<std::string>(), result));
+    if (flag.at("part").is_string())
+      f.part = static_cast<int>(part_index(refined_case.bit(), flag.at("part").get<std::string>(), result));
     f.reason = flag.at("reason").get<std::string>();
     f.t0_s = flag.at("t0_s");
     f.t1_s = flag.at("t1_s");

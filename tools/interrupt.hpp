@@ -10,8 +10,9 @@ namespace bitsim::tools {
 /// From construction to destruction, SIGINT sets a process-wide flag instead of its usual
 /// action, and requested() returns true once it is set; the previous action is restored on
 /// destruction. A second Ctrl-C goes to the previous action (which ends the process, or makes
-/// Python raise KeyboardInterrupt), should a single step take too long. A process that started with SIGINT ignored (a background job of a script) is left
-/// ignoring it. Only one InterruptRequest may exist at a time.
+/// Python raise KeyboardInterrupt), should a single step take too long. A process that started
+/// with SIGINT ignored (a background job of a script) is left ignoring it. Only one
+/// InterruptRequest may exist at a time.
 class InterruptRequest {
 public:
   InterruptRequest();

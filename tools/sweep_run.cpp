@@ -98,7 +98,7 @@ Json earlier_summary(const fs::path& folder, const core::Config& config) {
   std::ifstream in(folder / "summary.json");
   if (!in) return nullptr;
   Json summary = Json::parse(in, nullptr, false);
-  if (summary.is_discarded() || !summary.is_object() || summary.value("engine", "") != "voxel" ||
+  if (summary.is_discarded() || !summary.is_object() || !summary.contains("engine") || summary["engine"] != "voxel" ||
       !summary.contains("config") || summary["config"] != config.resolved)
     return nullptr;
   return summary;

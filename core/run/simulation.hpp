@@ -24,7 +24,7 @@ public:
   /// A fractional count of work done (a sweep: whole sets done plus the running sets' parts);
   /// by default the whole part goes to on_step.
   virtual void on_progress(double done, std::size_t total) { on_step(static_cast<std::size_t>(done), total); }
-  /// Polled before each step; true stops the run with RunError("cancelled").
+  /// Polled before each step; true stops the run with Cancelled ("cancelled at step N ...").
   virtual bool cancelled() const { return false; }
 };
 

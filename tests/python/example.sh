@@ -6,6 +6,7 @@ example="$2"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cd "$work"
+"$python" -c "import matplotlib, numpy" 2> /dev/null || { echo "python.example: skipped, no matplotlib or NumPy"; exit 77; }
 "$python" "$example" graph.png > out.txt
 cat out.txt
 grep -Eq '^ +1 +10 ' out.txt || { echo "FAIL: no row for set 1 at 10 m/h" >&2; exit 1; }
@@ -18,5 +19,5 @@ if [ -n "${3:-}" ]; then
   sed -n '/^```python$/,/^```$/p' "$3" | sed '1d;$d' > readme.py
   [ -s readme.py ] || { echo "FAIL: no python block in $3" >&2; exit 1; }
   MPLBACKEND=Agg "$python" readme.py | tee readme.txt
-  grep -Eq '^\[ *[0-9.]+ +[0-9.]+\]$' readme.txt || { echo "FAIL: the README snippet printed no WOB pair" >&2; exit 1; }
+  grep -Fxq "$(sed -n 's|.*NumPy columns: \(\[.*\]\)$|\1|p' "$3")" readme.txt || { echo "FAIL: the README snippet printed other WOB than its comment says" >&2; exit 1; }
 fi

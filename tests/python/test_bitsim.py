@@ -10,7 +10,11 @@ import tempfile
 import time
 import unittest
 
-import numpy as np
+try:
+    import numpy as np
+except ImportError:  # ctest reads 77 as skipped
+    print("test_bitsim: skipped, no NumPy")
+    sys.exit(77)
 
 import bitsim
 
@@ -78,9 +82,18 @@ class Simulate(Scratch):
                                result.summary["removed_volume_mm3"], delta=1e-9 * result.summary["removed_volume_mm3"])
         self.assertAlmostEqual(float(np.mean(result.steps["wob_N"])), result.summary["loads"]["wob_N"]["mean"],
                                delta=1e-9 * abs(result.summary["loads"]["wob_N"]["mean"]))
-        for name, column in result.contacts.items():
-            if name in ("part", "role"):
-                self.assertTrue(all(isinstance(v, str) for v in column), name)
+        # The single cutter's substrate heel rubs the groove's outer wall: contact rows.
+        self.assertGreater(len(result.contacts["step"]), 0)
+        for name in ("part", "role"):
+            self.assertIsInstance(result.contacts[name], list)
+            self.assertTrue(all(isinstance(v, str) for v in result.contacts[name]), name)
+        # Typed by what the column is, not by its values: a table without rows (the default bit
+        # rubs nothing) has them too.
+        idle = bitsim.simulate(overrides=["voxel.size=1", "run.warmup_revolutions=0", "run.revolutions=0.01"])
+        self.assertEqual(len(idle.contacts["step"]), 0)
+        self.assertEqual(idle.contacts["step"].dtype, np.int64)
+        self.assertIsInstance(idle.contacts["part"], list)
+        self.assertEqual(idle.contacts["area_mm2"].dtype, np.float64)
 
     def test_a_dict_config_is_its_file(self):
         path = os.path.join(self.folder, "small.json")
@@ -104,8 +117,8 @@ class Simulate(Scratch):
         told = []
         result = bitsim.simulate(overrides=SMALL, progress=lambda done, total: told.append((done, total)))
         steps = result.summary["steps"]
-        self.assertEqual(told[-1], (steps, steps))
-        self.assertEqual([done for done, _ in told], sorted(done for done, _ in told))
+        self.assertEqual(told, [(i, steps) for i in range(1, steps + 1)])
+        self.assertTrue(all(isinstance(done, int) for done, _ in told))
 
     def test_an_exception_in_progress_stops_the_run_and_is_raised(self):
         told = []
@@ -119,18 +132,36 @@ class Simulate(Scratch):
             bitsim.simulate(overrides=SMALL, progress=progress)
         self.assertEqual(told[-1], 3)
 
+    def test_an_exception_at_the_last_step_is_raised(self):
+        def progress(done, total):
+            if done == total:
+                raise ZeroDivisionError("at the end")
+
+        with self.assertRaisesRegex(ZeroDivisionError, "at the end"):
+            bitsim.simulate(overrides=SMALL, progress=progress)
+
     def test_ctrl_c_stops_the_run_and_leaves_python_s_handler(self):
         def progress(done, total):
             if done == 2:
-                os.kill(os.getpid(), signal.SIGINT)
+                signal.raise_signal(signal.SIGINT)
 
         out = os.path.join(self.folder, "cancelled")
         with self.assertRaisesRegex(KeyboardInterrupt, r"cancelled at step 2 of \d+ \(t = [^)]+ s\); nothing written"):
             bitsim.simulate(overrides=SMALL, out=out, progress=progress)
         self.assertFalse(os.path.exists(os.path.join(out, "summary.json")))
-        self.assertIs(signal.getsignal(signal.SIGINT), signal.default_int_handler)
         with self.assertRaises(KeyboardInterrupt):  # Python's own handler again
-            os.kill(os.getpid(), signal.SIGINT)
+            signal.raise_signal(signal.SIGINT)
+            time.sleep(1)
+
+    def test_a_run_on_another_thread_leaves_ctrl_c_to_python(self):
+        import threading
+        seen = []
+        worker = threading.Thread(target=lambda: seen.append(bitsim.simulate(overrides=SMALL).summary["steps"]))
+        worker.start()
+        worker.join()
+        self.assertEqual(len(seen), 1)
+        with self.assertRaises(KeyboardInterrupt):
+            signal.raise_signal(signal.SIGINT)
             time.sleep(1)
 
     def test_the_exact_engine_is_the_command_line_s(self):
@@ -172,12 +203,16 @@ class Errors(Scratch):
             bitsim.load(self.folder)
 
     def test_a_failed_run_is_a_run_error(self):
-        # A results folder that is a file cannot be written: refused before the run.
+        # A results folder that is a file is refused before the run; one that cannot be made
+        # (under /proc, for root too) fails the run at its end.
         path = os.path.join(self.folder, "file")
         open(path, "w").close()
         with self.assertRaisesRegex(bitsim.InputError, "exists and is not a folder"):
             bitsim.simulate(overrides=SMALL, out=path)
-        self.assertTrue(issubclass(bitsim.RunError, RuntimeError))
+        with self.assertRaises(bitsim.RunError) as raised:
+            bitsim.simulate(overrides=SMALL, out="/proc/bitsim/run")
+        self.assertIsInstance(raised.exception, RuntimeError)
+        self.assertIn("/proc/bitsim/run", str(raised.exception))
 
 
 class Bit(unittest.TestCase):
@@ -207,6 +242,7 @@ class Sweep(Scratch):
         self.assertEqual(len(sweep), 4)
         self.assertEqual(sweep.table["status"], ["ok"] * 4)
         self.assertEqual(told[-1], (4.0, 4))
+        self.assertTrue(all(isinstance(done, float) for done, _ in told))
         self.assertTrue(all(0 <= done <= total for done, total in told))
         cli_out = os.path.join(self.folder, "cli")
         cli("sweep", "--quiet", *set_arguments(SMALL), "--grid", "motion.rpm=60,120", "--grid", "motion.rop=10:30:2",
@@ -223,6 +259,12 @@ class Sweep(Scratch):
         self.assertEqual(fourth.summary["loads"]["wob_N"]["mean"], sweep.table["wob_N_mean"][3])
         with self.assertRaisesRegex(bitsim.InputError, "no set 5"):
             sweep.result(5)
+        self.assertTrue(os.path.isabs(sweep.folder))
+
+    def test_numpy_values_make_a_grid(self):
+        out = os.path.join(self.folder, "numpy")
+        sweep = bitsim.sweep(overrides=SMALL, grid={"motion.rpm": np.array([60, 120])}, out=out)
+        np.testing.assert_array_equal(sweep.table["motion.rpm"], [60, 120])
 
     def test_a_dict_config_is_its_own_sweep(self):
         out = os.path.join(self.folder, "dict")
