@@ -97,7 +97,11 @@ Result simulate(const py::object& config, const std::string& engine, const std::
                 const py::object& out, const py::object& progress) {
   const core::WallClock::time_point started = core::WallClock::now();
   const auto kind = engines::engine_kind(engine);
-  if (!kind) throw core::InputError("engine '" + engine + "': choose voxel or brep");
+  if (!kind) {
+    std::string names;
+    for (const std::string& name : engines::engine_names()) names += (names.empty() ? "" : " or ") + name;
+    throw core::InputError("engine '" + engine + "': choose " + names);
+  }
   const tools::CaseArguments arguments = case_arguments(config, overrides);
   std::string folder;
   if (!out.is_none()) {

@@ -2,6 +2,7 @@
 #include "tools/interrupt.hpp"
 
 #include <atomic>
+#include <csignal>
 
 namespace bitsim::tools {
 namespace {
@@ -11,8 +12,9 @@ namespace {
 std::atomic<bool> interrupted{false};
 static_assert(std::atomic<bool>::is_always_lock_free, "the SIGINT flag must be lock-free");
 
-// The action before ours, for the handler to hand a second Ctrl-C to. Set before our handler is
-// installed and not changed while it is.
+// The action before ours: the handler hands a second Ctrl-C to it, and the destructor puts it
+// back. Set before our handler is installed and not changed while it is (one InterruptRequest
+// at a time).
 struct sigaction previous_action {};
 
 extern "C" void on_interrupt(int signal) {
@@ -29,8 +31,7 @@ InterruptRequest::InterruptRequest() {
   interrupted.store(false, std::memory_order_relaxed);
   // A process started with SIGINT ignored keeps ignoring it, as the shell intended: Ctrl-C at
   // the terminal is not meant for it.
-  if (::sigaction(SIGINT, nullptr, &previous_) != 0 || previous_.sa_handler == SIG_IGN) return;
-  previous_action = previous_;
+  if (::sigaction(SIGINT, nullptr, &previous_action) != 0 || previous_action.sa_handler == SIG_IGN) return;
   struct sigaction action {};
   action.sa_handler = on_interrupt;
   sigemptyset(&action.sa_mask);
@@ -38,7 +39,7 @@ InterruptRequest::InterruptRequest() {
 }
 
 InterruptRequest::~InterruptRequest() {
-  if (handler_installed_) ::sigaction(SIGINT, &previous_, nullptr);
+  if (handler_installed_) ::sigaction(SIGINT, &previous_action, nullptr);
 }
 
 bool InterruptRequest::requested() const { return interrupted.load(std::memory_order_relaxed); }

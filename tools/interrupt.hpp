@@ -3,8 +3,6 @@
 /// @brief Ctrl-C (SIGINT) as a request to stop a run rather than the end of the process, for
 /// the command line's progress bar and the Python module alike.
 
-#include <csignal>
-
 namespace bitsim::tools {
 
 /// From construction to destruction, SIGINT sets a process-wide flag instead of its usual
@@ -24,7 +22,6 @@ public:
   bool requested() const;
 
 private:
-  struct sigaction previous_ {};
   bool handler_installed_ = false;
 };
 
