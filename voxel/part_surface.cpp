@@ -10,6 +10,23 @@
 namespace bitsim::voxel {
 namespace {
 
+// The part of convex `polygon` [0, n) (in a plane holding `keep` and `other`) nearer `keep`
+// than `other`; returns its corner count, at most one more than before.
+int clip_nearer(Outline& polygon, int n, const core::Vec3& keep, const core::Vec3& other) {
+  const core::Vec3 normal = other - keep, middle = 0.5 * (keep + other);
+  Outline out;
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const core::Vec3& p = polygon[k];
+    const core::Vec3& q = polygon[(k + 1) % n];
+    const double sp = (p - middle).dot(normal), sq = (q - middle).dot(normal);
+    if (sp <= 0) out[m++] = p;
+    if ((sp < 0) != (sq < 0) && sp != sq) out[m++] = p + (sp / (sp - sq)) * (q - p);
+  }
+  polygon = out;
+  return m;
+}
+
 // The sample points of triangle (a, b, c): on rows parallel to its longest edge, `spacing`
 // apart both ways.
 class TriangleRows {
@@ -33,22 +50,53 @@ public:
     return n;
   }
 
-  // Each point carries the area of its share of its row, so the weights sum to the triangle's
-  // area exactly. Rows rather than a subdivision keep long slivers (cylinder-side facets) at
-  // about one point per spacing squared.
+  // Each point carries the area of its share of its row (its cell), so the weights sum to the
+  // triangle's area exactly. Rows rather than a subdivision keep long slivers (cylinder-side
+  // facets) at about one point per spacing squared.
   template <class Emit>
   void emit(const Emit& point) const {
     for (int j = 0; j < rows_; ++j) {
-      // The chord at fraction v runs from p0 + v (p2 - p0) to p1 + v (p2 - p1).
       const double v0 = double(j) / rows_, v1 = double(j + 1) / rows_, v = middle(j);
       const double row_area = area_ * ((1 - v0) * (1 - v0) - (1 - v1) * (1 - v1));
-      const core::Vec3 from = p0_ + v * (p2_ - p0_), to = p1_ + v * (p2_ - p1_);
       const int count = row_count(j);
-      for (int i = 0; i < count; ++i) point(from + ((i + 0.5) / count) * (to - from), row_area / count);
+      for (int i = 0; i < count; ++i) point(at((i + 0.5) / count, v), row_area / count);
     }
   }
 
+  // The part of the triangle nearer the sample at `point` than its neighbours on its row and the
+  // rows either side (three each), as a convex polygon; returns its corner count. It holds the
+  // part nearer the sample than any other sample of the triangle, so the regions of the
+  // triangle's samples cover it.
+  int nearest_region(const core::Vec3& point, Outline& corners) const {
+    // point - p0 = a (p1 - p0) + b (p2 - p0): the sample is at fraction a / (1 - b) of the chord
+    // at fraction b, the middle of its share of its row both ways.
+    const core::Vec3 e1 = p1_ - p0_, e2 = p2_ - p0_, d = point - p0_;
+    const double e11 = e1.dot(e1), e12 = e1.dot(e2), e22 = e2.dot(e2), d1 = d.dot(e1), d2 = d.dot(e2);
+    const double det = e11 * e22 - e12 * e12;
+    const double a = (d1 * e22 - d2 * e12) / det, b = (d2 * e11 - d1 * e12) / det;
+    const int j = std::clamp(static_cast<int>(std::floor(b * rows_)), 0, rows_ - 1);
+    const double t = a / (1 - b);
+    int n = 3;
+    corners[0] = p0_, corners[1] = p1_, corners[2] = p2_;
+    for (int row = std::max(0, j - 1); row <= std::min(rows_ - 1, j + 1); ++row) {
+      const int count = row_count(row);
+      const int nearest = std::clamp(static_cast<int>(std::floor(t * count)), 0, count - 1);
+      for (int k = std::max(0, nearest - 1); k <= std::min(count - 1, nearest + 1); ++k) {
+        const core::Vec3 other = at((k + 0.5) / count, middle(row));
+        if ((other - point).squaredNorm() < 1e-18) continue;  // the sample itself
+        n = clip_nearer(corners, n, point, other);
+      }
+    }
+    return n;
+  }
+
 private:
+  // The point at fraction t of the chord at fraction v, which runs from p0 + v (p2 - p0) to
+  // p1 + v (p2 - p1).
+  core::Vec3 at(double t, double v) const {
+    const core::Vec3 from = p0_ + v * (p2_ - p0_), to = p1_ + v * (p2_ - p1_);
+    return from + t * (to - from);
+  }
   double middle(int j) const { return 0.5 * (double(j) / rows_ + double(j + 1) / rows_); }
   int row_count(int j) const {
     const double v = middle(j);  // the chord there is (1 - v) * length long
@@ -157,6 +205,11 @@ PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_m
   for (SampleBlock& block : surface.blocks)
     bound(block, surface.sub_blocks[block.begin].begin, surface.sub_blocks[block.end - 1].end);
   return surface;
+}
+
+int nearest_region(const PartSurface& surface, const SurfaceSample& sample, Outline& corners) {
+  const std::array<core::Vec3, 3>& t = surface.triangles[sample.facet];
+  return TriangleRows(t[0], t[1], t[2], surface.spacing_mm).nearest_region(sample.point, corners);
 }
 
 }  // namespace bitsim::voxel

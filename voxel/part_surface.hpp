@@ -46,4 +46,13 @@ struct PartSurface {
 PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_mm, double sub_block_mm,
                               int per_side);
 
+/// The corners of a convex polygon in a triangle's plane: the triangle's 3, and one more for each
+/// of the at most 9 neighbours nearest_region clips it by.
+using Outline = std::array<core::Vec3, 12>;
+
+/// The part of `sample`'s triangle nearer it than its neighbouring samples there (frame B, a
+/// convex polygon of the returned number of corners): the surface it speaks for in the near-miss
+/// test (contact.cpp). The regions of a triangle's samples cover it.
+int nearest_region(const PartSurface& surface, const SurfaceSample& sample, Outline& corners);
+
 }  // namespace bitsim::voxel

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "voxel/level_set.hpp"
 
@@ -63,6 +64,24 @@ public:
       misfit = std::max(misfit, std::abs(value[n] - mean - slope.dot(offset)));
     }
     return misfit;
+  }
+
+  /// A distance from `world` to the rock that the voxels prove: the most any of the 4 x 4 x 4
+  /// voxels about it (the cell holding it and one more each way) leaves, its value less how far
+  /// it is (the distance is 1-Lipschitz), mm. Sound wherever the voxels do not overstate the
+  /// distance, as the rock's do not in air (docs/voxel-engine.md, "Flags"); unlike the
+  /// interpolation it does not read over at a sharp edge of the rock.
+  double proven_distance(const core::Vec3& world) {
+    const double x = world.x() * inverse_h_, y = world.y() * inverse_h_, z = world.z() * inverse_h_;
+    const int i = static_cast<int>(std::floor(x)) - 1, j = static_cast<int>(std::floor(y)) - 1,
+              k = static_cast<int>(std::floor(z)) - 1;
+    double proven = -std::numeric_limits<double>::infinity();
+    for (int n = 0; n < 64; ++n) {
+      const int a = n >> 4, b = (n >> 2) & 3, c = n & 3;
+      const double dx = x - (i + a), dy = y - (j + b), dz = z - (k + c);
+      proven = std::max(proven, voxel(i + a, j + b, k + c) - h_ * std::sqrt(dx * dx + dy * dy + dz * dz));
+    }
+    return proven;
   }
 
   const Grid::ConstAccessor& accessor() const { return accessor_; }

@@ -11,6 +11,9 @@
 //   - false flags: of the voxel engine's flags (part, step, reason), the share the exact engine
 //     contradicts (a contact flag where it finds no penetration of 0.01 mm, a chip or sliver
 //     flag where the part removed nothing);
+//   - recall and false flags again at the exact engine's window ends only, where it measures its
+//     contact parts against the rock of that step: within a window it measures them against the
+//     rock the whole window leaves, and misses what the window's later cuts take away;
 //   - the time ratio exact / voxel.
 // Usage: bitsim_engine_accuracy [--csv FILE] [--sizes 0.5,0.25,0.1] [CASE...]
 //   cases: cut0, cut20 (straight cuts, no rake and 20 deg), single (single-cutter helix),
@@ -88,6 +91,7 @@ struct Run {
   core::Bit bit;
   core::RunResult result;
   double seconds = 0;
+  std::size_t window_steps = 1;  ///< the engine's steps per window (the exact engine's measure at their ends)
 };
 
 Run simulate(const Case& c, const std::string& engine_name, const std::vector<std::string>& settings) {
@@ -101,6 +105,7 @@ Run simulate(const Case& c, const std::string& engine_name, const std::vector<st
   const auto t0 = std::chrono::steady_clock::now();
   r.result = core::run_simulation(run_case, *engine);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.window_steps = std::max<std::size_t>(1, engine->window_steps(run_case.motion(), r.result.schedule));
   return r;
 }
 
@@ -112,6 +117,9 @@ struct Row {
   double contact_volume_error = NAN, contact_area_error = NAN;
   std::size_t exact_contacts = 0, recalled = 0;
   std::size_t flags = 0, false_flags = 0;
+  // The same at the exact engine's window ends only, where its contact parts meet the rock of
+  // that very step (within a window they meet the rock the window leaves: exact-engine.md).
+  std::size_t end_contacts = 0, end_recalled = 0, end_flags = 0, end_false_flags = 0;
   std::map<std::string, std::pair<std::size_t, std::size_t>> by_kind;  ///< "reason on role": flags, false ones
   double voxel_s = 0, exact_s = 0;
 };
@@ -137,6 +145,7 @@ Row compare(const std::string& name, double size, const Run& voxel, const Run& e
   double contact_volume_difference = 0, contact_volume = 0, contact_area_difference = 0, contact_area = 0;
   for (std::size_t k = 0; k < vs.size(); ++k) {
     if (!vs[k].measured) continue;
+    const bool window_end = (k + 1) % exact.window_steps == 0 || k + 1 == vs.size();
     // Which parts the voxel engine flagged at this step, by reason.
     std::map<int, std::set<std::string>> flagged;
     for (const core::Flag& flag : vs[k].interactions.flags) flagged[flag.part].insert(flag.reason);
@@ -152,8 +161,11 @@ Row compare(const std::string& name, double size, const Run& voxel, const Run& e
         contact_area_difference += std::abs(v.contact.area_mm2 - e.contact.area_mm2);
         contact_area += e.contact.area_mm2;
         if (e.contact.max_penetration_mm >= threshold_mm) {
+          const bool recalled = v.contact.area_mm2 > 0 || flagged.count(static_cast<int>(p)) > 0;
           ++row.exact_contacts;
-          row.recalled += v.contact.area_mm2 > 0 || flagged.count(static_cast<int>(p)) > 0;
+          row.recalled += recalled;
+          row.end_contacts += window_end;
+          row.end_recalled += window_end && recalled;
         }
       }
       const auto it = flagged.find(static_cast<int>(p));
@@ -163,6 +175,8 @@ Row compare(const std::string& name, double size, const Run& voxel, const Run& e
         const bool confirmed = contact_reason(reason) ? e.contact.max_penetration_mm >= threshold_mm
                                                       : e.cut.removed_volume_mm3 > 0;
         row.false_flags += !confirmed;
+        row.end_flags += window_end;
+        row.end_false_flags += window_end && !confirmed;
         auto& kind = row.by_kind[reason + " on " + core::to_string(voxel.bit.parts[p].role)];
         ++kind.first;
         kind.second += !confirmed;
@@ -231,7 +245,8 @@ int main(int argc, char** argv) {
 
   std::vector<Row> rows;
   std::printf("| case | voxel mm | volume err %% | cutter err mean / max %% | contact vol err %% | contact area err %% "
-              "| recall %% | false flags %% | voxel s | exact s | exact/voxel |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "| recall %% | false flags %% | at window ends: recall %% | false flags %% | voxel s | exact s | exact/voxel |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   int failed = 0;
   for (const Case& c : cases) {
     Run exact;
@@ -245,11 +260,13 @@ int main(int argc, char** argv) {
     for (const double size : sizes) {
       const Run voxel = simulate(c, "voxel", {"voxel.size=" + std::to_string(size)});
       const Row row = compare(c.name, size, voxel, exact, brep::real_contact_penetration_mm(c.exact_tolerance_mm));
-      std::printf("| %s | %.2f | %s | %s / %s | %s | %s | %s | %s | %.2f | %.1f | %.0f |\n", row.name.c_str(), size,
-                  percent(row.volume_error).c_str(), percent(row.cutter_error_mean).c_str(),
+      std::printf("| %s | %.2f | %s | %s / %s | %s | %s | %s | %s | %s | %s | %.2f | %.1f | %.0f |\n", row.name.c_str(),
+                  size, percent(row.volume_error).c_str(), percent(row.cutter_error_mean).c_str(),
                   percent(row.cutter_error_max).c_str(), percent(row.contact_volume_error).c_str(),
                   percent(row.contact_area_error).c_str(), ratio(row.recalled, row.exact_contacts).c_str(),
-                  ratio(row.false_flags, row.flags).c_str(), row.voxel_s, row.exact_s, row.exact_s / row.voxel_s);
+                  ratio(row.false_flags, row.flags).c_str(), ratio(row.end_recalled, row.end_contacts).c_str(),
+                  ratio(row.end_false_flags, row.end_flags).c_str(), row.voxel_s, row.exact_s,
+                  row.exact_s / row.voxel_s);
       std::fflush(stdout);
       // Which flags the exact engine does not confirm, on stderr beside the table.
       std::fprintf(stderr, "%s at %.2f mm, flags false / all:", row.name.c_str(), size);
@@ -262,12 +279,15 @@ int main(int argc, char** argv) {
     std::ofstream out(csv_path);
     core::CsvWriter csv(out, {"case", "voxel_mm", "volume_error", "cutter_error_mean", "cutter_error_max",
                               "contact_volume_error", "contact_area_error", "exact_contacts", "recalled", "flags",
-                              "false_flags", "voxel_s", "exact_s"});
+                              "false_flags", "end_contacts", "end_recalled", "end_flags", "end_false_flags",
+                              "voxel_s", "exact_s"});
     for (const Row& r : rows) {
       csv.text(r.name).number(r.size_mm).number(r.volume_error).number(r.cutter_error_mean).number(r.cutter_error_max);
       csv.number(r.contact_volume_error).number(r.contact_area_error);
       csv.count(static_cast<long long>(r.exact_contacts)).count(static_cast<long long>(r.recalled));
       csv.count(static_cast<long long>(r.flags)).count(static_cast<long long>(r.false_flags));
+      csv.count(static_cast<long long>(r.end_contacts)).count(static_cast<long long>(r.end_recalled));
+      csv.count(static_cast<long long>(r.end_flags)).count(static_cast<long long>(r.end_false_flags));
       csv.number(r.voxel_s).number(r.exact_s);
       csv.end_row();
     }

@@ -3,8 +3,12 @@
 #include "voxel/contact.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
+#include <random>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <openvdb/tools/Interpolation.h>
@@ -233,6 +237,128 @@ TEST(VoxelContact, RockSamplerMatchesTheTreeInterpolation) {
       ASSERT_NEAR(sampler(p), expected, 1e-6) << "at " << p.transpose();
     }
   EXPECT_GT(n, 1000);
+}
+
+// Rock that is a wedge, the intersection of two half-spaces n . x < d (unit n), its voxels
+// holding what carving leaves them: the larger of the two planes' signed distances, exact in the
+// rock and short of the distance in air beside the edge.
+struct Wedge {
+  core::Vec3 n1, n2;
+  double d1, d2;
+  double carved(const core::Vec3& x) const { return std::max(n1.dot(x) - d1, n2.dot(x) - d2); }
+  // The exact distance from x (in air) to the wedge: to a face where x projects onto it, else to
+  // the edge.
+  double distance(const core::Vec3& x) const {
+    const core::Vec3 onto1 = x - (n1.dot(x) - d1) * n1, onto2 = x - (n2.dot(x) - d2) * n2;
+    double best = std::numeric_limits<double>::infinity();
+    if (n2.dot(onto1) <= d2 + 1e-12) best = std::min(best, std::abs(n1.dot(x) - d1));
+    if (n1.dot(onto2) <= d1 + 1e-12) best = std::min(best, std::abs(n2.dot(x) - d2));
+    // The edge: the line where both planes hold.
+    const core::Vec3 axis = n1.cross(n2).normalized();
+    const double c = n1.dot(n2);
+    const core::Vec3 on_edge = ((d1 - c * d2) * n1 + (d2 - c * d1) * n2) / (1 - c * c);
+    const core::Vec3 off = x - on_edge;
+    return std::min(best, (off - off.dot(axis) * axis).norm());
+  }
+  Grid::Ptr grid(int half_width) const {
+    Grid::Ptr g = Grid::create(static_cast<float>(3 * h));
+    auto acc = g->getAccessor();
+    for (int i = -half_width; i <= half_width; ++i)
+      for (int j = -half_width; j <= half_width; ++j)
+        for (int k = -half_width; k <= half_width; ++k) {
+          const double value = std::clamp(carved(core::Vec3(i, j, k) * h), -3 * h, 3 * h);
+          acc.setValue(Coord(i, j, k), static_cast<float>(value));
+        }
+    return g;
+  }
+};
+
+TEST(VoxelContact, TheProvenDistanceNeverExceedsTheDistanceToASharpEdge) {
+  // Random wedges, interior angles 20 - 175 deg, any orientation, the edge anywhere near the
+  // origin: at points in air within two voxels of the edge, where the interpolation reads over,
+  // the proven distance stays at or below the true one.
+  std::mt19937 random(20261224);
+  std::uniform_real_distribution<double> unit(-1, 1), angle(20, 175);
+  const auto direction = [&] {
+    core::Vec3 v;
+    do v = core::Vec3(unit(random), unit(random), unit(random));
+    while (v.norm() < 0.1 || v.norm() > 1);
+    return core::Vec3(v.normalized());
+  };
+  int over_read = 0, tested = 0;
+  for (int w = 0; w < 200; ++w) {
+    const core::Vec3 n1 = direction();
+    core::Vec3 across = direction();
+    across = (across - across.dot(n1) * n1).normalized();
+    // Normals (180 deg - interior angle) apart.
+    const double turn = (180 - angle(random)) * core::deg;
+    const core::Vec3 n2 = std::cos(turn) * n1 + std::sin(turn) * across;
+    const core::Vec3 apex = 0.5 * h * core::Vec3(unit(random), unit(random), unit(random));
+    const Wedge wedge{n1, n2, n1.dot(apex), n2.dot(apex)};
+    const Grid::Ptr rock = wedge.grid(10);
+    RockSampler sampler(*rock, frame());
+    for (int p = 0; p < 50; ++p) {
+      const core::Vec3 x = apex + 2 * h * core::Vec3(unit(random), unit(random), unit(random));
+      const double truth = wedge.distance(x);
+      if (wedge.carved(x) <= 0 || truth > 2 * h) continue;  // in the rock, or far from the edge
+      ++tested;
+      EXPECT_LE(sampler.proven_distance(x), truth + 1e-6) << "wedge " << w << " at " << x.transpose();
+      over_read += sampler(x) > truth + 0.05 * h;
+    }
+  }
+  EXPECT_GT(tested, 3000);
+  EXPECT_GT(over_read, 50);  // the interpolation alone does read over there
+}
+
+TEST(VoxelContact, TheProvenDistanceNearPlaneRockIsWithinHalfAVoxelOfIt) {
+  // Above plane rock the interpolation is exact; what the voxels prove is less by the distance
+  // to the voxel of the 4 x 4 x 4 about the point that lines up best with the normal.
+  RockSampler sampler(rock(), frame());
+  for (double x = -1.3; x < 1.3; x += 0.0731)
+    for (double z = 0.01; z < 0.5; z += 0.0577) {
+      const core::Vec3 p(x, 0.37 * x - 0.2, z);
+      EXPECT_LE(sampler.proven_distance(p), z + 1e-6);
+      EXPECT_GE(sampler.proven_distance(p), z - 0.5 * h);
+    }
+}
+
+TEST(VoxelContact, EveryPointOfATriangleLiesInTheNearestRegionOfItsNearestSample) {
+  // A regular triangle, a long sliver and a needle: what the near-miss test takes a sample to
+  // stand for covers every point of its triangle that no other sample there is nearer.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const std::vector<std::array<core::Vec3, 3>> triangles = {
+      {core::Vec3(0, 0, 0), core::Vec3(3, 0, 0), core::Vec3(1.2, 2.5, 0.3)},
+      {core::Vec3(0, 0, 0), core::Vec3(10, 0, 0), core::Vec3(9.7, 0.4, 0)},
+      {core::Vec3(0, 0, 0), core::Vec3(0.2, 8, 1), core::Vec3(0.1, 0, 0.05)}};
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const auto& [a, b, c] = triangles[t];
+    core::TriangleMesh mesh;
+    mesh.vertices = {a, b, c};
+    mesh.triangles = {{0, 1, 2}};
+    const PartSurface surface = make_part_surface(mesh, 0.375, 1.0, 2);
+    ASSERT_GT(surface.samples.size(), 3u);
+    const core::Vec3 normal = (b - a).cross(c - a).normalized();
+    for (int p = 0; p < 2000; ++p) {
+      double u = unit(random), v = unit(random);
+      if (u + v > 1) u = 1 - u, v = 1 - v;
+      const core::Vec3 y = a + u * (b - a) + v * (c - a);
+      const SurfaceSample* nearest = &surface.samples[0];
+      for (const SurfaceSample& s : surface.samples)
+        if ((s.point - y).squaredNorm() < (nearest->point - y).squaredNorm()) nearest = &s;
+      Outline corners;
+      const int count = nearest_region(surface, *nearest, corners);
+      ASSERT_GE(count, 3);
+      // Inside the convex polygon: on the inner side of each of its edges.
+      double orientation = 0;
+      for (int k = 0; k < count; ++k)
+        orientation += (corners[k] - nearest->point).cross(corners[(k + 1) % count] - nearest->point).dot(normal);
+      for (int k = 0; k < count; ++k) {
+        const double side = (corners[(k + 1) % count] - corners[k]).cross(y - corners[k]).dot(normal);
+        EXPECT_GE(side * (orientation > 0 ? 1 : -1), -1e-9) << "triangle " << t << " at " << y.transpose();
+      }
+    }
+  }
 }
 
 TEST(VoxelContact, PatchesAreTheConnectedComponentsOfTheContactCells) {
