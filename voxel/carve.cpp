@@ -405,15 +405,7 @@ private:
 
   // A voxel the sweep changes: its new value and what it adds to the chip's measures.
   void record(const Coord& ijk, float phi_old, const SweepPoint& sp) {
-    const core::Vec3 x = frame_.centre(ijk);
     const float phi_new = static_cast<float>(std::min<double>(bg_, -sp.phi));
-    out_.box.extend(x);
-    // Region and normal of the table surface nearest this voxel, at the nearest pose.
-    const core::CutterRegion region = sweep_.sdf->region(sp.segment);
-    // The gradient is in the table's frame at parameter s of the chord: turned into the world
-    // by the nearer of the chord's two poses (at s = 1, the one it was taken at).
-    const std::size_t pose = static_cast<std::size_t>(sp.interval) + (sp.s >= 0.5 ? 1 : 0);
-    const core::Vec3 outward = -(sweep_.table_to_world[pose].rotation * sp.gradient);
     // The changes' buffer was last written a step ago and is out of the cache by now: its lines
     // are asked for a few ahead of the writes, which would otherwise wait for each in turn. The
     // fields are written in place: a change built aside and copied in is read back before its
@@ -424,7 +416,16 @@ private:
     change.ijk = ijk;
     change.phi_old = phi_old;
     change.phi_new = phi_new;
+    if (!sweep_.measure_chip) return;
+    const core::Vec3 x = frame_.centre(ijk);
+    out_.box.extend(x);
+    // Region and normal of the table surface nearest this voxel, at the nearest pose.
+    const core::CutterRegion region = sweep_.sdf->region(sp.segment);
     change.region = static_cast<std::uint8_t>(region);
+    // The gradient is in the table's frame at parameter s of the chord: turned into the world
+    // by the nearer of the chord's two poses (at s = 1, the one it was taken at).
+    const std::size_t pose = static_cast<std::size_t>(sp.interval) + (sp.s >= 0.5 ? 1 : 0);
+    const core::Vec3 outward = -(sweep_.table_to_world[pose].rotation * sp.gradient);
     const SmoothedIndicator after = smoothed_indicator(phi_new, eps_);
     const double dv = (inside_fraction(phi_old, eps_) - after.inside) * voxel_volume_;
     if (dv > 0) {

@@ -61,6 +61,10 @@ struct TableSweep {
   std::vector<RigidMap> world_to_table;  ///< one per substep boundary
   std::vector<RigidMap> table_to_world;
   core::Box world_box;                   ///< of the table over the step
+  /// False: only the rock is carved (a warm-up step's, which nothing measures): the changes are
+  /// found and recorded as ever, but not their chip's measures (volumes, regions, centroid,
+  /// normal, depth, box), which stay empty.
+  bool measure_chip = true;
 };
 
 /// Computes (without changing `rock`) the carving of `sweep` in `rock` into `out`, whose

@@ -223,7 +223,7 @@ private:
     const core::Vec3 down_b = rotation_.transpose() * (gradient.dot(n) * n - gradient);
     double fall = 0;
     for (int k = 0; k < count; ++k) fall = std::max(fall, down_b.dot(corners[k] - centre));
-    fall = std::min(fall, most_fall);
+    fall = count >= 3 ? std::min(fall, most_fall) : most_fall;  // no polygon left to read: the cap alone
     const core::Vec3 x = world(centre);
     if (phi - fall > std::min(edge_overread_mm_, rock_phi_.misfit_from_plane(x))) return true;
     if (rock_phi_.proven_distance(x) - fall > 0) return true;

@@ -223,12 +223,17 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
 
   // Cutters' pieces: carve in parallel against the rock of the step's start, then write the
   // carvings as if in part order.
+  // A warm-up step only takes its rock out (voxel.warmup): it builds the hole the measured steps
+  // cut, and no result reads its records; neither its chips, its slivers nor the contact parts
+  // are measured.
+  const bool only_carve = !span.measured && !m.options.measure_warmup;
   std::vector<Carving>& carvings = m.carvings;
   carvings.resize(m.pieces.size());
   tbb::parallel_for(std::size_t(0), m.pieces.size(), [&](std::size_t i) {
     const PieceState& piece = m.pieces[i];
     TableSweep sweep;
     sweep.sdf = piece.sdf.get();
+    sweep.measure_chip = !only_carve;
     for (const core::Pose& pose : span.poses) {
       const core::Pose to_world = pose * m.cutters[piece.cutter].table_in_b;
       sweep.table_to_world.emplace_back(to_world);
@@ -247,10 +252,6 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
     m.work.cells_tested += carving.voxels_tested;
     m.work.distance_evaluations += carving.table_evaluations;
   }
-  // A warm-up step only takes its rock out (voxel.warmup): it builds the hole the measured steps
-  // cut, and no result reads its records; neither its chips, its slivers nor the contact parts
-  // are measured.
-  const bool only_carve = !span.measured && !m.options.measure_warmup;
   if (!only_carve) {
     for (const CutterState& c : m.cutters) {
       const core::CutRecord cut = cutter_cut(carvings, c.first_piece, c.end_piece);

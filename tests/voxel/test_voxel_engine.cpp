@@ -182,6 +182,37 @@ TEST(VoxelEngine, SteadyHelixConservesVolume) {
   EXPECT_NEAR(r.measured_volume, expected, 0.02 * expected);
 }
 
+TEST(VoxelEngine, AWarmUpThatOnlyCarvesLeavesTheSameRockAsOneMeasured) {
+  // voxel.warmup=remove carves the warm-up's rock without measuring its chips: the measured
+  // revolution that follows is the same to the last bit as after a measured warm-up.
+  const std::vector<std::string> base = {"voxel.size=1.0", "run.step_deg=6", "run.warmup_revolutions=0.5",
+                                         "run.revolutions=0.5"};
+  std::vector<std::string> measured = base, removed = base;
+  measured.push_back("voxel.warmup=measure");
+  removed.push_back("voxel.warmup=remove");
+  const SimulatedCase a = simulate(measured), b = simulate(removed);
+  ASSERT_EQ(a.result.steps.size(), b.result.steps.size());
+  int compared = 0;
+  for (std::size_t k = 0; k < a.result.steps.size(); ++k) {
+    const core::StepResult& s = a.result.steps[k];
+    EXPECT_EQ(s.interactions.recorded, true);
+    if (!s.measured) {
+      EXPECT_FALSE(b.result.steps[k].interactions.recorded);
+      continue;
+    }
+    for (std::size_t p = 0; p < s.interactions.parts.size(); ++p) {
+      const core::Interaction& x = s.interactions.parts[p];
+      const core::Interaction& y = b.result.steps[k].interactions.parts[p];
+      EXPECT_EQ(x.cut.removed_volume_mm3, y.cut.removed_volume_mm3) << "step " << k << " part " << p;
+      EXPECT_EQ(x.cut.depth_mm, y.cut.depth_mm) << "step " << k << " part " << p;
+      EXPECT_EQ(x.contact.overlap_volume_mm3, y.contact.overlap_volume_mm3) << "step " << k << " part " << p;
+      compared += x.cut.removed_volume_mm3 > 0;
+    }
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_GT(a.measured_volume, 0);
+}
+
 // The sweep removes no rock where the cutter never goes: after a single-cutter helix on flat
 // rock, the surface below z = 0 lies inside the annulus the cutter reaches.
 TEST(VoxelEngine, RemovesNothingBeyondTheCuttersReach) {
