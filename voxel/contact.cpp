@@ -12,8 +12,8 @@ namespace bitsim::voxel {
 namespace {
 
 constexpr double resolution_floor = core::contact_resolution_voxels;
-constexpr double deepest_march_mm = 50;
-constexpr int patch_splits = 2;  // how many times the near-miss test splits a patch it cannot clear whole    // a buried surface point deeper than this is reported at this depth
+constexpr double deepest_march_mm = 50;    // a buried surface point deeper than this is reported at this depth
+constexpr int patch_splits = 2;  // how many times over the near-miss test splits a patch it cannot clear whole
 
 // A surface sample in contact: its facet, area and point (B).
 struct FacetSample {
@@ -184,17 +184,16 @@ private:
   // - the interpolation itself, exact where the rock is plane on the scale of a few voxels and
   //   over by up to half a cell's face diagonal at a sharp edge of it through the middle of a
   //   cell (the ridges left between kerfs are such edges). The voxels about x bound it: it is
-  //   at most how far they stray from their best plane (RockSampler::misfit_from_plane). Or the
-  //   interpolation is set aside for the distance the voxels prove (RockSampler::
-  //   proven_distance), which does not read over at an edge. Each is only read where the
-  //   cheaper tests before it leave the answer open;
+  //   at most how far they stray from their best plane. Or the interpolation is set aside for
+  //   the distance the voxels prove, which does not read over at an edge (both
+  //   RockSampler::Block, read only where the cheaper test before it leaves the answer open);
   // - the surface between samples, which nears the rock at the rate the distance falls along
   //   it: to first order, down to the lowest corner of the part of the triangle nearer this
   //   sample than its neighbours (nearest_region), and never further than a spacing or than
   //   where the triangle ends that way (a pad's side face nears the wall only as far as its
   //   edge).
   // The surface is clear where phi less both is positive, if need be piece by piece
-  // (clear_patch). Where it is not, the reading counts as the part's clearance (the near miss's
+  // (pieces_clear). Where it is not, the reading counts as the part's clearance (the near miss's
   // value and box), wherever in the band it lies. `gradient` is the distance's, read with phi.
   bool clear_about(const core::Vec3& x, double phi, const core::Vec3& gradient, const SurfaceSample& sample) {
     if (phi <= 0) return noted_near(x, phi);
@@ -207,36 +206,48 @@ private:
       fall = rate * std::min(surface_.spacing_mm, run_within(surface_.triangles[sample.facet], sample, toward_b));
     }
     if (phi - fall > edge_overread_mm_) return true;
+    const RockSampler::Block voxels = rock_phi_.block(x);
+    if (clears(phi, fall, voxels)) return true;
     Outline corners;
     const int count = nearest_region(surface_, sample, corners);
-    if (clear_patch(sample.point, phi, gradient, n, corners, count, fall, patch_splits)) return true;
+    if (count >= 3) {
+      if (rate > 0 && clears(phi, std::min(fall, lowest_corner(sample.point, gradient, n, corners, count)), voxels))
+        return true;
+      if (pieces_clear(sample.point, n, corners, count, patch_splits)) return true;
+    }
     return noted_near(x, phi);
   }
 
-  // Whether the patch of surface `corners` [0, count) (a convex polygon about `centre`, frame B;
-  // normal n, world), where the rock's distance and its gradient read phi and `gradient`, is
-  // clear of the rock: to first order the distance falls along it to its lowest corner, and never
-  // by more than `most_fall`. Left open, it is split into the triangles fanning from its centre,
-  // each a patch about its own centroid, `splits` times over.
-  bool clear_patch(const core::Vec3& centre, double phi, const core::Vec3& gradient, const core::Vec3& n,
-                   const Outline& corners, int count, double most_fall, int splits) {
+  // Whether the rock's distance phi, less how much it falls along the surface, is clear of
+  // what the voxels about the point leave open.
+  bool clears(double phi, double fall, const RockSampler::Block& voxels) const {
+    const double left = phi - fall;
+    return left > edge_overread_mm_ || voxels.fits_plane_within(left) || voxels.proves_more_than(fall);
+  }
+
+  // How far the distance, read at `centre` with `gradient`, falls to first order along the surface
+  // (normal n, world) to the lowest of `corners` [0, count) (frame B).
+  double lowest_corner(const core::Vec3& centre, const core::Vec3& gradient, const core::Vec3& n,
+                       const Outline& corners, int count) const {
     const core::Vec3 down_b = rotation_.transpose() * (gradient.dot(n) * n - gradient);
     double fall = 0;
     for (int k = 0; k < count; ++k) fall = std::max(fall, down_b.dot(corners[k] - centre));
-    fall = count >= 3 ? std::min(fall, most_fall) : most_fall;  // no polygon left to read: the cap alone
-    const core::Vec3 x = world(centre);
-    if (phi - fall > std::min(edge_overread_mm_, rock_phi_.misfit_from_plane(x))) return true;
-    if (rock_phi_.proven_distance(x) - fall > 0) return true;
-    if (splits == 0) return false;
+    return fall;
+  }
+
+  // Whether every triangle fanning from `centre` to the edges of the convex patch `corners`
+  // [0, count) (frame B, normal n) is clear, each read about its centroid, and where one is not,
+  // its own three triangles, `splits` times over.
+  bool pieces_clear(const core::Vec3& centre, const core::Vec3& n, const Outline& corners, int count, int splits) {
     for (int k = 0; k < count; ++k) {
       const Outline piece = {centre, corners[k], corners[(k + 1) % count]};
       const core::Vec3 middle = (piece[0] + piece[1] + piece[2]) / 3;
-      core::Vec3 piece_gradient;
-      const double piece_phi = rock_phi_(world(middle), piece_gradient);
-      if (piece_phi <= 0) return false;
-      if (!clear_patch(middle, piece_phi, piece_gradient, n, piece, 3, std::numeric_limits<double>::infinity(),
-                       splits - 1))
-        return false;
+      const core::Vec3 x = world(middle);
+      core::Vec3 gradient;
+      const double phi = rock_phi_(x, gradient);
+      if (phi <= 0) return false;
+      if (clears(phi, lowest_corner(middle, gradient, n, piece, 3), rock_phi_.block(x))) continue;
+      if (splits <= 1 || !pieces_clear(middle, n, piece, 3, splits - 1)) return false;
     }
     return true;
   }

@@ -37,51 +37,104 @@ public:
     return value;
   }
 
-  /// How far the 4 x 4 x 4 voxels about `world` (the cell holding it and one more each way)
-  /// stray from the plane that fits them best by least squares: the largest |value - plane|,
-  /// mm. Zero where the rock's distance is linear over them (plane rock); at least what
-  /// interpolation over-reads the distance to a sharp edge of the rock through the cell by
-  /// (docs/voxel-engine.md, "Flags").
-  double misfit_from_plane(const core::Vec3& world) {
-    const int i = static_cast<int>(std::floor(world.x() * inverse_h_)) - 1;
-    const int j = static_cast<int>(std::floor(world.y() * inverse_h_)) - 1;
-    const int k = static_cast<int>(std::floor(world.z() * inverse_h_)) - 1;
-    std::array<double, 64> value;
-    double mean = 0;
-    core::Vec3 slope = core::Vec3::Zero();
-    for (int n = 0; n < 64; ++n) {
-      const int a = n >> 4, b = (n >> 2) & 3, c = n & 3;
-      value[n] = voxel(i + a, j + b, k + c);
-      mean += value[n];
-      slope += value[n] * core::Vec3(a - 1.5, b - 1.5, c - 1.5);
+  /// The 4 x 4 x 4 voxels about a point (the cell holding it and one more each way), and what
+  /// they say of the interpolation there (docs/voxel-engine.md, "Flags"), mm.
+  class Block {
+  public:
+    /// How far the voxels stray from the plane that fits them best by least squares: the largest
+    /// |value - plane|. Zero where the rock's distance is linear over them (plane rock); at least
+    /// what interpolation over-reads the distance to a sharp edge of the rock through the cell by.
+    double misfit_from_plane() const {
+      const Plane plane = best_plane();
+      double misfit = 0;
+      for (int n = 0; n < 64; ++n) misfit = std::max(misfit, std::abs(value_[n] - plane.value(n)));
+      return misfit;
     }
-    // Offsets -1.5 .. 1.5 each way: the normal equations are diagonal, each sum of squares 80.
-    mean /= 64;
-    slope /= 80;
-    double misfit = 0;
-    for (int n = 0; n < 64; ++n) {
-      const core::Vec3 offset((n >> 4) - 1.5, ((n >> 2) & 3) - 1.5, (n & 3) - 1.5);
-      misfit = std::max(misfit, std::abs(value[n] - mean - slope.dot(offset)));
-    }
-    return misfit;
-  }
 
-  /// A distance from `world` to the rock that the voxels prove: the most any of the 4 x 4 x 4
-  /// voxels about it (the cell holding it and one more each way) leaves, its value less how far
-  /// it is (the distance is 1-Lipschitz), mm. Sound wherever the voxels do not overstate the
-  /// distance, as the rock's do not in air (docs/voxel-engine.md, "Flags"); unlike the
-  /// interpolation it does not read over at a sharp edge of the rock.
-  double proven_distance(const core::Vec3& world) {
+    /// Whether misfit_from_plane() < bound, reading no further than the first voxel off by more.
+    bool fits_plane_within(double bound) const {
+      if (bound <= 0) return false;
+      const Plane plane = best_plane();
+      for (int n = 0; n < 64; ++n)
+        if (std::abs(value_[n] - plane.value(n)) >= bound) return false;
+      return true;
+    }
+
+    /// The distance to the rock the voxels prove: the most any of them leaves, its value less how
+    /// far it is from the point (the distance is 1-Lipschitz). Sound wherever the voxels do not
+    /// overstate the distance, as the rock's do not in air; unlike the interpolation it does not
+    /// read over at an edge.
+    double proven_distance() const {
+      double proven = -std::numeric_limits<double>::infinity();
+      for (int n = 0; n < 64; ++n) proven = std::max(proven, value_[n] - std::sqrt(distance2(n)));
+      return proven;
+    }
+
+    /// Whether proven_distance() > margin, without its square roots.
+    bool proves_more_than(double margin) const {
+      bool proven = false;
+      for (int n = 0; n < 64; ++n) {
+        const double left = value_[n] - margin;
+        proven |= (left > 0) & (left * left > distance2(n));
+      }
+      return proven;
+    }
+
+  private:
+    friend class RockSampler;
+    static core::Vec3 offset(int n) { return core::Vec3((n >> 4) - 1.5, ((n >> 2) & 3) - 1.5, (n & 3) - 1.5); }
+    // The least-squares plane through the values, about the block's centre, per voxel.
+    struct Plane {
+      double mean;
+      core::Vec3 slope;
+      double value(int n) const { return mean + slope.dot(offset(n)); }
+    };
+    Plane best_plane() const {
+      double mean = 0;
+      core::Vec3 slope = core::Vec3::Zero();
+      for (int n = 0; n < 64; ++n) {
+        mean += value_[n];
+        slope += value_[n] * offset(n);
+      }
+      // Offsets -1.5 .. 1.5 each way: the normal equations are diagonal, each sum of squares 80.
+      return {mean / 64, slope / 80};
+    }
+    double distance2(int n) const {
+      const double dx = du_[n >> 4], dy = dv_[(n >> 2) & 3], dz = dw_[n & 3];
+      return dx + dy + dz;
+    }
+    std::array<double, 64> value_;  ///< voxel (i + a, j + b, k + c) at n = 16 a + 4 b + c
+    std::array<double, 4> du_, dv_, dw_;  ///< squared distances (mm) along each axis to the voxels' planes
+  };
+
+  Block block(const core::Vec3& world) {
     const double x = world.x() * inverse_h_, y = world.y() * inverse_h_, z = world.z() * inverse_h_;
     const int i = static_cast<int>(std::floor(x)) - 1, j = static_cast<int>(std::floor(y)) - 1,
               k = static_cast<int>(std::floor(z)) - 1;
-    double proven = -std::numeric_limits<double>::infinity();
-    for (int n = 0; n < 64; ++n) {
-      const int a = n >> 4, b = (n >> 2) & 3, c = n & 3;
-      const double dx = x - (i + a), dy = y - (j + b), dz = z - (k + c);
-      proven = std::max(proven, voxel(i + a, j + b, k + c) - h_ * std::sqrt(dx * dx + dy * dy + dz * dz));
+    Block out;
+    for (int a = 0; a < 4; ++a) {
+      out.du_[a] = (x - (i + a)) * (x - (i + a)) * h_ * h_;
+      out.dv_[a] = (y - (j + a)) * (y - (j + a)) * h_ * h_;
+      out.dw_[a] = (z - (k + a)) * (z - (k + a)) * h_ * h_;
     }
-    return proven;
+    constexpr int last = static_cast<int>(Leaf::DIM) - 1;
+    constexpr int log2 = static_cast<int>(Leaf::LOG2DIM);
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) {
+        double* row = out.value_.data() + 16 * a + 4 * b;
+        const Cell& cell = cell_at(i + a, j + b, k);
+        if ((k & last) + 3 <= last) {  // the row of 4 along z in one leaf-sized cell
+          if (!cell.data) {
+            for (int c = 0; c < 4; ++c) row[c] = cell.tile;
+            continue;
+          }
+          const float* d = cell.data + (((i + a) & last) << (2 * log2)) + (((j + b) & last) << log2) + (k & last);
+          for (int c = 0; c < 4; ++c) row[c] = d[c];
+          continue;
+        }
+        for (int c = 0; c < 4; ++c) row[c] = voxel(i + a, j + b, k + c);
+      }
+    return out;
   }
 
   const Grid::ConstAccessor& accessor() const { return accessor_; }

@@ -302,7 +302,12 @@ TEST(VoxelContact, TheProvenDistanceNeverExceedsTheDistanceToASharpEdge) {
       const double truth = wedge.distance(x);
       if (wedge.carved(x) <= 0 || truth > 2 * h) continue;  // in the rock, or far from the edge
       ++tested;
-      EXPECT_LE(sampler.proven_distance(x), truth + 1e-6) << "wedge " << w << " at " << x.transpose();
+      const RockSampler::Block voxels = sampler.block(x);
+      const double proven = voxels.proven_distance();
+      EXPECT_LE(proven, truth + 1e-6) << "wedge " << w << " at " << x.transpose();
+      // The test the near-miss reading uses, without square roots, says the same.
+      for (const double margin : {proven - 1e-3, proven + 1e-3, 0.5 * proven, 0.0})
+        EXPECT_EQ(voxels.proves_more_than(margin), proven > margin) << margin;
       over_read += sampler(x) > truth + 0.05 * h;
     }
   }
@@ -317,8 +322,8 @@ TEST(VoxelContact, TheProvenDistanceNearPlaneRockIsWithinHalfAVoxelOfIt) {
   for (double x = -1.3; x < 1.3; x += 0.0731)
     for (double z = 0.01; z < 0.5; z += 0.0577) {
       const core::Vec3 p(x, 0.37 * x - 0.2, z);
-      EXPECT_LE(sampler.proven_distance(p), z + 1e-6);
-      EXPECT_GE(sampler.proven_distance(p), z - 0.5 * h);
+      EXPECT_LE(sampler.block(p).proven_distance(), z + 1e-6);
+      EXPECT_GE(sampler.block(p).proven_distance(), z - 0.5 * h);
     }
 }
 
