@@ -10,8 +10,10 @@
 namespace bitsim::voxel {
 namespace {
 
-// The part of convex `polygon` [0, n) (in a plane holding `keep` and `other`) nearer `keep`
-// than `other`; returns its corner count, at most one more than before.
+// The part of convex `polygon` [0, n) (in a plane holding `keep` and `other`) no farther from
+// `keep` than from `other`; returns its corner count, at most one more than before. Should
+// rounding ever make it more than the outline holds, the polygon is left as it was: a larger
+// region only makes the near-miss test more careful.
 int clip_nearer(Outline& polygon, int n, const core::Vec3& keep, const core::Vec3& other) {
   const core::Vec3 normal = other - keep, middle = 0.5 * (keep + other);
   Outline out;
@@ -20,8 +22,10 @@ int clip_nearer(Outline& polygon, int n, const core::Vec3& keep, const core::Vec
     const core::Vec3& p = polygon[k];
     const core::Vec3& q = polygon[(k + 1) % n];
     const double sp = (p - middle).dot(normal), sq = (q - middle).dot(normal);
-    if (sp <= 0) out[m++] = p;
-    if ((sp < 0) != (sq < 0) && sp != sq) out[m++] = p + (sp / (sp - sq)) * (q - p);
+    const bool p_kept = sp <= 0, q_kept = sq <= 0;
+    if (m + (p_kept ? 1 : 0) + (p_kept != q_kept ? 1 : 0) > static_cast<int>(out.size())) return n;
+    if (p_kept) out[m++] = p;
+    if (p_kept != q_kept) out[m++] = p + (sp / (sp - sq)) * (q - p);  // one side <= 0 < the other: sp != sq
   }
   polygon = out;
   return m;

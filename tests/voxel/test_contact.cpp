@@ -328,14 +328,17 @@ TEST(VoxelContact, TheProvenDistanceNearPlaneRockIsWithinHalfAVoxelOfIt) {
 }
 
 TEST(VoxelContact, EveryPointOfATriangleLiesInTheNearestRegionOfItsNearestSample) {
-  // A regular triangle, a long sliver and a needle: what the near-miss test takes a sample to
-  // stand for covers every point of its triangle that no other sample there is nearer.
+  // A regular triangle, a long sliver, a needle and a symmetric one: what the near-miss test
+  // takes a sample to stand for covers every point of its triangle that no other sample there is
+  // nearer.
   std::mt19937 random(7);
   std::uniform_real_distribution<double> unit(0, 1);
   const std::vector<std::array<core::Vec3, 3>> triangles = {
       {core::Vec3(0, 0, 0), core::Vec3(3, 0, 0), core::Vec3(1.2, 2.5, 0.3)},
       {core::Vec3(0, 0, 0), core::Vec3(10, 0, 0), core::Vec3(9.7, 0.4, 0)},
-      {core::Vec3(0, 0, 0), core::Vec3(0.2, 8, 1), core::Vec3(0.1, 0, 0.05)}};
+      {core::Vec3(0, 0, 0), core::Vec3(0.2, 8, 1), core::Vec3(0.1, 0, 0.05)},
+      // Symmetric: corners on the bisectors of samples.
+      {core::Vec3(0, 0, 0), core::Vec3(1.5, 0, 0), core::Vec3(0.75, 0.75, 0)}};
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     const auto& [a, b, c] = triangles[t];
     core::TriangleMesh mesh;
