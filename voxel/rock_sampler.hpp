@@ -107,6 +107,7 @@ public:
     std::array<double, 4> du_, dv_, dw_;  ///< squared distances (mm) along each axis to the voxels' planes
   };
 
+  /// The 4 x 4 x 4 voxels about `world`, read a row of 4 at a time where a row lies in one leaf.
   Block block(const core::Vec3& world) {
     const double x = world.x() * inverse_h_, y = world.y() * inverse_h_, z = world.z() * inverse_h_;
     const int i = static_cast<int>(std::floor(x)) - 1, j = static_cast<int>(std::floor(y)) - 1,
