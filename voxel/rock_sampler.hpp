@@ -41,17 +41,11 @@ public:
   /// they say of the interpolation there (docs/voxel-engine.md, "Flags"), mm.
   class Block {
   public:
-    /// How far the voxels stray from the plane that fits them best by least squares: the largest
-    /// |value - plane|. Zero where the rock's distance is linear over them (plane rock); at least
-    /// what interpolation over-reads the distance to a sharp edge of the rock through the cell by.
-    double misfit_from_plane() const {
-      const Plane plane = best_plane();
-      double misfit = 0;
-      for (int n = 0; n < 64; ++n) misfit = std::max(misfit, std::abs(value_[n] - plane.value(n)));
-      return misfit;
-    }
-
-    /// Whether misfit_from_plane() < bound, reading no further than the first voxel off by more.
+    /// Whether the voxels stray from the plane that fits them best by least squares by less than
+    /// `bound` everywhere (their misfit, the largest |value - plane|, is below it), reading no
+    /// further than the first voxel off by more. The misfit is zero where the rock's distance is
+    /// linear over them (plane rock), and at least what interpolation over-reads the distance to
+    /// a sharp edge of the rock through the cell by.
     bool fits_plane_within(double bound) const {
       if (bound <= 0) return false;
       const Plane plane = best_plane();
@@ -119,21 +113,17 @@ public:
       out.dw_[a] = (z - (k + a)) * (z - (k + a)) * h_ * h_;
     }
     constexpr int last = static_cast<int>(Leaf::DIM) - 1;
-    constexpr int log2 = static_cast<int>(Leaf::LOG2DIM);
+    const bool rows_in_one_cell = (k & last) + 3 <= last;  // each row of 4 along z
     for (int a = 0; a < 4; ++a)
       for (int b = 0; b < 4; ++b) {
         double* row = out.value_.data() + 16 * a + 4 * b;
-        const Cell& cell = cell_at(i + a, j + b, k);
-        if ((k & last) + 3 <= last) {  // the row of 4 along z in one leaf-sized cell
-          if (!cell.data) {
-            for (int c = 0; c < 4; ++c) row[c] = cell.tile;
-            continue;
-          }
-          const float* d = cell.data + (((i + a) & last) << (2 * log2)) + (((j + b) & last) << log2) + (k & last);
-          for (int c = 0; c < 4; ++c) row[c] = d[c];
+        if (!rows_in_one_cell) {
+          for (int c = 0; c < 4; ++c) row[c] = voxel(i + a, j + b, k + c);
           continue;
         }
-        for (int c = 0; c < 4; ++c) row[c] = voxel(i + a, j + b, k + c);
+        const Cell& cell = cell_at(i + a, j + b, k);
+        const float* d = cell.data ? cell.data + leaf_offset(i + a, j + b, k) : nullptr;
+        for (int c = 0; c < 4; ++c) row[c] = d ? d[c] : cell.tile;
       }
     return out;
   }
@@ -166,7 +156,7 @@ private:
         return;
       }
       constexpr int dy = 1 << log2, dx = 1 << (2 * log2);
-      const float* d = cell.data + (li << (2 * log2)) + (lj << log2) + lk;
+      const float* d = cell.data + leaf_offset(i, j, k);
       out.value = {d[0], d[1], d[dy], d[dy + 1], d[dx], d[dx + 1], d[dx + dy], d[dx + dy + 1]};
       return;
     }
@@ -186,17 +176,21 @@ private:
       const int di = n >> 2, dj = (n >> 1) & 1, dk = n & 1;
       // Which cell the corner is in, and its place in that cell's buffer (x-major).
       const int a = di & (ni - 1), b = dj & (nj - 1), c = dk & (nk - 1);
-      const int offset = (((li + di) & last) << (2 * log2)) + (((lj + dj) & last) << log2) + ((lk + dk) & last);
-      out.value[n] = data[a][b][c] ? data[a][b][c][offset] : tile[a][b][c];
+      out.value[n] = data[a][b][c] ? data[a][b][c][leaf_offset(i + di, j + dj, k + dk)] : tile[a][b][c];
     }
+  }
+
+  // Where voxel (i, j, k) lies in its leaf's buffer (x-major).
+  static int leaf_offset(int i, int j, int k) {
+    constexpr int last = static_cast<int>(Leaf::DIM) - 1;
+    constexpr int log2 = static_cast<int>(Leaf::LOG2DIM);
+    return ((i & last) << (2 * log2)) + ((j & last) << log2) + (k & last);
   }
 
   // The value of voxel (i, j, k).
   double voxel(int i, int j, int k) {
-    constexpr int last = static_cast<int>(Leaf::DIM) - 1;
-    constexpr int log2 = static_cast<int>(Leaf::LOG2DIM);
     const Cell& cell = cell_at(i, j, k);
-    return cell.data ? cell.data[((i & last) << (2 * log2)) + ((j & last) << log2) + (k & last)] : cell.tile;
+    return cell.data ? cell.data[leaf_offset(i, j, k)] : cell.tile;
   }
 
   // A leaf-sized cell: its leaf's values, or the value of the tile covering it.

@@ -221,12 +221,12 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
   out.parts.resize(m.bit->parts.size());
   Clock::time_point phase = Clock::now();
 
-  // Cutters' pieces: carve in parallel against the rock of the step's start, then write the
-  // carvings as if in part order.
   // A warm-up step only takes its rock out (voxel.warmup): it builds the hole the measured steps
   // cut, and no result reads its records; neither its chips, its slivers nor the contact parts
   // are measured.
   const bool only_carve = !span.measured && !m.options.measure_warmup;
+  // Cutters' pieces: carve in parallel against the rock of the step's start, then write the
+  // carvings as if in part order.
   std::vector<Carving>& carvings = m.carvings;
   carvings.resize(m.pieces.size());
   tbb::parallel_for(std::size_t(0), m.pieces.size(), [&](std::size_t i) {
