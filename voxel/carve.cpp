@@ -136,8 +136,8 @@ struct Workspace {
   };
 
   Points points[3];                  // per cube size: leaf-sized cubes, 4-voxel cubes, voxels
-  std::vector<std::size_t> found[2];  // leaf-sized and 4-voxel cubes the sweep comes near
-  std::vector<double> found_phi[2];   // their sweep distances
+  std::vector<std::size_t> near;      // the leaf-sized cubes the sweep comes near
+  std::vector<double> cube_phi;       // the sweep distance of each 4-voxel cube of those (or +inf: far)
   std::vector<const Leaf*> leaves;    // of the leaf-sized cubes in points[0]
   std::vector<Coord> origins;
   std::vector<Coord> open_ijk;        // the voxels in points[2]
@@ -155,10 +155,11 @@ struct Workspace {
 
 // One carve() call. The sweep's box is walked in cubes of three sizes: every leaf-sized cube
 // (8 voxels a side) that is not a tile of air, then the 4-voxel cubes of those the sweep comes
-// near, then the voxels of those. At each size the sweep distance at every cube centre (or
-// voxel) is found in one batch, and a cube far enough from the sweep settles all its voxels at
-// once (the distance is 1-Lipschitz). Each voxel the sweep changes is recorded with what it
-// adds to the chip's measures.
+// near, then the voxels of those. The sweep distances come in batches, the larger the better
+// vectorised: every leaf-sized cube's centre in one, every 4-voxel cube's of those in one, the
+// voxels one leaf at a time (the changes stay leaf by leaf). A cube far enough from the sweep
+// settles all its voxels at once (the distance is 1-Lipschitz). Each voxel the sweep changes is
+// recorded with what it adds to the chip's measures.
 class Carver {
 public:
   Carver(const Grid& rock, const TableSweep& sweep, const VoxelFrame& frame, Workspace& work, Carving& out)
@@ -199,13 +200,24 @@ public:
           origins.push_back(origin);
           cubes.add(cube_centre(origin, dim) - box_centre, leaf_stop);
         }
-    found_near(box_centre, cubes, 0);
+    std::vector<std::size_t>& near = work_.near;
+    near.clear();
+    sweep_batch(box_centre, cubes, [&](std::size_t n, const SweepPoint&) { near.push_back(n); });
+    // The eight 4-voxel cubes of each of those, all in one batch.
+    const int half = dim / 2;
+    const float cube_stop = static_cast<float>(half_diagonal(half) + bg_);
+    Workspace::Points& quarters = work_.points[1];
+    quarters.clear();
+    for (const std::size_t f : near)
+      for (int c = 0; c < 8; ++c) quarters.add(cube_centre(quarter(origins[f], c), half) - box_centre, cube_stop);
+    std::vector<double>& cube_phi = work_.cube_phi;
+    cube_phi.assign(quarters.size(), std::numeric_limits<double>::infinity());
+    sweep_batch(box_centre, quarters, [&](std::size_t n, const SweepPoint& sp) { cube_phi[n] = sp.phi; });
     // Each leaf's values are asked for one leaf ahead, to arrive while the previous leaf's
-    // cubes are swept.
-    const std::vector<std::size_t>& near = work_.found[0];
+    // voxels are swept.
     for (std::size_t f = 0; f < near.size(); ++f) {
       if (f + 1 < near.size() && leaves[near[f + 1]]) prefetch_values(leaf_values(*leaves[near[f + 1]]));
-      visit_leaf(leaves[near[f]], origins[near[f]]);
+      visit_leaf(leaves[near[f]], origins[near[f]], &cube_phi[8 * f]);
     }
     finish();
   }
@@ -220,33 +232,42 @@ private:
     return frame_.centre(origin) + core::Vec3::Constant(0.5 * (size - 1) * frame_.h);
   }
 
-  // A leaf-sized cube the sweep comes near: its eight 4-voxel cubes.
-  void visit_leaf(const Leaf* leaf, const Coord& origin) {
-    const int dim = static_cast<int>(Leaf::DIM), half = dim / 2;
+  // The 4-voxel cube `c` (0 - 7, x-major) of the leaf-sized cube at `origin`.
+  static Coord quarter(const Coord& origin, int c) {
+    constexpr int half = static_cast<int>(Leaf::DIM) / 2;
+    return origin.offsetBy((c >> 2) * half, ((c >> 1) & 1) * half, (c & 1) * half);
+  }
+
+  // A leaf-sized cube the sweep comes near, whose 4-voxel cubes are `cube_phi` (8) from the
+  // sweep: the voxels of those that may change, swept in one batch.
+  void visit_leaf(const Leaf* leaf, const Coord& origin, const double* cube_phi) {
     static_assert(static_cast<int>(Leaf::DIM) == 2 * smallest_cube);
-    const core::Vec3 centre = cube_centre(origin, dim);
-    const float stop = static_cast<float>(half_diagonal(half) + bg_);
-    Workspace::Points& cubes = work_.points[1];
-    cubes.clear();
-    Coord children[8];
-    for (int n = 0; n < 8; ++n) {
-      children[n] = origin.offsetBy((n >> 2) * half, ((n >> 1) & 1) * half, (n & 1) * half);
-      cubes.add(cube_centre(children[n], half) - centre, stop);
-    }
-    found_near(centre, cubes, 1);
+    constexpr int half = smallest_cube;
+    const core::Vec3 centre = cube_centre(origin, 2 * half);
     // Read straight from the leaf's buffer; no leaf: a tile of rock (run() skips air tiles).
     const float* buffer = leaf ? leaf_values(*leaf) : nullptr;
+    Workspace::Points& open = work_.points[2];
+    open.clear();
+    work_.open_ijk.clear();
+    for (int c = 0; c < 8; ++c)
+      if (cube_phi[c] < std::numeric_limits<double>::infinity()) {
+        const Coord cube = quarter(origin, c);
+        add_open_voxels(buffer, cube, cube_phi[c], cube_centre(cube, half) - centre);
+      }
+    if (open.size() == 0) return;
+    out_.voxels_tested += open.size();
     const auto first_change = static_cast<std::uint32_t>(out_.changes.size());
-    for (std::size_t f = 0; f < work_.found[1].size(); ++f)
-      visit_voxels(buffer, children[work_.found[1][f]], work_.found_phi[1][f]);
+    sweep_batch(centre, open, [&](std::size_t n, const SweepPoint& sp) {
+      record(work_.open_ijk[n], -open.stop[n], sp);
+    });
     const auto end_change = static_cast<std::uint32_t>(out_.changes.size());
     if (end_change > first_change) out_.leaves.push_back({origin, first_change, end_change});
   }
 
-  // The voxels of a smallest cube whose centre is `phi_cube` from the sweep, in the leaf whose
-  // values are `buffer` (null: in a tile of rock).
-  void visit_voxels(const float* buffer, const Coord& origin, double phi_cube) {
-    const core::Vec3 centre = cube_centre(origin, smallest_cube);
+  // The voxels that may change of the smallest cube at `origin`, whose centre is `phi_cube`
+  // from the sweep and `shift` from the batch's centre, in the leaf whose values are `buffer`
+  // (null: in a tile of rock): to the batch of voxels, with their stops (minus the rock's value).
+  void add_open_voxels(const float* buffer, const Coord& origin, double phi_cube, const core::Vec3& shift) {
     const Index cube_offset = buffer ? Leaf::coordToOffset(origin) : 0;
     // The cube's distance bounds each voxel's (1-Lipschitz): the voxel needs testing only if
     // phi_cube - tolerance - |offset| < -phi_old, and only if it is not air beyond the band.
@@ -270,30 +291,12 @@ private:
     } else {
       for (int n = 0; n < cube_voxel_count; ++n) open_bits |= open_bit(-bg_, n);
     }
-    if (open_bits == 0) return;
     Workspace::Points& open = work_.points[2];
-    open.clear();
-    work_.open_ijk.clear();
     for (; open_bits != 0; open_bits &= open_bits - 1) {
       const CubeVoxel& v = cube_voxels_[__builtin_ctzll(open_bits)];
-      open.add(v.offset, buffer ? -buffer[cube_offset + v.buffer_offset] : bg_);
+      open.add(v.offset + shift, buffer ? -buffer[cube_offset + v.buffer_offset] : bg_);
       work_.open_ijk.push_back(origin.offsetBy(v.di, v.dj, v.dk));
     }
-    out_.voxels_tested += open.size();
-    sweep_batch(centre, open, [&](std::size_t n, const SweepPoint& sp) {
-      record(work_.open_ijk[n], -open.stop[n], sp);
-    });
-  }
-
-  // The cubes of `points` (offsets from `centre`) that the sweep comes near, with their sweep
-  // distances, into the workspace's lists for cube size `level`.
-  void found_near(const core::Vec3& centre, const Workspace::Points& points, int level) {
-    work_.found[level].clear();
-    work_.found_phi[level].clear();
-    sweep_batch(centre, points, [&](std::size_t n, const SweepPoint& sp) {
-      work_.found[level].push_back(n);
-      work_.found_phi[level].push_back(sp.phi);
-    });
   }
 
   // The sweep distance at every point of `points` (offsets from `centre`) that is below the
@@ -490,6 +493,13 @@ private:
     const int steps_ahead = travel_mm > 0 ? std::clamp(static_cast<int>(std::ceil(depth_look_ahead_voxels * frame_.h / travel_mm)),
                                                        1, std::min(most_steps, 64))
                                           : 0;
+    // The motion of steps_ahead steps, composed once.
+    core::Mat3 turn_ahead = core::Mat3::Identity();
+    core::Vec3 shift_ahead = core::Vec3::Zero();
+    for (int k = 0; k < steps_ahead; ++k) {
+      turn_ahead = turn * turn_ahead;
+      shift_ahead = turn * shift_ahead + shift;
+    }
     const core::Box table = sweep_.sdf->local_box();
     const double longest_mm = (table.max - table.min).norm();
     std::vector<std::pair<double, core::Vec3>>& lines = work_.chip_lines;  // thickness, where it ends
@@ -500,11 +510,8 @@ private:
       // normal made square to that direction.
       const core::Vec3 cutting = (turn * point + shift - point).normalized();
       if (!(std::abs(normal.dot(cutting)) <= along_cut_sin)) continue;
-      normal = (normal - normal.dot(cutting) * cutting).normalized();
-      for (int k = 0; k < steps_ahead; ++k) {
-        point = turn * point + shift;
-        normal = turn * normal;
-      }
+      normal = turn_ahead * (normal - normal.dot(cutting) * cutting).normalized();
+      point = turn_ahead * point + shift_ahead;
       const double thickness_mm = thickness_before(point, normal, longest_mm);
       if (thickness_mm > 0) lines.emplace_back(thickness_mm, point + thickness_mm * normal);
     }
@@ -514,8 +521,7 @@ private:
     std::partial_sort(lines.begin(), lines.begin() + static_cast<std::ptrdiff_t>(tried), lines.end(),
                       [](const auto& a, const auto& b) { return a.first > b.first; });
     for (std::size_t i = 0; i < tried; ++i) {
-      core::Vec3 end = lines[i].second;  // carried back to the step
-      for (int k = 0; k < steps_ahead; ++k) end = turn.transpose() * (end - shift);
+      const core::Vec3 end = turn_ahead.transpose() * (lines[i].second - shift_ahead);  // carried back to the step
       if (in_sweep(end)) {
         cut.depth_mm = lines[i].first;
         break;

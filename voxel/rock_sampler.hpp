@@ -42,17 +42,10 @@ public:
   class Block {
   public:
     /// Whether the voxels stray from the plane that fits them best by least squares by less than
-    /// `bound` everywhere (their misfit, the largest |value - plane|, is below it), reading no
-    /// further than the first voxel off by more. The misfit is zero where the rock's distance is
-    /// linear over them (plane rock), and at least what interpolation over-reads the distance to
-    /// a sharp edge of the rock through the cell by.
-    bool fits_plane_within(double bound) const {
-      if (bound <= 0) return false;
-      const Plane plane = best_plane();
-      for (int n = 0; n < 64; ++n)
-        if (std::abs(value_[n] - plane.value(n)) >= bound) return false;
-      return true;
-    }
+    /// `bound` everywhere (their misfit, the largest |value - plane|, is below it). The misfit is
+    /// zero where the rock's distance is linear over them (plane rock), and at least what
+    /// interpolation over-reads the distance to a sharp edge of the rock through the cell by.
+    bool fits_plane_within(double bound) const { return bound > 0 && misfit() < bound; }
 
     /// The distance to the rock the voxels prove: the most any of them leaves, its value less how
     /// far it is from the point (the distance is 1-Lipschitz). Sound wherever the voxels do not
@@ -76,22 +69,42 @@ public:
 
   private:
     friend class RockSampler;
-    static core::Vec3 offset(int n) { return core::Vec3((n >> 4) - 1.5, ((n >> 2) & 3) - 1.5, (n & 3) - 1.5); }
-    // The least-squares plane through the values, about the block's centre, per voxel.
-    struct Plane {
-      double mean;
-      core::Vec3 slope;
-      double value(int n) const { return mean + slope.dot(offset(n)); }
-    };
-    Plane best_plane() const {
-      double mean = 0;
-      core::Vec3 slope = core::Vec3::Zero();
-      for (int n = 0; n < 64; ++n) {
-        mean += value_[n];
-        slope += value_[n] * offset(n);
+    // A voxel's offset from the block's centre along one axis, per voxel: index 0 - 3 -> -1.5 .. 1.5.
+    static constexpr double axis_offset[4] = {-1.5, -0.5, 0.5, 1.5};
+    // The largest |value - plane| over the voxels, the plane the least-squares one about the
+    // block's centre. With offsets -1.5 .. 1.5 each way its normal equations are diagonal (each
+    // sum of squares 80) and separate by axis: the mean, and each slope from the sums over the
+    // voxels' planes across that axis. Written without branches so that it vectorises.
+    double misfit() const {
+      double across_x[4] = {}, across_y[4] = {}, across_z[4] = {};
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b)
+          for (int c = 0; c < 4; ++c) {
+            const double v = value_[16 * a + 4 * b + c];
+            across_x[a] += v;
+            across_y[b] += v;
+            across_z[c] += v;
+          }
+      double mean = 0, sx = 0, sy = 0, sz = 0;
+      for (int a = 0; a < 4; ++a) {
+        mean += across_x[a];
+        sx += axis_offset[a] * across_x[a];
+        sy += axis_offset[a] * across_y[a];
+        sz += axis_offset[a] * across_z[a];
       }
-      // Offsets -1.5 .. 1.5 each way: the normal equations are diagonal, each sum of squares 80.
-      return {mean / 64, slope / 80};
+      mean /= 64;
+      double along_x[4], along_y[4], along_z[4];
+      for (int a = 0; a < 4; ++a) {
+        along_x[a] = mean + sx / 80 * axis_offset[a];
+        along_y[a] = sy / 80 * axis_offset[a];
+        along_z[a] = sz / 80 * axis_offset[a];
+      }
+      double largest = 0;
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b)
+          for (int c = 0; c < 4; ++c)
+            largest = std::max(largest, std::abs(value_[16 * a + 4 * b + c] - (along_x[a] + along_y[b] + along_z[c])));
+      return largest;
     }
     double distance2(int n) const {
       const double dx = du_[n >> 4], dy = dv_[(n >> 2) & 3], dz = dw_[n & 3];
@@ -101,7 +114,8 @@ public:
     std::array<double, 4> du_, dv_, dw_;  ///< squared distances (mm) along each axis to the voxels' planes
   };
 
-  /// The 4 x 4 x 4 voxels about `world`, read a row of 4 at a time where a row lies in one leaf.
+  /// The 4 x 4 x 4 voxels about `world`, read a row of 4 at a time where a row lies in one leaf
+  /// (all at once where they all do).
   Block block(const core::Vec3& world) {
     const double x = world.x() * inverse_h_, y = world.y() * inverse_h_, z = world.z() * inverse_h_;
     const int i = static_cast<int>(std::floor(x)) - 1, j = static_cast<int>(std::floor(y)) - 1,
@@ -114,6 +128,20 @@ public:
     }
     constexpr int last = static_cast<int>(Leaf::DIM) - 1;
     const bool rows_in_one_cell = (k & last) + 3 <= last;  // each row of 4 along z
+    if (rows_in_one_cell && (i & last) + 3 <= last && (j & last) + 3 <= last) {
+      // All 64 in one leaf-sized cell: one lookup.
+      const Cell& cell = cell_at(i, j, k);
+      if (!cell.data) {
+        out.value_.fill(cell.tile);
+        return out;
+      }
+      constexpr int dy = 1 << Leaf::LOG2DIM, dx = 1 << (2 * Leaf::LOG2DIM);
+      const float* first = cell.data + leaf_offset(i, j, k);
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b)
+          for (int c = 0; c < 4; ++c) out.value_[16 * a + 4 * b + c] = first[a * dx + b * dy + c];
+      return out;
+    }
     for (int a = 0; a < 4; ++a)
       for (int b = 0; b < 4; ++b) {
         double* row = out.value_.data() + 16 * a + 4 * b;
@@ -188,7 +216,7 @@ private:
   }
 
   // The value of voxel (i, j, k).
-  double voxel(int i, int j, int k) {
+  float voxel(int i, int j, int k) {
     const Cell& cell = cell_at(i, j, k);
     return cell.data ? cell.data[leaf_offset(i, j, k)] : cell.tile;
   }
