@@ -204,12 +204,12 @@ public:
     near.clear();
     sweep_batch(box_centre, cubes, [&](std::size_t n, const SweepPoint&) { near.push_back(n); });
     // The eight 4-voxel cubes of each of those, all in one batch.
-    const int half = dim / 2;
-    const float cube_stop = static_cast<float>(half_diagonal(half) + bg_);
+    const float cube_stop = static_cast<float>(half_diagonal(smallest_cube) + bg_);
     Workspace::Points& quarters = work_.points[1];
     quarters.clear();
     for (const std::size_t f : near)
-      for (int c = 0; c < 8; ++c) quarters.add(cube_centre(quarter(origins[f], c), half) - box_centre, cube_stop);
+      for (int c = 0; c < 8; ++c)
+        quarters.add(cube_centre(quarter(origins[f], c), smallest_cube) - box_centre, cube_stop);
     std::vector<double>& cube_phi = work_.cube_phi;
     cube_phi.assign(quarters.size(), std::numeric_limits<double>::infinity());
     sweep_batch(box_centre, quarters, [&](std::size_t n, const SweepPoint& sp) { cube_phi[n] = sp.phi; });
@@ -234,16 +234,14 @@ private:
 
   // The 4-voxel cube `c` (0 - 7, x-major) of the leaf-sized cube at `origin`.
   static Coord quarter(const Coord& origin, int c) {
-    constexpr int half = static_cast<int>(Leaf::DIM) / 2;
-    return origin.offsetBy((c >> 2) * half, ((c >> 1) & 1) * half, (c & 1) * half);
+    return origin.offsetBy((c >> 2) * smallest_cube, ((c >> 1) & 1) * smallest_cube, (c & 1) * smallest_cube);
   }
 
   // A leaf-sized cube the sweep comes near, whose 4-voxel cubes are `cube_phi` (8) from the
   // sweep: the voxels of those that may change, swept in one batch.
   void visit_leaf(const Leaf* leaf, const Coord& origin, const double* cube_phi) {
     static_assert(static_cast<int>(Leaf::DIM) == 2 * smallest_cube);
-    constexpr int half = smallest_cube;
-    const core::Vec3 centre = cube_centre(origin, 2 * half);
+    const core::Vec3 centre = cube_centre(origin, static_cast<int>(Leaf::DIM));
     // Read straight from the leaf's buffer; no leaf: a tile of rock (run() skips air tiles).
     const float* buffer = leaf ? leaf_values(*leaf) : nullptr;
     Workspace::Points& open = work_.points[2];
@@ -252,7 +250,7 @@ private:
     for (int c = 0; c < 8; ++c)
       if (cube_phi[c] < std::numeric_limits<double>::infinity()) {
         const Coord cube = quarter(origin, c);
-        add_open_voxels(buffer, cube, cube_phi[c], cube_centre(cube, half) - centre);
+        add_open_voxels(buffer, cube, cube_phi[c], cube_centre(cube, smallest_cube) - centre);
       }
     if (open.size() == 0) return;
     out_.voxels_tested += open.size();

@@ -200,6 +200,8 @@ private:
     const core::Vec3 n = rotation_ * sample.normal;
     const core::Vec3 along = gradient - gradient.dot(n) * n;
     const double rate = along.norm();
+    // Clear even if the fall ran a whole spacing: the triangle need not be walked.
+    if (phi - rate * surface_.spacing_mm > edge_overread_mm_) return true;
     double fall = 0;
     if (rate > 0) {
       const core::Vec3 toward_b = rotation_.transpose() * (-along / rate);  // down the distance, frame B

@@ -114,8 +114,7 @@ public:
     std::array<double, 4> du_, dv_, dw_;  ///< squared distances (mm) along each axis to the voxels' planes
   };
 
-  /// The 4 x 4 x 4 voxels about `world`, read a row of 4 at a time where a row lies in one leaf
-  /// (all at once where they all do).
+  /// The 4 x 4 x 4 voxels about `world`.
   Block block(const core::Vec3& world) {
     const double x = world.x() * inverse_h_, y = world.y() * inverse_h_, z = world.z() * inverse_h_;
     const int i = static_cast<int>(std::floor(x)) - 1, j = static_cast<int>(std::floor(y)) - 1,
@@ -126,33 +125,33 @@ public:
       out.dv_[a] = (y - (j + a)) * (y - (j + a)) * h_ * h_;
       out.dw_[a] = (z - (k + a)) * (z - (k + a)) * h_ * h_;
     }
+    // The 4 voxels along an axis lie in one leaf-sized cell or two: each cell (up to 2 x 2 x 2)
+    // is looked up once, its buffer (or tile value) kept, and every voxel read from its own.
     constexpr int last = static_cast<int>(Leaf::DIM) - 1;
-    const bool rows_in_one_cell = (k & last) + 3 <= last;  // each row of 4 along z
-    if (rows_in_one_cell && (i & last) + 3 <= last && (j & last) + 3 <= last) {
-      // All 64 in one leaf-sized cell: one lookup.
-      const Cell& cell = cell_at(i, j, k);
-      if (!cell.data) {
-        out.value_.fill(cell.tile);
-        return out;
+    const int first[3] = {i, j, k};
+    int cell_of[3][4], offset_of[3][4];  // per axis and voxel: which cell (0, 1), its place in it
+    for (int axis = 0; axis < 3; ++axis)
+      for (int a = 0; a < 4; ++a) {
+        const int index = first[axis] + a;
+        cell_of[axis][a] = (index & ~last) != (first[axis] & ~last);
+        offset_of[axis][a] = (index & last) << (Leaf::LOG2DIM * (2 - axis));
       }
-      constexpr int dy = 1 << Leaf::LOG2DIM, dx = 1 << (2 * Leaf::LOG2DIM);
-      const float* first = cell.data + leaf_offset(i, j, k);
-      for (int a = 0; a < 4; ++a)
-        for (int b = 0; b < 4; ++b)
-          for (int c = 0; c < 4; ++c) out.value_[16 * a + 4 * b + c] = first[a * dx + b * dy + c];
-      return out;
-    }
-    for (int a = 0; a < 4; ++a)
-      for (int b = 0; b < 4; ++b) {
-        double* row = out.value_.data() + 16 * a + 4 * b;
-        if (!rows_in_one_cell) {
-          for (int c = 0; c < 4; ++c) row[c] = voxel(i + a, j + b, k + c);
-          continue;
+    const float* data[8];
+    float tile[8];
+    for (int a = 0; a <= cell_of[0][3]; ++a)
+      for (int b = 0; b <= cell_of[1][3]; ++b)
+        for (int c = 0; c <= cell_of[2][3]; ++c) {
+          const Cell& cell = cell_at(i + 3 * a, j + 3 * b, k + 3 * c);
+          data[4 * a + 2 * b + c] = cell.data;
+          tile[4 * a + 2 * b + c] = cell.tile;
         }
-        const Cell& cell = cell_at(i + a, j + b, k);
-        const float* d = cell.data ? cell.data + leaf_offset(i + a, j + b, k) : nullptr;
-        for (int c = 0; c < 4; ++c) row[c] = d ? d[c] : cell.tile;
-      }
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b)
+        for (int c = 0; c < 4; ++c) {
+          const int n = 4 * cell_of[0][a] + 2 * cell_of[1][b] + cell_of[2][c];
+          out.value_[16 * a + 4 * b + c] =
+              data[n] ? data[n][offset_of[0][a] + offset_of[1][b] + offset_of[2][c]] : tile[n];
+        }
     return out;
   }
 
@@ -213,12 +212,6 @@ private:
     constexpr int last = static_cast<int>(Leaf::DIM) - 1;
     constexpr int log2 = static_cast<int>(Leaf::LOG2DIM);
     return ((i & last) << (2 * log2)) + ((j & last) << log2) + (k & last);
-  }
-
-  // The value of voxel (i, j, k).
-  float voxel(int i, int j, int k) {
-    const Cell& cell = cell_at(i, j, k);
-    return cell.data ? cell.data[leaf_offset(i, j, k)] : cell.tile;
   }
 
   // A leaf-sized cell: its leaf's values, or the value of the tile covering it.

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # How fast a sweep screens parameter sets: a 100-set grid of the default bit (10 speeds x 10
 # rates of penetration, 60-195 rpm and 10-28 m/h; 1 warm-up + 1 revolution, 2-degree steps, 0.5 mm voxels), run RUNS
-# times (default 3) from scratch; prints each run's wall time and the median, with the machine.
+# times (default 3) from scratch; prints each run's wall time and its sets' phases, and the median,
+# with the machine.
 #   bench/performance/sweep_speed.sh BUILD_DIR [RUNS] [JOBS]
 set -euo pipefail
 build="${1:?usage: bench/performance/sweep_speed.sh BUILD_DIR [RUNS] [JOBS]}"
@@ -25,6 +26,17 @@ for run in $(seq "$runs"); do
   ok=$(grep -c ',ok,' "$work/sweep/sweep.csv" || true)
   awk -v r="$run" -v n="$sets" -v k="$ok" -v s="$seconds" \
     'BEGIN { printf "run %d: %d sets (%d ok) in %.1f s (%.2f s per set)\n", r, n, k, s, s / n }'
+  # Where the sets' time went: each phase summed over the sets (each set runs on its share of
+  # the cores, so the sums over the jobs come to about the wall time).
+  /usr/bin/python3 - "$work/sweep/sets" "$jobs" <<'PY'
+import json, pathlib, sys
+totals = {}
+for summary in sorted(pathlib.Path(sys.argv[1]).glob("*/summary.json")):
+    for phase, seconds in json.loads(summary.read_text())["phase_times_s"].items():
+        totals[phase] = totals.get(phase, 0.0) + seconds
+print("  phases summed over the sets, / jobs: " +
+      ", ".join(f"{phase} {seconds / int(sys.argv[2]):.1f} s" for phase, seconds in totals.items()))
+PY
   times+=("$seconds")
 done
 printf '%s\n' "${times[@]}" | sort -g | awk -v n="$runs" '{ t[NR] = $1 }
