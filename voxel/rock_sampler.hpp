@@ -129,7 +129,7 @@ public:
     // is looked up once, its buffer (or tile value) kept, and every voxel read from its own.
     constexpr int last = static_cast<int>(Leaf::DIM) - 1;
     const int first[3] = {i, j, k};
-    int cell_of[3][4], offset_of[3][4];  // per axis and voxel: which cell (0, 1), its place in it
+    int cell_of[3][4], offset_of[3][4];  // per axis and voxel: which cell (0, 1), its term of leaf_offset
     for (int axis = 0; axis < 3; ++axis)
       for (int a = 0; a < 4; ++a) {
         const int index = first[axis] + a;
