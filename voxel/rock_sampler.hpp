@@ -128,14 +128,15 @@ public:
     // The 4 voxels along an axis lie in one leaf-sized cell or two: each cell (up to 2 x 2 x 2)
     // is looked up once, its buffer (or tile value) kept, and every voxel read from its own.
     constexpr int last = static_cast<int>(Leaf::DIM) - 1;
-    const int first[3] = {i, j, k};
     int cell_of[3][4], offset_of[3][4];  // per axis and voxel: which cell (0, 1), its term of leaf_offset
-    for (int axis = 0; axis < 3; ++axis)
-      for (int a = 0; a < 4; ++a) {
-        const int index = first[axis] + a;
-        cell_of[axis][a] = (index & ~last) != (first[axis] & ~last);
-        offset_of[axis][a] = (index & last) << (Leaf::LOG2DIM * (2 - axis));
-      }
+    for (int a = 0; a < 4; ++a) {
+      cell_of[0][a] = ((i + a) & ~last) != (i & ~last);
+      cell_of[1][a] = ((j + a) & ~last) != (j & ~last);
+      cell_of[2][a] = ((k + a) & ~last) != (k & ~last);
+      offset_of[0][a] = leaf_offset(i + a, 0, 0);
+      offset_of[1][a] = leaf_offset(0, j + a, 0);
+      offset_of[2][a] = leaf_offset(0, 0, k + a);
+    }
     const float* data[8];
     float tile[8];
     for (int a = 0; a <= cell_of[0][3]; ++a)
