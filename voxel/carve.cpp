@@ -120,19 +120,22 @@ void screen_chords(std::size_t count, const float* __restrict stop, const float*
 // of every cutter and step does not allocate them afresh.
 struct Workspace {
   // What the batch of one cube size holds: each point's world offset from the batch's centre
-  // and the distance below which the sweep matters there.
+  // and the distance below which the sweep matters there. The arrays only grow, the first
+  // `count` entries the batch's: one test of room per point, not one per array.
   struct Points {
     std::vector<float> dx, dy, dz, stop;
-    void clear() {
-      for (auto* v : {&dx, &dy, &dz, &stop}) v->clear();
-    }
+    std::size_t count = 0;
+    void clear() { count = 0; }
     void add(const core::Vec3& offset, float below) {
-      dx.push_back(static_cast<float>(offset.x()));
-      dy.push_back(static_cast<float>(offset.y()));
-      dz.push_back(static_cast<float>(offset.z()));
-      stop.push_back(below);
+      if (count == stop.size())
+        for (auto* v : {&dx, &dy, &dz, &stop}) v->resize(std::max<std::size_t>(64, 2 * count));
+      dx[count] = static_cast<float>(offset.x());
+      dy[count] = static_cast<float>(offset.y());
+      dz[count] = static_cast<float>(offset.z());
+      stop[count] = below;
+      ++count;
     }
-    std::size_t size() const { return stop.size(); }
+    std::size_t size() const { return count; }
   };
 
   Points points[3];                  // per cube size: leaf-sized cubes, 4-voxel cubes, voxels

@@ -86,6 +86,13 @@ public:
   }
 
 private:
+  // Sub-blocks [first_sub, last_sub) cleared of contact within the band, their samples no nearer
+  // the rock than lower_bound.
+  struct NearGroup {
+    double lower_bound;
+    std::uint32_t first_sub, last_sub;
+  };
+
   core::Vec3 world(const core::Vec3& point_b) const { return rotation_ * point_b + translation_; }
   bool clamped_inside(double phi) const { return phi <= -bg_ + 1e-6; }
 
@@ -95,7 +102,8 @@ private:
   // Beyond the band (the distance reads +background, all eight voxels around at least that far
   // from the rock) a `small` group is clear too; a larger one is cleared by the rock's topology,
   // which costs a few leaf probes. A group cleared within the band is a near miss, kept with its
-  // bound (sub-blocks [first_sub, last_sub)) for the clearance, settled at the end if needed.
+  // bound (sub-blocks [first_sub, last_sub)) for the clearance, settled at the end if needed, or
+  // read at once (read_early).
   bool may_touch(const SampleBlock& group, const core::Vec3& centre, bool small, std::uint32_t first_sub,
                  std::uint32_t last_sub) {
     const double phi = rock_phi_(centre);
@@ -103,8 +111,12 @@ private:
       const double clearance = phi - group.radius_mm;
       if (clearance <= floor_mm_) return true;
       if (clearance < bg_) {
-        near_groups_.push_back({clearance, first_sub, last_sub});
+        // finish() reads every group below the spacing's reach as long as no sample is in
+        // doubt: read now, while the rock about it is in the sampler's cache.
+        const NearGroup group{clearance, first_sub, last_sub};
         out_.near_box.extend(centre);
+        if (!doubt_ && !early_doubt_ && clearance < surface_reach_mm()) read_early(group);
+        else near_groups_.push_back(group);
       }
       return false;
     }
@@ -134,7 +146,7 @@ private:
   void measure(const SurfaceSample& sample) {
     const core::Vec3 x = world(sample.point);
     // The gradient only while the near-miss test still needs it (clear_about).
-    core::Vec3 gradient;
+    core::Vec3 gradient = core::Vec3::Zero();
     const double phi = doubt_ ? rock_phi_(x) : rock_phi_(x, gradient);
     if (phi > 0) {
       note_clearance(x, phi);
@@ -255,9 +267,40 @@ private:
   }
 
   bool noted_near(const core::Vec3& x, double phi) {
-    out_.gap_mm = std::min(out_.gap_mm, phi);
-    out_.near_box.extend(x);
+    double& gap = reading_early_ ? early_gap_mm_ : out_.gap_mm;
+    core::Box& box = reading_early_ ? early_near_box_ : out_.near_box;
+    gap = std::min(gap, phi);
+    box.extend(x);
     return false;
+  }
+
+  // How clear a sample must read to be clear about it too: the distance falls along the surface
+  // no faster than its own rate, 1.
+  double surface_reach_mm() const { return edge_overread_mm_ + surface_.spacing_mm; }
+
+  // Every sample of `group`: its clearance noted, and whether the surface about it is clear
+  // while none so far is in `doubt`.
+  void read_group(const NearGroup& group, bool& doubt) {
+    for (std::uint32_t b = group.first_sub; b < group.last_sub; ++b)
+      for (std::uint32_t i = surface_.sub_blocks[b].begin; i < surface_.sub_blocks[b].end; ++i) {
+        const SurfaceSample& sample = surface_.samples[i];
+        const core::Vec3 x = world(sample.point);
+        core::Vec3 gradient = core::Vec3::Zero();  // read only while no sample is in doubt
+        const double phi = doubt ? rock_phi_(x) : rock_phi_(x, gradient);
+        note_clearance(x, phi);
+        if (!doubt) doubt = !clear_about(x, phi, gradient, sample);
+      }
+  }
+
+  // A near group finish() would read first (its bound below the surface's reach, no sample in
+  // doubt), read as soon as it is found, on the side: what it notes counts only if, at the end,
+  // no sample is in doubt; otherwise finish() reads every group afresh, in order, as if none had
+  // been read early.
+  void read_early(const NearGroup& group) {
+    early_groups_.push_back(group);
+    reading_early_ = true;
+    read_group(group, early_doubt_);
+    reading_early_ = false;
   }
 
   // How far from `sample` along the in-plane direction `u` its triangle goes on (B).
@@ -318,23 +361,22 @@ private:
       // Not in contact: whether a contact is possible (a near miss), and the clearance. The
       // groups cleared within the band are read in the order of their bounds: each sample's
       // patch until one cannot be cleared, then only while a bound is below the least clearance
-      // seen.
-      std::sort(near_groups_.begin(), near_groups_.end(),
-                [](const NearGroup& a, const NearGroup& b) { return a.lower_bound < b.lower_bound; });
+      // seen. Those read early, all clear, are as read in that order: they come first (their
+      // bounds below the surface's reach, as every group's then read), and their samples' least
+      // clearance and box are the same in any order.
+      if (!doubt_ && !early_doubt_) {
+        out_.gap_mm = std::min(out_.gap_mm, early_gap_mm_);
+        out_.near_box.extend(early_near_box_);
+      } else {
+        near_groups_.insert(near_groups_.end(), early_groups_.begin(), early_groups_.end());
+      }
+      std::sort(near_groups_.begin(), near_groups_.end(), [](const NearGroup& a, const NearGroup& b) {
+        return a.lower_bound < b.lower_bound || (a.lower_bound == b.lower_bound && a.first_sub < b.first_sub);
+      });
       for (const NearGroup& group : near_groups_) {
-        // Samples this clear are clear about them too: the distance falls along the surface no
-        // faster than its own rate, 1.
-        const double clear_from = doubt_ ? out_.gap_mm : edge_overread_mm_ + surface_.spacing_mm;
+        const double clear_from = doubt_ ? out_.gap_mm : surface_reach_mm();
         if (group.lower_bound >= clear_from && group.lower_bound >= out_.gap_mm) break;
-        for (std::uint32_t b = group.first_sub; b < group.last_sub; ++b)
-          for (std::uint32_t i = surface_.sub_blocks[b].begin; i < surface_.sub_blocks[b].end; ++i) {
-            const SurfaceSample& sample = surface_.samples[i];
-            const core::Vec3 x = world(sample.point);
-            core::Vec3 gradient;
-            const double phi = doubt_ ? rock_phi_(x) : rock_phi_(x, gradient);
-            note_clearance(x, phi);
-            if (!doubt_) doubt_ = !clear_about(x, phi, gradient, sample);
-          }
+        read_group(group, doubt_);
       }
       rec = core::ContactRecord{};
       out_.deeper_than_band = false;
@@ -348,11 +390,6 @@ private:
     rec.patches = count_patches(contact_cells_);
     rec.facets = by_facet(facet_samples_);
   }
-
-  struct NearGroup {
-    double lower_bound;
-    std::uint32_t first_sub, last_sub;
-  };
 
   const PartSurface& surface_;
   const VoxelFrame& frame_;
@@ -368,8 +405,14 @@ private:
   core::Vec3 normal_sum_ = core::Vec3::Zero(), centroid_sum_ = core::Vec3::Zero();
   std::vector<Coord> contact_cells_;
   std::vector<FacetSample> facet_samples_;  ///< the samples in contact
-  std::vector<NearGroup> near_groups_;
+  std::vector<NearGroup> near_groups_;  ///< those not read early
   bool doubt_ = false;  ///< some sample read lies in or at the rock, or the surface about it may
+  // What the near groups read early noted (read_early), kept apart until finish().
+  std::vector<NearGroup> early_groups_;
+  bool reading_early_ = false;
+  bool early_doubt_ = false;
+  double early_gap_mm_ = 1e300;
+  core::Box early_near_box_;
   const double edge_overread_mm_;  ///< the most interpolation can overstate the distance to a sharp rock edge by
 };
 
