@@ -99,12 +99,14 @@ public:
         along_y[a] = sy / 80 * axis_offset[a];
         along_z[a] = sz / 80 * axis_offset[a];
       }
-      double largest = 0;
+      // The largest of the 64 in four running maxima (the order a maximum is taken in changes
+      // nothing), not one chain of 64 each waiting on the one before.
+      double largest[4] = {};
       for (int a = 0; a < 4; ++a)
         for (int b = 0; b < 4; ++b)
           for (int c = 0; c < 4; ++c)
-            largest = std::max(largest, std::abs(value_[16 * a + 4 * b + c] - (along_x[a] + along_y[b] + along_z[c])));
-      return largest;
+            largest[c] = std::max(largest[c], std::abs(value_[16 * a + 4 * b + c] - (along_x[a] + along_y[b] + along_z[c])));
+      return std::max(std::max(largest[0], largest[1]), std::max(largest[2], largest[3]));
     }
     double distance2(int n) const {
       const double dx = du_[n >> 4], dy = dv_[(n >> 2) & 3], dz = dw_[n & 3];
