@@ -118,23 +118,31 @@ TEST(VoxelContact, PunchDeeperThanTheBand) {
   EXPECT_NEAR(m.record.overlap_volume_mm3, side * side * depth, 0.01 * side * side * depth);
 }
 
-TEST(VoxelContact, TwoPunchesInOnePartAreTwoPatches) {
-  PartSurface left = punch(-0.3, -8), right = punch(-0.3, 8);
-  // One part of both: append the right punch's samples, sub-blocks and blocks.
-  const auto samples = static_cast<std::uint32_t>(left.samples.size());
-  const auto subs = static_cast<std::uint32_t>(left.sub_blocks.size());
-  left.samples.insert(left.samples.end(), right.samples.begin(), right.samples.end());
-  for (SampleBlock sub : right.sub_blocks) {
+// One part of two surfaces: the second's triangles, samples, sub-blocks and blocks appended.
+PartSurface joined(PartSurface first, const PartSurface& second) {
+  const auto triangles = static_cast<std::uint32_t>(first.triangles.size());
+  const auto samples = static_cast<std::uint32_t>(first.samples.size());
+  const auto subs = static_cast<std::uint32_t>(first.sub_blocks.size());
+  first.triangles.insert(first.triangles.end(), second.triangles.begin(), second.triangles.end());
+  for (SurfaceSample sample : second.samples) {
+    sample.facet += triangles;
+    first.samples.push_back(sample);
+  }
+  for (SampleBlock sub : second.sub_blocks) {
     sub.begin += samples;
     sub.end += samples;
-    left.sub_blocks.push_back(sub);
+    first.sub_blocks.push_back(sub);
   }
-  for (SampleBlock block : right.blocks) {
+  for (SampleBlock block : second.blocks) {
     block.begin += subs;
     block.end += subs;
-    left.blocks.push_back(block);
+    first.blocks.push_back(block);
   }
-  const ContactMeasure m = measure(left);
+  return first;
+}
+
+TEST(VoxelContact, TwoPunchesInOnePartAreTwoPatches) {
+  const ContactMeasure m = measure(joined(punch(-0.3, -8), punch(-0.3, 8)));
   EXPECT_EQ(m.record.patches, 2);
   EXPECT_NEAR(m.record.overlap_volume_mm3, 2 * side * side * 0.3, 0.02 * side * side * 0.3);
 }
@@ -160,6 +168,31 @@ TEST(VoxelContact, PunchTooNearToTellIsANearMiss) {
     EXPECT_EQ(m.record.area_mm2, 0) << bottom;
     EXPECT_TRUE(m.contact_possible) << bottom;
     EXPECT_LE(m.gap_mm, std::max(0.0, bottom) + 0.05 * h) << bottom;
+  }
+}
+
+TEST(VoxelContact, ANearMissDoesNotDependOnTheOrderOfThePartsBlocks) {
+  // The near groups are read as the block tests find them or at the end (contact.cpp): either
+  // way the near miss, its value and its box are the part's, not those of the order its blocks
+  // come in. Over plane rock (clear: every near group read as found); and a part of a punch a
+  // fifth of a voxel above the rock's sharp edge (x = 30: a sample in doubt) and a thin plate
+  // 0.7 mm above plane rock, all of whose samples lie in near groups, read as found where its
+  // blocks come first: read so, they must count for nothing (the near miss's box has their
+  // groups' centres, not their samples).
+  const PartSurface clear = punch(0.2 * h);
+  const PartSurface plate = make_part_surface(test::box_mesh({-side / 2, -side / 2, 0.7}, {side / 2, side / 2, 0.75}),
+                                              1.5 * h, 8 * h / 3, 3);
+  const PartSurface doubted = joined(plate, punch(0.2 * h, 30));
+  for (const PartSurface* part : {&clear, &doubted}) {
+    PartSurface reversed = *part;
+    std::reverse(reversed.blocks.begin(), reversed.blocks.end());
+    const ContactMeasure m = measure(*part), r = measure(reversed);
+    EXPECT_EQ(m.record.area_mm2, 0);
+    EXPECT_EQ(m.contact_possible, part == &doubted);
+    EXPECT_EQ(r.contact_possible, m.contact_possible);
+    EXPECT_EQ(r.gap_mm, m.gap_mm);
+    EXPECT_EQ(r.near_box.min, m.near_box.min);
+    EXPECT_EQ(r.near_box.max, m.near_box.max);
   }
 }
 
