@@ -111,8 +111,8 @@ private:
       const double clearance = phi - group.radius_mm;
       if (clearance <= floor_mm_) return true;
       if (clearance < bg_) {
-        // finish() reads every group below the spacing's reach as long as no sample is in
-        // doubt: read now, while the rock about it is in the sampler's cache.
+        // finish() would read it first, as every group below the surface's reach while no
+        // sample is in doubt: read now, while the rock about it is in the sampler's cache.
         const NearGroup group{clearance, first_sub, last_sub};
         out_.near_box.extend(centre);
         if (!doubt_ && !early_doubt_ && clearance < surface_reach_mm()) read_early(group);
@@ -361,9 +361,10 @@ private:
       // Not in contact: whether a contact is possible (a near miss), and the clearance. The
       // groups cleared within the band are read in the order of their bounds: each sample's
       // patch until one cannot be cleared, then only while a bound is below the least clearance
-      // seen. Those read early, all clear, are as read in that order: they come first (their
-      // bounds below the surface's reach, as every group's then read), and their samples' least
-      // clearance and box are the same in any order.
+      // seen. Where no sample is in doubt, the groups read early stand for their turn: they
+      // would come first (every group below the surface's reach), and the least clearance and
+      // the box of their samples are the same in any order. Where one is, every group is read
+      // here.
       if (!doubt_ && !early_doubt_) {
         out_.gap_mm = std::min(out_.gap_mm, early_gap_mm_);
         out_.near_box.extend(early_near_box_);
