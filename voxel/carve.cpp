@@ -310,7 +310,7 @@ private:
     std::vector<TableBatch>& batches = work_.batches;
     batches.resize(poses);
     for (std::size_t i = 0; i < poses; ++i) {
-      const RigidMap& to_table = sweep_.world_to_table[i];
+      const core::RigidMap& to_table = sweep_.world_to_table[i];
       sweep_.sdf->evaluate_batch(to_table.rotation, to_table.apply(centre), count, points.dx.data(),
                                  points.dy.data(), points.dz.data(), batches[i]);
     }
@@ -483,8 +483,8 @@ private:
     // old surface outside the table's path (one from a flank, across the groove) has left the
     // chip through the side of the sweep: the deepest lines are taken in turn until one ends in
     // the path.
-    const RigidMap& start_to_table = sweep_.world_to_table.front();
-    const RigidMap& table_to_end = sweep_.table_to_world.back();
+    const core::RigidMap& start_to_table = sweep_.world_to_table.front();
+    const core::RigidMap& table_to_end = sweep_.table_to_world.back();
     const core::Mat3 turn = table_to_end.rotation * start_to_table.rotation;  // the step's motion
     const core::Vec3 shift = table_to_end.apply(start_to_table.translation);
     const core::Vec3 table_centre = sweep_.table_to_world.front().translation;

@@ -47,19 +47,11 @@ struct Carving {
   std::size_t table_evaluations = 0;   ///< table distance evaluations, all levels
 };
 
-/// A rigid map as a matrix, cheaper to apply than a quaternion.
-struct RigidMap {
-  core::Mat3 rotation;
-  core::Vec3 translation;
-  explicit RigidMap(const core::Pose& pose) : rotation(pose.matrix()), translation(pose.translation) {}
-  core::Vec3 apply(const core::Vec3& p) const { return rotation * p + translation; }
-};
-
 /// A convex piece of a cutter's table at the substep poses of one step.
 struct TableSweep {
   const TableSdf* sdf = nullptr;
-  std::vector<RigidMap> world_to_table;  ///< one per substep boundary
-  std::vector<RigidMap> table_to_world;
+  std::vector<core::RigidMap> world_to_table;  ///< one per substep boundary
+  std::vector<core::RigidMap> table_to_world;
   core::Box world_box;                   ///< of the table over the step
   /// False: only the rock is carved (a warm-up step's, which nothing measures): the changes are
   /// found and recorded as ever, but not their chip's measures (volumes, regions, centroid,

@@ -36,6 +36,14 @@ struct Pose {
   Pose operator*(const Pose& inner) const;
 };
 
+/// A pose as a matrix, cheaper than the quaternion to apply to many points.
+struct RigidMap {
+  Mat3 rotation;
+  Vec3 translation;
+  explicit RigidMap(const Pose& pose) : rotation(pose.matrix()), translation(pose.translation) {}
+  Vec3 apply(const Vec3& p) const { return rotation * p + translation; }
+};
+
 /// Rigid-body velocity of the bit, all in W.
 struct Twist {
   Vec3 linear_mm_s = Vec3::Zero();     ///< velocity of the B origin, in W, mm/s

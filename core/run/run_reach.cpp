@@ -17,16 +17,8 @@ RunReach run_reach(const Bit& bit, const Motion& motion, double end_time_s) {
   // samples: the box is then padded by that much.
   const int samples = 720;
   // Each pose as a matrix: every vertex of the bit is moved by each, twice.
-  struct Placed {
-    Mat3 rotation;
-    Vec3 translation;
-    Vec3 apply(const Vec3& v) const { return rotation * v + translation; }
-  };
-  std::vector<Placed> poses;
-  for (int i = 0; i <= samples; ++i) {
-    const Pose pose = motion.pose(end_time_s * i / samples);
-    poses.push_back({pose.matrix(), pose.translation});
-  }
+  std::vector<RigidMap> poses;
+  for (int i = 0; i <= samples; ++i) poses.emplace_back(motion.pose(end_time_s * i / samples));
   const auto radius = [](const Vec3& w) { return std::sqrt(w.x() * w.x() + w.y() * w.y()); };
   RunReach reach;
   double max_step = 0;
@@ -44,7 +36,7 @@ RunReach run_reach(const Bit& bit, const Motion& motion, double end_time_s) {
   // The highest point of any part that comes within the pad of the outermost radius: above it
   // nothing reaches the hole wall.
   reach.wall_top_z = reach.box.min.z();
-  for (const Placed& pose : poses)
+  for (const RigidMap& pose : poses)
     for (const Part& part : bit.parts)
       for (const Vec3& v : part.mesh.vertices) {
         const Vec3 w = pose.apply(v);
