@@ -74,6 +74,7 @@ public:
         if (air >= bg_) continue;
       }
       if (!may_touch(block, centre, false, block.begin, block.end)) continue;
+      out_.sub_blocks_tested += block.end - block.begin;
       for (std::uint32_t b = block.begin; b < block.end; ++b) {
         const SampleBlock& sub = surface_.sub_blocks[b];
         if (!may_touch(sub, world(sub.centre), true, b, b + 1)) continue;
@@ -121,27 +122,59 @@ private:
       return false;
     }
     if (small && group.radius_mm < clamped_reach_) return false;
-    return rock_surface_near(centre, group.radius_mm + h_);
+    // The voxels its centres and samples read lie within a voxel of its box in the world: the
+    // box of its box in B turned, or of its sphere, the smaller.
+    const core::Vec3 reach = (rotation_.cwiseAbs() * group.half_extent_mm).cwiseMin(group.radius_mm);
+    return rock_surface_near(centre, reach + core::Vec3::Constant(h_));
   }
 
   // Beyond its band the rock reads +-background, which bounds nothing; air there is ruled out by
-  // the rock's topology instead: no leaf of the band (where the band lives) within `radius` and
-  // air at the point mean no rock surface near it.
-  bool rock_surface_near(const core::Vec3& centre, double radius) {
+  // the band's voxels instead. A voxel reads below the band's top only if it is in the band
+  // (where it is active) or in the rock beyond it, and rock and air are joined by a band (the
+  // distance changes by at most a voxel from one voxel to the next), except where the rock is
+  // cut off, on the outermost cells of its box. So where no voxel within `reach` of the centre
+  // (along each world axis) is active and the centre is in air, every voxel there reads the
+  // band's top: the group's centres and samples all read +background, as if each had been read.
+  bool rock_surface_near(const core::Vec3& centre, const core::Vec3& reach) {
     constexpr int dim = static_cast<int>(Leaf::DIM);
     const Grid::ConstAccessor& acc = rock_phi_.accessor();
-    const Coord lo = frame_.floor(centre - core::Vec3::Constant(radius));
-    const Coord hi = frame_.ceil(centre + core::Vec3::Constant(radius));
-    for (int x = lo.x() & ~(dim - 1); x <= hi.x(); x += dim)
-      for (int y = lo.y() & ~(dim - 1); y <= hi.y(); y += dim)
-        for (int z = lo.z() & ~(dim - 1); z <= hi.z(); z += dim)
-          if (has_leaf(Coord(x, y, z))) return true;
+    const openvdb::CoordBBox box(frame_.floor(centre - reach), frame_.ceil(centre + reach));
+    for (int x = box.min().x() & ~(dim - 1); x <= box.max().x(); x += dim)
+      for (int y = box.min().y() & ~(dim - 1); y <= box.max().y(); y += dim)
+        for (int z = box.min().z() & ~(dim - 1); z <= box.max().z(); z += dim) {
+          const Coord origin(x, y, z);
+          if (!leaves_.covers()) {
+            if (acc.probeConstLeaf(origin)) return true;
+            continue;
+          }
+          if (!leaves_.has_leaf(origin)) continue;
+          if (leaves_.on_edge(origin) || band_within(*acc.probeConstLeaf(origin), box)) return true;
+        }
     return acc.getValue(frame_.floor(centre)) < 0;  // no band near: all rock (buried) or all air
   }
 
-  bool has_leaf(const Coord& origin) const {
-    return leaves_.covers() ? leaves_.has_leaf(origin) : rock_phi_.accessor().probeConstLeaf(origin) != nullptr;
+  // Whether any voxel of `leaf` within `box` (voxel indices) is active. Bit 8 y + z of the mask's
+  // word x is voxel (x, y, z) of the leaf.
+  static bool band_within(const Leaf& leaf, const openvdb::CoordBBox& box) {
+    constexpr int last = static_cast<int>(Leaf::DIM) - 1;
+    const Coord& o = leaf.origin();
+    const auto local = [&](int axis, int& lo, int& hi) {
+      lo = std::max(box.min()[axis] - o[axis], 0);
+      hi = std::min(box.max()[axis] - o[axis], last);
+    };
+    int x0, x1, y0, y1, z0, z1;
+    local(0, x0, x1);
+    local(1, y0, y1);
+    local(2, z0, z1);
+    const std::uint64_t z_bits = (std::uint64_t(2) << z1) - (std::uint64_t(1) << z0);  // of one row along z
+    std::uint64_t yz_bits = 0;
+    for (int y = y0; y <= y1; ++y) yz_bits |= z_bits << (8 * y);
+    const auto& mask = leaf.getValueMask();
+    for (int x = x0; x <= x1; ++x)
+      if (mask.getWord<std::uint64_t>(x) & yz_bits) return true;
+    return false;
   }
+
 
   void measure(const SurfaceSample& sample) {
     const core::Vec3 x = world(sample.point);

@@ -25,6 +25,7 @@ struct ContactMeasure {
   /// the rock too near for what interpolation and the surface between samples may hide.
   bool contact_possible = false;
   std::size_t samples_evaluated = 0;  ///< surface samples the block culling did not settle
+  std::size_t sub_blocks_tested = 0;  ///< sub-blocks whose block the block tests did not settle
 };
 
 /// What the measure of one part carries from step to step: for each of its blocks, a clearance

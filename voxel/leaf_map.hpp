@@ -33,6 +33,15 @@ public:
     return (bits_[i >> 6] >> (i & 63)) & 1u;
   }
 
+  /// Whether the leaf-aligned `origin` lies on the outermost cells of the box (covers() only):
+  /// where the rock can be cut off, rock meeting air without a band between (rock_builder.cpp).
+  bool on_edge(const Coord& origin) const {
+    const Coord c = leaf_cell(origin);
+    for (int axis = 0; axis < 3; ++axis)
+      if (c[axis] <= box_.min()[axis] || c[axis] >= box_.max()[axis]) return true;
+    return false;
+  }
+
   /// A leaf made at `origin` (inside the box, as every leaf the engine makes is).
   void add(const Coord& origin);
   /// After the tree dropped leaves (pruning): the map of the rock's leaves now.

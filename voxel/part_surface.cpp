@@ -192,9 +192,10 @@ PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_m
     const bool new_block = first == 0 || order[first].first / per_block != order[first - 1].first / per_block;
     if (new_block) {
       const auto at = static_cast<std::uint32_t>(surface.sub_blocks.size());
-      surface.blocks.push_back({core::Vec3::Zero(), 0, at, at});
+      surface.blocks.push_back({core::Vec3::Zero(), 0, core::Vec3::Zero(), at, at});
     }
-    surface.sub_blocks.push_back({core::Vec3::Zero(), 0, static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(last)});
+    surface.sub_blocks.push_back(
+        {core::Vec3::Zero(), 0, core::Vec3::Zero(), static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(last)});
     ++surface.blocks.back().end;
     first = last;
   }
@@ -202,8 +203,11 @@ PartSurface make_part_surface(const core::TriangleMesh& mesh_b, double spacing_m
     core::Vec3 sum = core::Vec3::Zero();
     for (std::uint32_t i = begin; i < end; ++i) sum += surface.samples[i].point;
     group.centre = sum / static_cast<double>(end - begin);
-    for (std::uint32_t i = begin; i < end; ++i)
-      group.radius_mm = std::max(group.radius_mm, (surface.samples[i].point - group.centre).norm());
+    for (std::uint32_t i = begin; i < end; ++i) {
+      const core::Vec3 offset = surface.samples[i].point - group.centre;
+      group.radius_mm = std::max(group.radius_mm, offset.norm());
+      group.half_extent_mm = group.half_extent_mm.cwiseMax(offset.cwiseAbs());
+    }
   };
   for (SampleBlock& sub : surface.sub_blocks) bound(sub, sub.begin, sub.end);
   for (SampleBlock& block : surface.blocks)

@@ -24,10 +24,12 @@ struct SurfaceSample {
 };
 
 /// A sub-block: samples [begin, end) of PartSurface::samples; a block: sub-blocks [begin, end)
-/// of PartSurface::sub_blocks. Everything it holds lies within `radius_mm` of `centre`.
+/// of PartSurface::sub_blocks. Everything it holds lies within `radius_mm` of `centre`, and
+/// within `half_extent_mm` of it along each axis of frame B.
 struct SampleBlock {
   core::Vec3 centre = core::Vec3::Zero();
   double radius_mm = 0;
+  core::Vec3 half_extent_mm = core::Vec3::Zero();
   std::uint32_t begin = 0, end = 0;
 };
 

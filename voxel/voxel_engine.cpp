@@ -305,6 +305,7 @@ core::StepInteractions VoxelEngine::advance(const core::StepSpan& span) {
     const ContactMeasure& c = measures[i];
     out.parts[part].contact = c.record;
     m.work.contact_samples += c.samples_evaluated;
+    m.work.contact_sub_blocks += c.sub_blocks_tested;
     if (c.record.area_mm2 > 0) {
       if (c.record.max_penetration_mm < 2 * m.frame.h)
         add_flag(out, part, "thin_contact", span, c.box, c.record.max_penetration_mm);

@@ -44,7 +44,7 @@ using core::seconds_since;
 struct Measured {
   double wall_s = 0, start_s = 0, kinematics_s = 0, sweep_s = 0, write_s = 0, measures_s = 0, forces_s = 0,
          output_s = 0;
-  double steps = 0, cutters = 0, voxel_mm = 0, changed = 0, tested = 0, evaluations = 0, samples = 0;
+  double steps = 0, cutters = 0, voxel_mm = 0, changed = 0, tested = 0, evaluations = 0, samples = 0, sub_blocks = 0;
   double volume_error_pct = 0;  // removed volume per revolution against pi R^2 p
   double peak_gb = 0;           // filled in by the parent
 };
@@ -111,6 +111,7 @@ Measured run_case(std::vector<std::string> overrides) {
   m.tested = static_cast<double>(run.work.cells_tested);
   m.evaluations = static_cast<double>(run.work.distance_evaluations);
   m.samples = static_cast<double>(run.work.contact_samples);
+  m.sub_blocks = static_cast<double>(run.work.contact_sub_blocks);
 
   double volume = 0, measured_s = 0;
   for (const auto& step : run.steps) {
@@ -187,8 +188,8 @@ int main(int argc, char** argv) {
 
   std::printf("| case | voxel mm | cutters | steps | wall s (median; min-max) | peak GB | start | kinematics | sweep "
               "(of it writing) | measures | forces | output | V/rev error | changed voxels/step | tested/changed | "
-              "evaluations/changed | sweep ns/changed | writing ns/changed | contact samples/step |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "evaluations/changed | sweep ns/changed | writing ns/changed | contact samples/step | contact sub-blocks/step |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& text : cases) {
     std::vector<Measured> results;
     for (int r = 0; r < runs; ++r) {
@@ -201,7 +202,7 @@ int main(int argc, char** argv) {
     const Measured& any = results.front();  // counts are the same in every run
     const double sweep = median_of(results, &Measured::sweep_s), write = median_of(results, &Measured::write_s);
     std::printf("| %s | %.2f | %.0f | %.0f | %.2f; %.2f-%.2f | %.2f | %.2f | %.3f | %.2f (%.2f) | %.2f | %.3f | %.2f | "
-                "%+.2f %% | %.0f | %.2f | %.2f | %.0f | %.0f | %.0f |\n",
+                "%+.2f %% | %.0f | %.2f | %.2f | %.0f | %.0f | %.0f | %.0f |\n",
                 text.empty() ? "default" : text.c_str(), any.voxel_mm, any.cutters, any.steps,
                 median_of(results, &Measured::wall_s), lo, hi, median_of(results, &Measured::peak_gb),
                 median_of(results, &Measured::start_s), median_of(results, &Measured::kinematics_s), sweep, write,
@@ -209,7 +210,7 @@ int main(int argc, char** argv) {
                 median_of(results, &Measured::output_s), any.volume_error_pct, any.changed / any.steps,
                 any.tested / std::max(1.0, any.changed), any.evaluations / std::max(1.0, any.changed),
                 1e9 * sweep / std::max(1.0, any.changed), 1e9 * write / std::max(1.0, any.changed),
-                any.samples / any.steps);
+                any.samples / any.steps, any.sub_blocks / any.steps);
     std::fflush(stdout);
   }
   return 0;

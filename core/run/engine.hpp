@@ -37,6 +37,7 @@ struct EngineWork {
   std::size_t cells_tested = 0;          ///< voxels whose swept-volume distance was computed
   std::size_t distance_evaluations = 0;  ///< cutting-part distance evaluations, all levels
   std::size_t contact_samples = 0;       ///< contact-part surface samples measured (not ruled out by blocks)
+  std::size_t contact_sub_blocks = 0;    ///< contact-part sub-blocks tested one by one (not ruled out by blocks)
   /// The sweep's own phases, named, s (the exact engine's solids, removal, chips, rounding);
   /// empty for an engine that does not split it.
   std::vector<std::pair<std::string, double>> sweep_phases_s;

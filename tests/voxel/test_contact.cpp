@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <openvdb/tools/Composite.h>
 #include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/MeshToVolume.h>
 
@@ -92,6 +93,65 @@ TEST(VoxelContact, TheAirClearanceBoundAndTheLeafMapChangeNothing) {
   EXPECT_EQ(with.record.overlap_volume_mm3, without.record.overlap_volume_mm3);
   EXPECT_EQ(with.record.max_penetration_mm, without.record.max_penetration_mm);
   EXPECT_EQ(with.samples_evaluated, without.samples_evaluated);
+}
+
+// The flat rock with a wall rising from it at x > 20: the rock's box reaches above its floor,
+// which is no longer on the outermost cells of the box, where the rock could be cut off.
+const Grid& walled_rock() {
+  static const Grid::Ptr grid = [] {
+    Grid::Ptr floor = flat_rock();
+    const auto transform = openvdb::math::Transform::createLinearTransform(h);
+    openvdb::tools::csgUnion(*floor, *openvdb::tools::createLevelSetBox<Grid>(
+                                         openvdb::BBoxd({20, -30, -20}, {30, 30, 20}), *transform, 3.0));
+    return floor;
+  }();
+  return *grid;
+}
+
+TEST(VoxelContact, APartJustBeyondTheBandIsClearedByTheBandsVoxels) {
+  // A plate hovering 1.2 mm over the rock's floor (the band reaches 0.75 mm), level and tilted:
+  // its blocks reach cells that hold leaves of the band, so a look for leaves cannot clear
+  // them, while the band's voxels, none of them within a voxel of the plate, clear most without
+  // a sub-block being read. The answer is the one measured without the map, to the last bit.
+  // Over the flat rock alone, whose floor is its box's top, the map changes nothing.
+  const PartSurface plate = make_part_surface(test::box_mesh({-side / 2, -side / 2, 0}, {side / 2, side / 2, 1}),
+                                              1.5 * h, 8 * h / 3, 3);
+  const AirClearance no_bound;
+  const LeafMap no_map, walled_map(walled_rock());
+  for (const double tilt_deg : {0.0, 20.0}) {
+    const core::Mat3 turn = Eigen::AngleAxisd(tilt_deg * core::deg, core::Vec3(1, 1, 0).normalized()).toRotationMatrix();
+    double lowest = 1e300;
+    for (const SurfaceSample& s : plate.samples) lowest = std::min(lowest, (turn * s.point).z());
+    // Lower, in the band and in the rock, the map changes nothing either.
+    for (const double height : {0.4, -0.3}) {
+      const core::Pose pose = core::Pose::from(turn, core::Vec3(0, 0, height - lowest));
+      ClearanceMemory memory, no_memory;
+      const ContactMeasure with = measure_contact({walled_rock(), no_bound, walled_map}, plate, pose, frame(), memory);
+      const ContactMeasure without = measure_contact({walled_rock(), no_bound, no_map}, plate, pose, frame(), no_memory);
+      EXPECT_EQ(with.record.area_mm2, without.record.area_mm2) << tilt_deg << " " << height;
+      EXPECT_EQ(with.record.overlap_volume_mm3, without.record.overlap_volume_mm3) << tilt_deg << " " << height;
+      EXPECT_EQ(with.contact_possible, without.contact_possible) << tilt_deg << " " << height;
+      EXPECT_EQ(with.gap_mm, without.gap_mm) << tilt_deg << " " << height;
+      EXPECT_EQ(with.near_box.min, without.near_box.min) << tilt_deg << " " << height;
+      EXPECT_EQ(with.near_box.max, without.near_box.max) << tilt_deg << " " << height;
+      EXPECT_EQ(with.samples_evaluated, without.samples_evaluated) << tilt_deg << " " << height;
+    }
+    const core::Pose pose = core::Pose::from(turn, core::Vec3(0, 0, 1.2 - lowest));
+    ClearanceMemory memory, no_memory, flat_memory;
+    const ContactMeasure with = measure_contact({walled_rock(), no_bound, walled_map}, plate, pose, frame(), memory);
+    const ContactMeasure without = measure_contact({walled_rock(), no_bound, no_map}, plate, pose, frame(), no_memory);
+    const ContactMeasure flat = measure_contact({rock(), no_bound, leaves()}, plate, pose, frame(), flat_memory);
+    EXPECT_EQ(flat.sub_blocks_tested, without.sub_blocks_tested) << tilt_deg;
+    EXPECT_EQ(with.record.area_mm2, 0.0) << tilt_deg;
+    EXPECT_FALSE(with.contact_possible) << tilt_deg;
+    EXPECT_EQ(with.contact_possible, without.contact_possible) << tilt_deg;
+    EXPECT_EQ(with.gap_mm, without.gap_mm) << tilt_deg;
+    EXPECT_EQ(with.near_box.min, without.near_box.min) << tilt_deg;
+    EXPECT_EQ(with.near_box.max, without.near_box.max) << tilt_deg;
+    EXPECT_EQ(with.samples_evaluated, without.samples_evaluated) << tilt_deg;
+    EXPECT_GT(without.sub_blocks_tested, 0u) << tilt_deg;
+    EXPECT_LT(with.sub_blocks_tested, without.sub_blocks_tested / 2) << tilt_deg;
+  }
 }
 
 TEST(VoxelContact, RememberedClearanceDoesNotHideAContactOnceThePartHasMoved) {
