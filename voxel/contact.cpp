@@ -101,8 +101,8 @@ private:
   // band the distance is known and 1-Lipschitz, so a group whose nearest possible point is still
   // clear holds no contact.
   // Beyond the band (the distance reads +background, all eight voxels around at least that far
-  // from the rock) a `small` group is clear too; a larger one is cleared by the rock's topology,
-  // which costs a few leaf probes. A group cleared within the band is a near miss, kept with its
+  // from the rock) a `small` group is clear too; a larger one by the band's voxels about it
+  // (rock_surface_near). A group cleared within the band is a near miss, kept with its
   // bound (sub-blocks [first_sub, last_sub)) for the clearance, settled at the end if needed, or
   // read at once (read_early).
   bool may_touch(const SampleBlock& group, const core::Vec3& centre, bool small, std::uint32_t first_sub,
@@ -122,59 +122,40 @@ private:
       return false;
     }
     if (small && group.radius_mm < clamped_reach_) return false;
-    // The voxels its centres and samples read lie within a voxel of its box in the world: the
-    // box of its box in B turned, or of its sphere, the smaller.
-    const core::Vec3 reach = (rotation_.cwiseAbs() * group.half_extent_mm).cwiseMin(group.radius_mm);
-    return rock_surface_near(centre, reach + core::Vec3::Constant(h_));
+    return rock_surface_near(group, centre);
   }
 
   // Beyond its band the rock reads +-background, which bounds nothing; air there is ruled out by
-  // the band's voxels instead. A voxel reads below the band's top only if it is in the band
-  // (where it is active) or in the rock beyond it, and rock and air are joined by a band (the
-  // distance changes by at most a voxel from one voxel to the next), except where the rock is
-  // cut off, on the outermost cells of its box. So where no voxel within `reach` of the centre
-  // (along each world axis) is active and the centre is in air, every voxel there reads the
-  // band's top: the group's centres and samples all read +background, as if each had been read.
-  bool rock_surface_near(const core::Vec3& centre, const core::Vec3& reach) {
-    constexpr int dim = static_cast<int>(Leaf::DIM);
+  // the band's voxels instead. A voxel reads below the band's top only in the band (where it is
+  // active) or in the rock beyond it, and no voxel of air beyond the band is next to one of rock
+  // beyond it (carving keeps the larger of two distances, neither of which jumps across the
+  // band between neighbours), except where the rock is cut off, on the outermost cells of its
+  // box. So away from those, where no voxel within a voxel of the group's box in the world is
+  // active, every voxel there reads the band's top, as its centre does: the group's centres and
+  // samples would all read +background. Near them, or without a map, any leaf within the
+  // group's sphere and a voxel keeps it, and a group with no leaf near is all air, or (where
+  // rock is cut off) all rock.
+  bool rock_surface_near(const SampleBlock& group, const core::Vec3& centre) {
     const Grid::ConstAccessor& acc = rock_phi_.accessor();
+    // The box of its box in B turned, or of its sphere, the smaller: what its centres and
+    // samples read lies within a voxel of that.
+    const core::Vec3 reach =
+        (rotation_.cwiseAbs() * group.half_extent_mm).cwiseMin(group.radius_mm) + core::Vec3::Constant(h_);
     const openvdb::CoordBBox box(frame_.floor(centre - reach), frame_.ceil(centre + reach));
-    for (int x = box.min().x() & ~(dim - 1); x <= box.max().x(); x += dim)
-      for (int y = box.min().y() & ~(dim - 1); y <= box.max().y(); y += dim)
-        for (int z = box.min().z() & ~(dim - 1); z <= box.max().z(); z += dim) {
-          const Coord origin(x, y, z);
-          if (!leaves_.covers()) {
-            if (acc.probeConstLeaf(origin)) return true;
-            continue;
-          }
-          if (!leaves_.has_leaf(origin)) continue;
-          if (leaves_.on_edge(origin) || band_within(*acc.probeConstLeaf(origin), box)) return true;
-        }
-    return acc.getValue(frame_.floor(centre)) < 0;  // no band near: all rock (buried) or all air
+    if (leaves_.covers() && !leaves_.reaches_edge(box))
+      return any_leaf_cell(box, [&](const Coord& origin) {
+        if (!leaves_.has_leaf(origin)) return false;
+        const Leaf* leaf = acc.probeConstLeaf(origin);  // there, as the map answers for the tree
+        return !leaf || any_active_within(*leaf, box);
+      });
+    const core::Vec3 sphere = core::Vec3::Constant(group.radius_mm + h_);
+    const openvdb::CoordBBox near(frame_.floor(centre - sphere), frame_.ceil(centre + sphere));
+    if (any_leaf_cell(near, [&](const Coord& origin) {
+          return leaves_.covers() ? leaves_.has_leaf(origin) : acc.probeConstLeaf(origin) != nullptr;
+        }))
+      return true;
+    return acc.getValue(frame_.floor(centre)) < 0;
   }
-
-  // Whether any voxel of `leaf` within `box` (voxel indices) is active. Bit 8 y + z of the mask's
-  // word x is voxel (x, y, z) of the leaf.
-  static bool band_within(const Leaf& leaf, const openvdb::CoordBBox& box) {
-    constexpr int last = static_cast<int>(Leaf::DIM) - 1;
-    const Coord& o = leaf.origin();
-    const auto local = [&](int axis, int& lo, int& hi) {
-      lo = std::max(box.min()[axis] - o[axis], 0);
-      hi = std::min(box.max()[axis] - o[axis], last);
-    };
-    int x0, x1, y0, y1, z0, z1;
-    local(0, x0, x1);
-    local(1, y0, y1);
-    local(2, z0, z1);
-    const std::uint64_t z_bits = (std::uint64_t(2) << z1) - (std::uint64_t(1) << z0);  // of one row along z
-    std::uint64_t yz_bits = 0;
-    for (int y = y0; y <= y1; ++y) yz_bits |= z_bits << (8 * y);
-    const auto& mask = leaf.getValueMask();
-    for (int x = x0; x <= x1; ++x)
-      if (mask.getWord<std::uint64_t>(x) & yz_bits) return true;
-    return false;
-  }
-
 
   void measure(const SurfaceSample& sample) {
     const core::Vec3 x = world(sample.point);

@@ -33,12 +33,12 @@ public:
     return (bits_[i >> 6] >> (i & 63)) & 1u;
   }
 
-  /// Whether the leaf-aligned `origin` lies on the outermost cells of the box (covers() only):
-  /// where the rock can be cut off, rock meeting air without a band between (rock_builder.cpp).
-  bool on_edge(const Coord& origin) const {
-    const Coord c = leaf_cell(origin);
+  /// Whether `voxels` (indices) reach the outermost cells of the box (covers() only): where the
+  /// rock can be cut off, rock meeting air without a band between (rock_builder.cpp).
+  bool reaches_edge(const openvdb::CoordBBox& voxels) const {
+    const Coord lo = leaf_cell(voxels.min()), hi = leaf_cell(voxels.max());
     for (int axis = 0; axis < 3; ++axis)
-      if (c[axis] <= box_.min()[axis] || c[axis] >= box_.max()[axis]) return true;
+      if (lo[axis] <= box_.min()[axis] || hi[axis] >= box_.max()[axis]) return true;
     return false;
   }
 

@@ -1,13 +1,16 @@
 #pragma once
 /// @file level_set.hpp
-/// @brief Internal to bitsim::voxel: the grid type, the smoothed Heaviside and delta that make
-/// volumes and areas accurate below the voxel size, and the voxel index frame.
+/// @brief Internal to bitsim::voxel: the grid type and reads of its leaves, the smoothed
+/// Heaviside and delta that make volumes and areas accurate below the voxel size, and the voxel
+/// index frame.
 ///
 /// Sign convention: phi < 0 inside a solid (rock or part), phi > 0 outside, |grad phi| = 1 near
 /// the surface. The narrow band holds |phi| < background = band x voxel; beyond it values are
 /// clamped to +-background.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <openvdb/openvdb.h>
 
@@ -24,6 +27,27 @@ using openvdb::Coord;
 /// load a buffer kept out of core, or allocate an empty one, neither of which the rock's leaves
 /// ever are), too dear for the loops that reach a new leaf every few reads.
 inline const float* leaf_values(const Leaf& leaf) { return &leaf.getValue(0); }
+
+/// Whether any voxel of `leaf` within `voxels` (indices) is active. Bit 8 y + z of the value
+/// mask's word x is voxel (x, y, z) of the leaf.
+inline bool any_active_within(const Leaf& leaf, const openvdb::CoordBBox& voxels) {
+  constexpr int last = static_cast<int>(Leaf::DIM) - 1;
+  static_assert(Leaf::DIM == 8, "a row along z is a byte, a slab across x a word");
+  const Coord& o = leaf.origin();
+  int lo[3], hi[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    lo[axis] = std::max(voxels.min()[axis] - o[axis], 0);
+    hi[axis] = std::min(voxels.max()[axis] - o[axis], last);
+    if (lo[axis] > hi[axis]) return false;
+  }
+  const std::uint64_t z_bits = (std::uint64_t(2) << hi[2]) - (std::uint64_t(1) << lo[2]);  // of one row along z
+  std::uint64_t yz_bits = 0;
+  for (int y = lo[1]; y <= hi[1]; ++y) yz_bits |= z_bits << (8 * y);
+  const auto& mask = leaf.getValueMask();
+  for (int x = lo[0]; x <= hi[0]; ++x)
+    if (mask.getWord<std::uint64_t>(x) & yz_bits) return true;
+  return false;
+}
 
 /// Asks for a leaf's values (its buffer's data) ahead of their reads. Reads that reach a leaf
 /// the cache has not seen this step find its 32 cache lines one miss after another; fetched at

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include <openvdb/tools/ChangeBackground.h>
 #include <openvdb/tools/MeshToVolume.h>
 #include <openvdb/tools/Prune.h>
 #include <tbb/parallel_for.h>
@@ -102,6 +103,10 @@ Grid::Ptr rock_from_mesh(const core::TriangleMesh& rock, const std::string& path
   const auto transform = openvdb::math::Transform::createLinearTransform(frame.h);
   Grid::Ptr grid = openvdb::tools::meshToLevelSet<Grid>(*transform, points, triangles,
                                                         static_cast<float>(frame.background / frame.h));
+  // Its background comes from the half-width in voxels times the voxel size, in single
+  // precision, which can miss the frame's by a unit in the last place: the contact measures
+  // take a value below the frame's background for one in the band.
+  openvdb::tools::changeLevelSetBackground(grid->tree(), frame.background);
   grid->setName("rock");
   return grid;
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include <openvdb/tools/Composite.h>
 #include <openvdb/tools/Interpolation.h>
 #include <openvdb/tools/MeshToVolume.h>
+#include <openvdb/tools/Prune.h>
 
 #include "../core/mesh_shapes.hpp"
 #include "core/mesh/mesh.hpp"
@@ -108,50 +110,77 @@ const Grid& walled_rock() {
   return *grid;
 }
 
+// What a measure answers, whatever helps it: all of it but its work counts.
+void expect_same_answer(const ContactMeasure& a, const ContactMeasure& b, const std::string& where) {
+  EXPECT_EQ(a.record.area_mm2, b.record.area_mm2) << where;
+  EXPECT_EQ(a.record.overlap_volume_mm3, b.record.overlap_volume_mm3) << where;
+  EXPECT_EQ(a.record.max_penetration_mm, b.record.max_penetration_mm) << where;
+  EXPECT_EQ(a.deeper_than_band, b.deeper_than_band) << where;
+  EXPECT_EQ(a.contact_possible, b.contact_possible) << where;
+  EXPECT_EQ(a.gap_mm, b.gap_mm) << where;
+  EXPECT_EQ(a.near_box.min, b.near_box.min) << where;
+  EXPECT_EQ(a.near_box.max, b.near_box.max) << where;
+}
+
 TEST(VoxelContact, APartJustBeyondTheBandIsClearedByTheBandsVoxels) {
   // A plate hovering 1.2 mm over the rock's floor (the band reaches 0.75 mm), level and tilted:
-  // its blocks reach cells that hold leaves of the band, so a look for leaves cannot clear
-  // them, while the band's voxels, none of them within a voxel of the plate, clear most without
-  // a sub-block being read. The answer is the one measured without the map, to the last bit.
+  // its blocks reach cells that hold leaves of the band, so a look for leaves (the measure
+  // without a map) cannot clear them, while the band's voxels, none of them within a voxel of
+  // the plate, clear most without a sub-block being read. The answer is the one measured
+  // without the map, to the last bit, there and lower (in the band, in the rock), at any turn.
   // Over the flat rock alone, whose floor is its box's top, the map changes nothing.
   const PartSurface plate = make_part_surface(test::box_mesh({-side / 2, -side / 2, 0}, {side / 2, side / 2, 1}),
                                               1.5 * h, 8 * h / 3, 3);
   const AirClearance no_bound;
   const LeafMap no_map, walled_map(walled_rock());
-  for (const double tilt_deg : {0.0, 20.0}) {
-    const core::Mat3 turn = Eigen::AngleAxisd(tilt_deg * core::deg, core::Vec3(1, 1, 0).normalized()).toRotationMatrix();
+  std::mt19937 random(7);
+  std::normal_distribution<double> normal;
+  std::vector<core::Mat3> turns = {core::Mat3::Identity(),
+                                   Eigen::AngleAxisd(20 * core::deg, core::Vec3(1, 1, 0).normalized()).toRotationMatrix()};
+  for (int n = 0; n < 6; ++n)
+    turns.push_back(Eigen::Quaterniond(normal(random), normal(random), normal(random), normal(random))
+                        .normalized()
+                        .toRotationMatrix());
+  for (std::size_t t = 0; t < turns.size(); ++t) {
     double lowest = 1e300;
-    for (const SurfaceSample& s : plate.samples) lowest = std::min(lowest, (turn * s.point).z());
-    // Lower, in the band and in the rock, the map changes nothing either.
-    for (const double height : {0.4, -0.3}) {
-      const core::Pose pose = core::Pose::from(turn, core::Vec3(0, 0, height - lowest));
+    for (const SurfaceSample& s : plate.samples) lowest = std::min(lowest, (turns[t] * s.point).z());
+    for (const double height : {1.2, 0.4, -0.3}) {
+      const core::Pose pose = core::Pose::from(turns[t], core::Vec3(0, 0, height - lowest));
       ClearanceMemory memory, no_memory;
       const ContactMeasure with = measure_contact({walled_rock(), no_bound, walled_map}, plate, pose, frame(), memory);
       const ContactMeasure without = measure_contact({walled_rock(), no_bound, no_map}, plate, pose, frame(), no_memory);
-      EXPECT_EQ(with.record.area_mm2, without.record.area_mm2) << tilt_deg << " " << height;
-      EXPECT_EQ(with.record.overlap_volume_mm3, without.record.overlap_volume_mm3) << tilt_deg << " " << height;
-      EXPECT_EQ(with.contact_possible, without.contact_possible) << tilt_deg << " " << height;
-      EXPECT_EQ(with.gap_mm, without.gap_mm) << tilt_deg << " " << height;
-      EXPECT_EQ(with.near_box.min, without.near_box.min) << tilt_deg << " " << height;
-      EXPECT_EQ(with.near_box.max, without.near_box.max) << tilt_deg << " " << height;
-      EXPECT_EQ(with.samples_evaluated, without.samples_evaluated) << tilt_deg << " " << height;
+      expect_same_answer(with, without, "turn " + std::to_string(t) + ", " + std::to_string(height) + " mm");
+      if (height > 1 && t < 2) {
+        EXPECT_EQ(with.record.area_mm2, 0.0) << t;
+        EXPECT_FALSE(with.contact_possible) << t;
+        EXPECT_GT(without.sub_blocks_tested, 0u) << t;
+        EXPECT_LT(with.sub_blocks_tested, without.sub_blocks_tested / 2) << t;
+        ClearanceMemory flat_memory;
+        const ContactMeasure flat = measure_contact({rock(), no_bound, leaves()}, plate, pose, frame(), flat_memory);
+        EXPECT_EQ(flat.sub_blocks_tested, without.sub_blocks_tested) << t;
+      }
     }
-    const core::Pose pose = core::Pose::from(turn, core::Vec3(0, 0, 1.2 - lowest));
-    ClearanceMemory memory, no_memory, flat_memory;
-    const ContactMeasure with = measure_contact({walled_rock(), no_bound, walled_map}, plate, pose, frame(), memory);
-    const ContactMeasure without = measure_contact({walled_rock(), no_bound, no_map}, plate, pose, frame(), no_memory);
-    const ContactMeasure flat = measure_contact({rock(), no_bound, leaves()}, plate, pose, frame(), flat_memory);
-    EXPECT_EQ(flat.sub_blocks_tested, without.sub_blocks_tested) << tilt_deg;
-    EXPECT_EQ(with.record.area_mm2, 0.0) << tilt_deg;
-    EXPECT_FALSE(with.contact_possible) << tilt_deg;
-    EXPECT_EQ(with.contact_possible, without.contact_possible) << tilt_deg;
-    EXPECT_EQ(with.gap_mm, without.gap_mm) << tilt_deg;
-    EXPECT_EQ(with.near_box.min, without.near_box.min) << tilt_deg;
-    EXPECT_EQ(with.near_box.max, without.near_box.max) << tilt_deg;
-    EXPECT_EQ(with.samples_evaluated, without.samples_evaluated) << tilt_deg;
-    EXPECT_GT(without.sub_blocks_tested, 0u) << tilt_deg;
-    EXPECT_LT(with.sub_blocks_tested, without.sub_blocks_tested / 2) << tilt_deg;
   }
+}
+
+TEST(VoxelContact, WhereTheRockIsCutOffAnyLeafKeepsABlock) {
+  // The flat rock cut off at x = 10.5 mm: rock meets air there without a band, its voxels
+  // beyond the band's reach below the top inactive. A slab lying beside the cut, 3 mm down:
+  // the block by the cut reads air at its centre and has no active voxel about it, yet its
+  // sub-blocks by the cut read the rock. The measure keeps it, as without the map.
+  Grid::Ptr cut = flat_rock();
+  cut->tree().fill(openvdb::CoordBBox(Coord(43, -200, -200), Coord(200, 200, 200)), frame().background, false);
+  openvdb::tools::prune(cut->tree());  // as the engine's rock is built: nothing beyond the cut
+  const LeafMap map(*cut);
+  const AirClearance no_bound;
+  const LeafMap no_map;
+  const PartSurface slab = make_part_surface(test::box_mesh({10.55, -side / 2, -3.5}, {14, side / 2, -2.5}),
+                                             1.5 * h, 8 * h / 3, 3);
+  ClearanceMemory memory, no_memory;
+  const ContactMeasure with = measure_contact({*cut, no_bound, map}, slab, core::Pose{}, frame(), memory);
+  const ContactMeasure without = measure_contact({*cut, no_bound, no_map}, slab, core::Pose{}, frame(), no_memory);
+  EXPECT_GT(without.record.area_mm2, 0.0);
+  expect_same_answer(with, without, "by the cut");
 }
 
 TEST(VoxelContact, RememberedClearanceDoesNotHideAContactOnceThePartHasMoved) {
