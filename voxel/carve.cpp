@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "voxel/chord_search.hpp"
+#include "voxel/rock_cells.hpp"
 #include "voxel/rock_sampler.hpp"
 
 namespace bitsim::voxel {
@@ -193,16 +194,14 @@ public:
     origins.clear();
     Workspace::Points& cubes = work_.points[0];
     cubes.clear();
-    for (int i = lo.x() & ~(dim - 1); i <= hi.x(); i += dim)
-      for (int j = lo.y() & ~(dim - 1); j <= hi.y(); j += dim)
-        for (int k = lo.z() & ~(dim - 1); k <= hi.z(); k += dim) {
-          const Coord origin(i, j, k);
-          const Leaf* leaf = accessor_.probeConstLeaf(origin);
-          if (!leaf && accessor_.getValue(origin) > 0) continue;  // a tile of air
-          leaves.push_back(leaf);
-          origins.push_back(origin);
-          cubes.add(cube_centre(origin, dim) - box_centre, leaf_stop);
-        }
+    visit_leaf_cells(openvdb::CoordBBox(lo, hi), [&](const Coord& origin) {
+      const Leaf* leaf = accessor_.probeConstLeaf(origin);
+      if (!leaf && accessor_.getValue(origin) > 0) return false;  // a tile of air
+      leaves.push_back(leaf);
+      origins.push_back(origin);
+      cubes.add(cube_centre(origin, dim) - box_centre, leaf_stop);
+      return false;
+    });
     std::vector<std::size_t>& near = work_.near;
     near.clear();
     sweep_batch(box_centre, cubes, [&](std::size_t n, const SweepPoint&) { near.push_back(n); });

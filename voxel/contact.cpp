@@ -50,7 +50,7 @@ public:
   ContactMeter(const ContactRock& rock, const PartSurface& surface, const core::Pose& pose, const VoxelFrame& frame,
                ClearanceMemory& memory)
       : surface_(surface), frame_(frame), air_(rock.air), leaves_(rock.leaves), memory_(memory),
-        rock_phi_(rock.grid, frame), rotation_(pose.matrix()),
+        rock_phi_(rock.grid, frame), rotation_(pose.matrix()), rotation_abs_(rotation_.cwiseAbs()),
         translation_(pose.translation), h_(frame.h), bg_(frame.background), floor_mm_(resolution_floor * frame.h),
         clamped_reach_(bg_ - 0.5 * std::sqrt(3.0) * h_ - floor_mm_), edge_overread_mm_(std::sqrt(0.5) * h_) {}
 
@@ -140,17 +140,17 @@ private:
     // The box of its box in B turned, or of its sphere, the smaller: what its centres and
     // samples read lies within a voxel of that.
     const core::Vec3 reach =
-        (rotation_.cwiseAbs() * group.half_extent_mm).cwiseMin(group.radius_mm) + core::Vec3::Constant(h_);
+        (rotation_abs_ * group.half_extent_mm).cwiseMin(group.radius_mm) + core::Vec3::Constant(h_);
     const openvdb::CoordBBox box(frame_.floor(centre - reach), frame_.ceil(centre + reach));
     if (leaves_.covers() && !leaves_.reaches_edge(box))
-      return any_leaf_cell(box, [&](const Coord& origin) {
+      return visit_leaf_cells(box, [&](const Coord& origin) {
         if (!leaves_.has_leaf(origin)) return false;
         const Leaf* leaf = acc.probeConstLeaf(origin);  // there, as the map answers for the tree
         return !leaf || any_active_within(*leaf, box);
       });
     const core::Vec3 sphere = core::Vec3::Constant(group.radius_mm + h_);
     const openvdb::CoordBBox near(frame_.floor(centre - sphere), frame_.ceil(centre + sphere));
-    if (any_leaf_cell(near, [&](const Coord& origin) {
+    if (visit_leaf_cells(near, [&](const Coord& origin) {
           return leaves_.covers() ? leaves_.has_leaf(origin) : acc.probeConstLeaf(origin) != nullptr;
         }))
       return true;
@@ -413,6 +413,7 @@ private:
   ClearanceMemory& memory_;
   RockSampler rock_phi_;
   const core::Mat3 rotation_;
+  const core::Mat3 rotation_abs_;  ///< its entries' magnitudes: how far a box in B reaches along each world axis
   const core::Vec3 translation_;
   const double h_, bg_, floor_mm_;
   const double clamped_reach_;  ///< a group this small is clear where the rock reads beyond its band

@@ -16,10 +16,10 @@ inline Coord leaf_cell(const Coord& ijk) {
   return Coord(ijk.x() >> Leaf::LOG2DIM, ijk.y() >> Leaf::LOG2DIM, ijk.z() >> Leaf::LOG2DIM);
 }
 
-/// Calls `visit` with the origin (voxel indices) of every leaf-sized cell that `voxels` meets,
-/// until it returns true; whether one did.
+/// Calls `visit` with the origin (voxel indices) of every leaf-sized cell that `voxels` meets, in
+/// x-major order, until it returns true; whether one did.
 template <class Visit>
-bool any_leaf_cell(const openvdb::CoordBBox& voxels, const Visit& visit) {
+bool visit_leaf_cells(const openvdb::CoordBBox& voxels, const Visit& visit) {
   constexpr int dim = static_cast<int>(Leaf::DIM);
   for (int x = voxels.min().x() & ~(dim - 1); x <= voxels.max().x(); x += dim)
     for (int y = voxels.min().y() & ~(dim - 1); y <= voxels.max().y(); y += dim)
