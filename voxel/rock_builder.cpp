@@ -13,6 +13,7 @@
 #include "core/mesh/mesh_check.hpp"
 #include "core/mesh/mesh_io.hpp"
 #include "core/run/steady_hole.hpp"
+#include "voxel/rock_cells.hpp"
 
 namespace bitsim::voxel {
 namespace {
@@ -29,11 +30,11 @@ namespace {
 template <class Sdf>
 Grid::Ptr fill_rock(const VoxelFrame& frame, const openvdb::CoordBBox& box, const Sdf& sdf) {
   const int dim = static_cast<int>(Leaf::DIM);
-  const Coord lo(box.min().x() & ~(dim - 1), box.min().y() & ~(dim - 1), box.min().z() & ~(dim - 1));
   std::vector<Coord> origins;
-  for (int i = lo.x(); i <= box.max().x(); i += dim)
-    for (int j = lo.y(); j <= box.max().y(); j += dim)
-      for (int k = lo.z(); k <= box.max().z(); k += dim) origins.emplace_back(i, j, k);
+  visit_leaf_cells(box, [&](const Coord& origin) {
+    origins.push_back(origin);
+    return false;
+  });
 
   const int half = dim / 2;
   const double half_diagonal = 0.5 * std::sqrt(3.0) * dim * frame.h;

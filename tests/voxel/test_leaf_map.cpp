@@ -20,14 +20,12 @@ void expect_as_the_tree(const LeafMap& map, const Grid& rock) {
   openvdb::CoordBBox box = rock.evalActiveVoxelBoundingBox();
   box.expand(2 * dim);
   int leaves = 0;
-  for (int x = box.min().x() & ~(dim - 1); x <= box.max().x(); x += dim)
-    for (int y = box.min().y() & ~(dim - 1); y <= box.max().y(); y += dim)
-      for (int z = box.min().z() & ~(dim - 1); z <= box.max().z(); z += dim) {
-        const Coord origin(x, y, z);
-        const bool in_tree = rock.tree().probeConstLeaf(origin) != nullptr;
-        ASSERT_EQ(map.has_leaf(origin), in_tree) << origin;
-        leaves += in_tree;
-      }
+  visit_leaf_cells(box, [&](const Coord& origin) {
+    const bool in_tree = rock.tree().probeConstLeaf(origin) != nullptr;
+    EXPECT_EQ(map.has_leaf(origin), in_tree) << origin;
+    leaves += in_tree;
+    return map.has_leaf(origin) != in_tree;  // the first disagreement is enough
+  });
   EXPECT_GT(leaves, 0);
 }
 
